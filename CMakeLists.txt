@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.18)
+project(supple VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SUPPLE_BUILD_TESTS "Build the unit tests" ON)
+
+include(cmake/Dependencies.cmake)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# One library per pipeline stage; data flows io -> geometry -> profile.
+add_library(supple_core INTERFACE)
+target_include_directories(supple_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(supple_core INTERFACE Eigen3::Eigen)
+
+add_library(supple_io
+  src/io/atomic_output.cpp
+  src/io/mesh_reader.cpp
+  src/io/npy_format.cpp
+  src/io/png_writer.cpp
+  src/io/ply_writer.cpp
+  src/io/skeleton_json.cpp)
+target_link_libraries(supple_io PUBLIC supple_core PRIVATE supple::assimp supple::stb nlohmann_json::nlohmann_json)
+
+add_library(supple_geometry
+  src/geometry/canonical_frame.cpp
+  src/geometry/primitive_shapes.cpp
+  src/geometry/surface_sampling.cpp
+  src/geometry/triangle_distance.cpp)
+target_link_libraries(supple_geometry PUBLIC supple_core)
+
+add_library(supple_profile
+  src/profile/spherical_profile.cpp
+  src/profile/spherical_profile_reference.cpp
+  src/profile/profile_inverse.cpp
+  src/profile/cartesian_profile.cpp
+  src/profile/coverage.cpp)
+target_link_libraries(supple_profile PUBLIC supple_geometry PRIVATE TBB::tbb)
+
+add_library(supple_visual src/visual/colormap.cpp src/visual/profile_picture.cpp)
+target_link_libraries(supple_visual PUBLIC supple_core)
+
+add_executable(supple
+  apps/supple/main.cpp
+  apps/supple/convert_command.cpp
+  apps/supple/coverage_command.cpp
+  apps/supple/bench_command.cpp)
+target_link_libraries(supple PRIVATE supple_io supple_geometry supple_profile supple_visual
+  CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+set_target_properties(supple PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(SUPPLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,119 @@
+// supple bench convert: time of the scan-conversion and brute-force Mesh -> SUPPLE paths, per
+// channel, on generated bumpy spheres (~0.7K, 7K, 70K, 700K vertices) and the shared real meshes.
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "geometry/canonical_frame.h"
+#include "geometry/primitive_shapes.h"
+#include "io/mesh_reader.h"
+#include "mesh_inputs.h"
+#include "profile/spherical_profile.h"
+
+namespace supple::cli {
+
+namespace {
+struct BenchArgs {
+  bool json = false;
+  int jobs = 1, size = 256, repeat = 5;
+  double reference_budget = 2e9;  // pixel-triangle tests the brute force may take per channel
+  std::string realdata = "../shared/realdata";
+};
+
+struct BenchMesh {
+  std::string name;
+  Mesh mesh;
+};
+
+double time_ms(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median_ms(int repeat, const std::function<void()>& f) {
+  std::vector<double> t;
+  for (int r = 0; r < repeat; ++r) t.push_back(time_ms(f));
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+std::vector<BenchMesh> bench_meshes(const BenchArgs& a) {
+  std::vector<BenchMesh> out;
+  for (int rings : {19, 59, 187, 592}) {
+    Mesh m = make_uv_sphere(rings, 2 * rings, 1.0, 0.15);
+    out.push_back({"bumpy_sphere_" + std::to_string(m.num_vertices()), std::move(m)});
+  }
+  if (std::filesystem::is_directory(a.realdata))
+    for (const auto& f : collect_mesh_files({a.realdata})) out.push_back({mesh_display_name(f), read_mesh(f)});
+  else if (!a.json)
+    std::cout << "(no real meshes: " << a.realdata << " not found)\n";
+  return out;
+}
+
+void report(const BenchArgs& a, const std::string& mesh, std::size_t verts, const std::string& channel, double fast,
+            double ref) {
+  if (a.json) {
+    nlohmann::json j{{"mesh", mesh}, {"vertices", verts}, {"channel", channel}, {"fast_ms", fast}, {"threads", a.jobs}};
+    j["reference_ms"] = ref < 0 ? nlohmann::json(nullptr) : nlohmann::json(ref);
+    std::cout << j.dump() << std::endl;
+    return;
+  }
+  std::cout << std::left << std::setw(34) << mesh << std::right << std::setw(9) << verts << "  " << std::left
+            << std::setw(10) << channel << std::right << std::fixed << std::setprecision(2) << std::setw(10) << fast;
+  if (ref < 0) std::cout << std::setw(12) << "-" << std::setw(10) << "-";
+  else std::cout << std::setw(12) << ref << std::setw(9) << std::setprecision(0) << ref / fast << "x";
+  std::cout << std::setw(4) << a.jobs << std::endl;
+}
+
+void run_bench(const BenchArgs& a) {
+  tbb::task_arena arena(a.jobs);
+  if (!a.json)
+    std::cout << "Mesh -> SUPPLE at " << a.size << "x" << a.size << ", median of " << a.repeat << " runs\n"
+              << std::left << std::setw(34) << "mesh" << std::right << std::setw(9) << "vertices" << "  " << std::left
+              << std::setw(10) << "channel" << std::right << std::setw(10) << "fast_ms" << std::setw(12)
+              << "reference_ms" << std::setw(10) << "speed-up" << std::setw(4) << "thr" << std::endl;
+  for (const BenchMesh& bm : bench_meshes(a)) {
+    const Mesh canonical = to_canonical(bm.mesh, estimate_canonical_frame(bm.mesh));
+    ProfileOptions fast, ref;
+    fast.rows = fast.cols = ref.rows = ref.cols = a.size;
+    ref.method = ProfileMethod::brute_force;
+    const bool run_ref = double(canonical.num_faces()) * a.size * a.size <= a.reference_budget;
+    ImageStack out(3, a.size, a.size);
+    double total_fast = 0, total_ref = 0;
+    for (ProfileChannel c : {ProfileChannel::ray, ProfileChannel::longitude, ProfileChannel::latitude}) {
+      double tf = 0, tr = -1;
+      arena.execute([&] {
+        tf = median_ms(a.repeat, [&] { convert_channel(canonical, c, fast, out); });
+        if (run_ref) tr = time_ms([&] { convert_channel(canonical, c, ref, out); });
+      });
+      total_fast += tf;
+      total_ref += tr;
+      report(a, bm.name, bm.mesh.num_vertices(), channel_name(c), tf, tr);
+    }
+    report(a, bm.name, bm.mesh.num_vertices(), "all", total_fast, run_ref ? total_ref : -1);
+  }
+}
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks");
+  bench->require_subcommand(1);
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = bench->add_subcommand("convert", "Mesh -> SUPPLE conversion: scan conversion vs brute force");
+  cmd->add_flag("--json", args->json, "one JSON object per line");
+  cmd->add_option("-j,--jobs", args->jobs, "threads")->check(CLI::Range(1, 256));
+  cmd->add_option("--size", args->size, "image size")->check(CLI::Range(8, 4096));
+  cmd->add_option("--repeat", args->repeat, "runs of the fast path per measurement (median)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--reference-budget", args->reference_budget,
+                  "run the brute force only where triangles x pixels is at most this");
+  cmd->add_option("--realdata", args->realdata, "directory of real meshes (skipped when missing)");
+  cmd->callback([args] { run_bench(*args); });
+}
+
+}  // namespace supple::cli

@@ -1,0 +1,12 @@
+#pragma once
+// Subcommands of the supple CLI. Each registers its options and callback on the app; callbacks
+// throw supple::Error, which main() turns into one line on stderr and exit code 1.
+#include <CLI/CLI.hpp>
+
+namespace supple::cli {
+
+void add_convert_command(CLI::App& app);
+void add_coverage_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+
+}  // namespace supple::cli

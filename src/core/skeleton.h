@@ -1,0 +1,23 @@
+#pragma once
+// A rooted joint tree. Positions are in the frame the producer documents.
+#include <string>
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace supple {
+
+struct Joint {
+  std::string name;
+  int parent = -1;        ///< index into Skeleton::joints, -1 for a root
+  Vec3 pos = Vec3::Zero();
+  bool weighted = true;   ///< carries skin weights (false: helper, IK target, end marker)
+  double confidence = 1;  ///< 0..1 for predicted joints, 1 for ground truth
+};
+
+struct Skeleton {
+  std::string category;   ///< "body", "hand", "quadruped" or empty
+  std::vector<Joint> joints;
+};
+
+}  // namespace supple

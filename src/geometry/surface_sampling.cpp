@@ -1,0 +1,68 @@
+#include "geometry/surface_sampling.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/random.h"
+#include "geometry/point_grid.h"
+
+namespace supple {
+
+namespace {
+
+double face_area(const Mesh& mesh, std::size_t f) {
+  const auto c = mesh.corners(f);
+  return 0.5 * (c[1] - c[0]).cross(c[2] - c[0]).norm();
+}
+
+}  // namespace
+
+double surface_area(const Mesh& mesh) {
+  double a = 0;
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) a += face_area(mesh, f);
+  return a;
+}
+
+std::vector<Vec3> sample_uniform(const Mesh& mesh, std::size_t count, std::uint64_t seed) {
+  std::vector<double> cumulative(mesh.num_faces());
+  double total = 0;
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) cumulative[f] = (total += face_area(mesh, f));
+  if (!(total > 0) || !std::isfinite(total))
+    throw InvalidArgument("cannot sample a mesh with zero or non-finite surface area");
+  Random rng(seed);
+  std::vector<Vec3> points;
+  points.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double u = rng.uniform() * total;
+    std::size_t f = std::size_t(std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin());
+    f = std::min(f, mesh.num_faces() - 1);
+    const auto c = mesh.corners(f);
+    const double r1 = std::sqrt(rng.uniform()), r2 = rng.uniform();
+    points.push_back((1 - r1) * c[0] + r1 * (1 - r2) * c[1] + r1 * r2 * c[2]);
+  }
+  return points;
+}
+
+std::vector<Vec3> sample_poisson_disk(const Mesh& mesh, std::size_t count, std::uint64_t seed) {
+  if (count == 0) return {};
+  const std::vector<Vec3> candidates = sample_uniform(mesh, 6 * count, seed);
+  const double area = surface_area(mesh);
+  // Hexagonal packing of `count` disks of diameter r covers the area at r = sqrt(2A / (sqrt3 n));
+  // random dart throwing reaches about 55% of that density, so start below and shrink until enough.
+  double r = 0.75 * std::sqrt(2.0 * area / (std::sqrt(3.0) * double(count)));
+  for (int attempt = 0; attempt < 40; ++attempt, r *= 0.9) {
+    PointGrid grid(r);
+    std::vector<Vec3> accepted;
+    accepted.reserve(count);
+    for (const Vec3& p : candidates) {
+      if (grid.any_within(p, r)) continue;
+      grid.insert(p);
+      accepted.push_back(p);
+      if (accepted.size() == count) return accepted;
+    }
+  }
+  return std::vector<Vec3>(candidates.begin(), candidates.begin() + count);
+}
+
+}  // namespace supple

@@ -1,0 +1,12 @@
+#pragma once
+// PLY encoding of point sets (binary little-endian, float32 x y z).
+#include <string>
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace supple {
+
+std::string encode_ply_points(const std::vector<Vec3>& points);
+
+}  // namespace supple

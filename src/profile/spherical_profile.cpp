@@ -1,0 +1,293 @@
+#include "profile/spherical_profile.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+#include "geometry/triangle_distance.h"
+#include "profile/curve_intersection.h"
+#include "profile/spherical_profile_reference.h"
+
+namespace supple {
+
+namespace {
+
+using detail::LatitudeBest;
+using detail::LongitudeBest;
+
+constexpr double kPi = M_PI;
+constexpr double kTwoPi = 2 * M_PI;
+// Culling margin in radians; larger than the error of the approximations below (< 1e-4).
+constexpr double kPad = 2e-3;
+constexpr std::size_t kGrain = 2048;  // triangles per task
+
+/// atan2 to within 1e-5 rad, for culling only.
+inline double approx_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double mx = std::max(ax, ay);
+  if (mx == 0) return 0;
+  const double a = std::min(ax, ay) / mx, s = a * a;
+  double r = ((-0.0464964749 * s + 0.15931422) * s - 0.327622764) * s * a + a;
+  if (ay > ax) r = 0.5 * kPi - r;
+  if (x < 0) r = kPi - r;
+  return y < 0 ? -r : r;
+}
+
+/// acos to within 1e-4 rad (Abramowitz-Stegun 4.4.45), for culling only.
+inline double approx_acos(double x) {
+  x = std::clamp(x, -1.0, 1.0);
+  const double ax = std::abs(x);
+  const double r = std::sqrt(1 - ax) * (1.5707288 + ax * (-0.2121144 + ax * (0.0742610 - 0.0187293 * ax)));
+  return x >= 0 ? r : kPi - r;
+}
+
+/// Indices i of pixel centres (i + 0.5) / per_unit inside [lo, hi] (lo, hi in coordinate units).
+inline void centre_range(double lo, double hi, double per_unit, int& i0, int& i1) {
+  i0 = int(std::ceil(lo * per_unit - 0.5));
+  i1 = int(std::floor(hi * per_unit - 0.5));
+}
+
+/// Azimuths whose half-planes can cut the triangle, from its corners' azimuths.
+struct AzimuthRange {
+  bool full = true;
+  double lo = 0, hi = kTwoPi;
+};
+
+inline AzimuthRange azimuth_range(double p0, double p1, double p2, bool on_axis) {
+  AzimuthRange r;
+  if (on_axis) return r;
+  double a[3] = {p0, p1, p2};
+  std::sort(a, a + 3);
+  const double gaps[3] = {a[1] - a[0], a[2] - a[1], a[0] + kTwoPi - a[2]};
+  const int g = int(std::max_element(gaps, gaps + 3) - gaps);
+  // Every gap below pi: the triangle's projection surrounds the z axis; all half-planes cut it.
+  if (gaps[g] < kPi + kPad) return r;
+  r.full = false;
+  if (g == 2) r.lo = a[0], r.hi = a[2];
+  else if (g == 0) r.lo = a[1], r.hi = a[0] + kTwoPi;
+  else r.lo = a[2], r.hi = a[1] + kTwoPi;
+  r.lo -= kPad;
+  r.hi += kPad;
+  return r;
+}
+
+/// Calls f(k) for every azimuth sample k of n (centres at (k + 0.5) 2 pi / n) in the range.
+template <class F>
+inline void for_each_azimuth(const AzimuthRange& range, int n, F&& f) {
+  if (range.full) {
+    for (int k = 0; k < n; ++k) f(k);
+    return;
+  }
+  int i0, i1;
+  centre_range(range.lo, range.hi, n / kTwoPi, i0, i1);
+  if (i1 - i0 + 1 >= n) i0 = 0, i1 = n - 1;
+  for (int i = i0; i <= i1; ++i) f(((i % n) + n) % n);
+}
+
+struct AzimuthTables {
+  std::vector<double> c, s;
+  explicit AzimuthTables(int n) : c(n), s(n) {
+    for (int k = 0; k < n; ++k) {
+      const double phi = pixel_center(k, n, kTwoPi);
+      c[k] = std::cos(phi);
+      s[k] = std::sin(phi);
+    }
+  }
+};
+
+/// Per-vertex azimuths for culling; vertices on (or extremely near) the z axis are flagged.
+struct VertexAzimuths {
+  std::vector<double> phi;
+  std::vector<char> on_axis;
+  explicit VertexAzimuths(const Mesh& m) : phi(m.num_vertices()), on_axis(m.num_vertices()) {
+    for (std::size_t v = 0; v < m.num_vertices(); ++v) {
+      const Vec3& p = m.vertices[v];
+      double a = approx_atan2(p.y(), p.x());
+      if (a < 0) a += kTwoPi;
+      phi[v] = a;
+      on_axis[v] = std::hypot(p.x(), p.y()) < 1e-9;
+    }
+  }
+  AzimuthRange of(const Triangle& t) const {
+    return azimuth_range(phi[t[0]], phi[t[1]], phi[t[2]], on_axis[t[0]] || on_axis[t[1]] || on_axis[t[2]]);
+  }
+};
+
+/// The part of triangle `c` in the half-plane of azimuth (cos, sin): a segment in (r, z), r >= 0.
+inline bool halfplane_segment(const std::array<Vec3, 3>& c, double cs, double sn, Vec2& p, Vec2& q) {
+  double sd[3], rr[3], zz[3];
+  for (int k = 0; k < 3; ++k) {
+    sd[k] = -sn * c[k].x() + cs * c[k].y();
+    rr[k] = cs * c[k].x() + sn * c[k].y();
+    zz[k] = c[k].z();
+  }
+  if ((sd[0] > 0 && sd[1] > 0 && sd[2] > 0) || (sd[0] < 0 && sd[1] < 0 && sd[2] < 0)) return false;
+  Vec2 pts[2];
+  if (detail::cut_triangle(sd, rr, zz, pts) < 2) return false;
+  p = pts[0];
+  q = pts[1];
+  return detail::clip_to_right_half(p, q);
+}
+
+/// Runs body(face, local_accumulator) over all faces in parallel and merges the per-thread
+/// accumulators with `merge` (an order-independent reduction).
+template <class Acc, class Body, class Merge>
+std::vector<Acc> reduce_over_faces(const Mesh& mesh, std::size_t pixels, Body&& body, Merge&& merge) {
+  tbb::enumerable_thread_specific<std::vector<Acc>> locals([&] { return std::vector<Acc>(pixels); });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.num_faces(), kGrain),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::vector<Acc>& acc = locals.local();
+                      for (std::size_t f = r.begin(); f != r.end(); ++f) body(f, acc);
+                    });
+  std::vector<Acc> out(pixels);
+  for (const std::vector<Acc>& l : locals)
+    for (std::size_t i = 0; i < pixels; ++i) merge(out[i], l[i]);
+  return out;
+}
+
+void ray_channel(const Mesh& mesh, int rows, int cols, float* out) {
+  const AzimuthTables az(rows);
+  std::vector<double> st(cols), ct(cols);
+  for (int j = 0; j < cols; ++j) st[j] = std::sin(pixel_center(j, cols, kPi)), ct[j] = std::cos(pixel_center(j, cols, kPi));
+  const VertexAzimuths va(mesh);
+  const double per_theta = cols / kPi;
+  auto best = reduce_over_faces<double>(
+      mesh, std::size_t(rows) * cols,
+      [&](std::size_t f, std::vector<double>& acc) {
+        const auto c = mesh.corners(f);
+        for_each_azimuth(va.of(mesh.faces[f]), rows, [&](int i) {
+          Vec2 p, q;
+          if (!halfplane_segment(c, az.c[i], az.s[i], p, q)) return;
+          const Vec2 e = q - p;
+          const double ap = approx_atan2(p.x(), p.y()), aq = approx_atan2(q.x(), q.y());
+          int j0, j1;
+          centre_range(std::min(ap, aq) - kPad, std::max(ap, aq) + kPad, per_theta, j0, j1);
+          j0 = std::max(j0, 0);
+          j1 = std::min(j1, cols - 1);
+          const double pe = p.x() * e.y() - p.y() * e.x();
+          double* row = acc.data() + std::size_t(i) * cols;
+          for (int j = j0; j <= j1; ++j) {
+            // ray direction in (r, z): (sin theta, cos theta); solve t * dir = p + u * e
+            const double denom = st[j] * e.y() - ct[j] * e.x();
+            if (denom == 0) continue;
+            const double t = pe / denom, u = (p.x() * ct[j] - p.y() * st[j]) / denom;
+            if (u >= 0 && u <= 1 && t >= 0 && t > row[j]) row[j] = t;
+          }
+        });
+      },
+      [](double& a, double b) { a = std::max(a, b); });
+  for (std::size_t k = 0; k < best.size(); ++k) out[k] = float(best[k]);
+}
+
+void longitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
+  const AzimuthTables az(cols);
+  const VertexAzimuths va(mesh);
+  auto best = reduce_over_faces<LongitudeBest>(
+      mesh, std::size_t(rows) * cols,
+      [&](std::size_t f, std::vector<LongitudeBest>& acc) {
+        const auto c = mesh.corners(f);
+        for_each_azimuth(va.of(mesh.faces[f]), cols, [&](int j) {
+          Vec2 p, q;
+          if (!halfplane_segment(c, az.c[j], az.s[j], p, q)) return;
+          const Vec2 e = q - p;
+          const double len2 = e.squaredNorm();
+          if (!(len2 > 0)) return;
+          const double t = std::clamp(-p.dot(e) / len2, 0.0, 1.0);
+          const double dmin = (p + t * e).norm(), dmax = std::sqrt(std::max(p.squaredNorm(), q.squaredNorm()));
+          int i0, i1;
+          centre_range(dmin, dmax, rows, i0, i1);
+          i0 = std::max(i0, 0);
+          i1 = std::min(i1, rows - 1);
+          for (int i = i0; i <= i1; ++i) {
+            const double rho = pixel_center(i, rows, 1.0);
+            double u[2];
+            const int n = detail::circle_segment(p, e, rho * rho, u);
+            for (int k = 0; k < n; ++k) {
+              const Vec2 x = p + u[k] * e;
+              acc[std::size_t(i) * cols + j].offer(x.y(), x.x());
+            }
+          }
+        });
+      },
+      [](LongitudeBest& a, const LongitudeBest& b) { a.merge(b); });
+  for (std::size_t k = 0; k < best.size(); ++k) out[k] = detail::longitude_value(best[k]);
+}
+
+void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
+  std::vector<double> st(rows), ct(rows);
+  for (int i = 0; i < rows; ++i) st[i] = std::sin(pixel_center(i, rows, kPi)), ct[i] = std::cos(pixel_center(i, rows, kPi));
+  const double per_theta = rows / kPi;
+  auto best = reduce_over_faces<LatitudeBest>(
+      mesh, std::size_t(rows) * cols,
+      [&](std::size_t f, std::vector<LatitudeBest>& acc) {
+        const auto c = mesh.corners(f);
+        const double dmin = closest_point_on_triangle(Vec3::Zero(), c[0], c[1], c[2]).norm();
+        const double dmax = std::sqrt(std::max({c[0].squaredNorm(), c[1].squaredNorm(), c[2].squaredNorm()}));
+        const double zmin = std::min({c[0].z(), c[1].z(), c[2].z()});
+        const double zmax = std::max({c[0].z(), c[1].z(), c[2].z()});
+        const double xs[3] = {c[0].x(), c[1].x(), c[2].x()}, ys[3] = {c[0].y(), c[1].y(), c[2].y()};
+        int j0, j1;
+        centre_range(dmin, dmax, cols, j0, j1);
+        j0 = std::max(j0, 0);
+        j1 = std::min(j1, cols - 1);
+        for (int j = j0; j <= j1; ++j) {
+          const double rho = pixel_center(j, cols, 1.0);
+          const double lo = zmin / rho, hi = zmax / rho;
+          if (lo > 1 || hi < -1) continue;
+          int i0, i1;
+          centre_range(approx_acos(hi) - kPad, approx_acos(lo) + kPad, per_theta, i0, i1);
+          i0 = std::max(i0, 0);
+          i1 = std::min(i1, rows - 1);
+          for (int i = i0; i <= i1; ++i) {
+            const double h = rho * ct[i], radius = rho * st[i];
+            const double sd[3] = {c[0].z() - h, c[1].z() - h, c[2].z() - h};
+            if ((sd[0] > 0 && sd[1] > 0 && sd[2] > 0) || (sd[0] < 0 && sd[1] < 0 && sd[2] < 0)) continue;
+            Vec2 pts[2];
+            if (detail::cut_triangle(sd, xs, ys, pts) < 2) continue;
+            const Vec2 e = pts[1] - pts[0];
+            double u[2];
+            const int n = detail::circle_segment(pts[0], e, radius * radius, u);
+            for (int k = 0; k < n; ++k) {
+              const Vec2 x = pts[0] + u[k] * e;
+              acc[std::size_t(i) * cols + j].offer(x.x(), x.y());
+            }
+          }
+        }
+      },
+      [](LatitudeBest& a, const LatitudeBest& b) { a.merge(b); });
+  for (std::size_t k = 0; k < best.size(); ++k) out[k] = detail::latitude_value(best[k]);
+}
+
+}  // namespace
+
+void convert_channel(const Mesh& canonical, ProfileChannel channel, const ProfileOptions& options, ImageStack& out) {
+  SUPPLE_CHECK(options.rows > 0 && options.cols > 0, "convert_channel: image size must be positive");
+  SUPPLE_CHECK(out.channels == 3 && out.rows == options.rows && out.cols == options.cols,
+               "convert_channel: output must be [3, rows, cols]");
+  for (const Triangle& t : canonical.faces)
+    for (int v : t)
+      SUPPLE_CHECK(v >= 0 && std::size_t(v) < canonical.num_vertices(), "convert_channel: face index out of range");
+  float* dst = out.channel(int(channel));
+  if (options.method == ProfileMethod::brute_force) {
+    convert_channel_brute_force(canonical, channel, options.rows, options.cols, dst);
+    return;
+  }
+  switch (channel) {
+    case ProfileChannel::ray: ray_channel(canonical, options.rows, options.cols, dst); break;
+    case ProfileChannel::longitude: longitude_channel(canonical, options.rows, options.cols, dst); break;
+    case ProfileChannel::latitude: latitude_channel(canonical, options.rows, options.cols, dst); break;
+  }
+}
+
+ImageStack convert_to_profile(const Mesh& canonical, const ProfileOptions& options) {
+  ImageStack out(3, options.rows, options.cols);
+  for (ProfileChannel c : {ProfileChannel::ray, ProfileChannel::longitude, ProfileChannel::latitude})
+    convert_channel(canonical, c, options, out);
+  return out;
+}
+
+}  // namespace supple

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(supple_tests
+  geometry/canonical_frame_test.cpp
+  geometry/surface_sampling_test.cpp
+  geometry/triangle_distance_test.cpp
+  io/mesh_reader_test.cpp
+  io/npy_format_test.cpp
+  io/skeleton_json_test.cpp
+  io/atomic_output_test.cpp
+  profile/spherical_profile_test.cpp
+  profile/profile_inverse_test.cpp
+  profile/cartesian_profile_test.cpp
+  profile/coverage_test.cpp
+  visual/profile_picture_test.cpp)
+target_link_libraries(supple_tests PRIVATE supple_io supple_geometry supple_profile supple_visual TBB::tbb GTest::gtest_main)
+target_compile_definitions(supple_tests PRIVATE SUPPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SUPPLE_BINARY="$<TARGET_FILE:supple>")
+add_dependencies(supple_tests supple)
+gtest_discover_tests(supple_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:supple> ${PROJECT_SOURCE_DIR})
