@@ -14,6 +14,10 @@ option(SUPPLE_BUILD_TESTS "Build the unit tests" ON)
 include(cmake/Dependencies.cmake)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+option(SUPPLE_NATIVE "Optimize for this machine's CPU (-march=native)" ON)
+if(SUPPLE_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 # One library per pipeline stage; data flows io -> geometry -> profile.
 add_library(supple_core INTERFACE)

@@ -217,6 +217,39 @@ void longitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
   for (std::size_t k = 0; k < best.size(); ++k) out[k] = detail::longitude_value(best[k]);
 }
 
+/// A triangle sorted by height, for cutting it with horizontal planes z = h quickly: the cut
+/// runs from the long edge (lo, hi) to the lower (lo, mid) or upper (mid, hi) edge.
+struct HeightSortedTriangle {
+  Vec3 lo, mid, hi;
+  double inv_long, inv_low, inv_up;  // 1 / height of the long, lower and upper edge (0 if flat)
+  explicit HeightSortedTriangle(const std::array<Vec3, 3>& c) {
+    int a = 0, b = 1, d = 2;
+    if (c[a].z() > c[b].z()) std::swap(a, b);
+    if (c[b].z() > c[d].z()) std::swap(b, d);
+    if (c[a].z() > c[b].z()) std::swap(a, b);
+    lo = c[a], mid = c[b], hi = c[d];
+    const auto inv = [](double h) { return h > 0 ? 1.0 / h : 0.0; };
+    inv_long = inv(hi.z() - lo.z());
+    inv_low = inv(mid.z() - lo.z());
+    inv_up = inv(hi.z() - mid.z());
+  }
+  /// The cut segment in (x, y) at height h; false when the plane misses the triangle, only
+  /// touches a corner, or contains the triangle.
+  bool cut(double h, Vec2& p, Vec2& q) const {
+    if (h < lo.z() || h > hi.z() || inv_long == 0) return false;
+    const double t = (h - lo.z()) * inv_long;
+    p = Vec2(lo.x() + t * (hi.x() - lo.x()), lo.y() + t * (hi.y() - lo.y()));
+    if (h < mid.z()) {
+      const double s = (h - lo.z()) * inv_low;
+      q = Vec2(lo.x() + s * (mid.x() - lo.x()), lo.y() + s * (mid.y() - lo.y()));
+    } else {
+      const double s = (h - mid.z()) * inv_up;
+      q = Vec2(mid.x() + s * (hi.x() - mid.x()), mid.y() + s * (hi.y() - mid.y()));
+    }
+    return true;
+  }
+};
+
 void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
   std::vector<double> st(rows), ct(rows);
   for (int i = 0; i < rows; ++i) st[i] = std::sin(pixel_center(i, rows, kPi)), ct[i] = std::cos(pixel_center(i, rows, kPi));
@@ -225,34 +258,30 @@ void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
       mesh, std::size_t(rows) * cols,
       [&](std::size_t f, std::vector<LatitudeBest>& acc) {
         const auto c = mesh.corners(f);
+        const HeightSortedTriangle tri(c);
         const double dmin = closest_point_on_triangle(Vec3::Zero(), c[0], c[1], c[2]).norm();
         const double dmax = std::sqrt(std::max({c[0].squaredNorm(), c[1].squaredNorm(), c[2].squaredNorm()}));
-        const double zmin = std::min({c[0].z(), c[1].z(), c[2].z()});
-        const double zmax = std::max({c[0].z(), c[1].z(), c[2].z()});
-        const double xs[3] = {c[0].x(), c[1].x(), c[2].x()}, ys[3] = {c[0].y(), c[1].y(), c[2].y()};
         int j0, j1;
         centre_range(dmin, dmax, cols, j0, j1);
         j0 = std::max(j0, 0);
         j1 = std::min(j1, cols - 1);
         for (int j = j0; j <= j1; ++j) {
           const double rho = pixel_center(j, cols, 1.0);
-          const double lo = zmin / rho, hi = zmax / rho;
-          if (lo > 1 || hi < -1) continue;
+          const double zlo = tri.lo.z() / rho, zhi = tri.hi.z() / rho;
+          if (zlo > 1 || zhi < -1) continue;
           int i0, i1;
-          centre_range(approx_acos(hi) - kPad, approx_acos(lo) + kPad, per_theta, i0, i1);
+          centre_range(approx_acos(zhi) - kPad, approx_acos(zlo) + kPad, per_theta, i0, i1);
           i0 = std::max(i0, 0);
           i1 = std::min(i1, rows - 1);
           for (int i = i0; i <= i1; ++i) {
-            const double h = rho * ct[i], radius = rho * st[i];
-            const double sd[3] = {c[0].z() - h, c[1].z() - h, c[2].z() - h};
-            if ((sd[0] > 0 && sd[1] > 0 && sd[2] > 0) || (sd[0] < 0 && sd[1] < 0 && sd[2] < 0)) continue;
-            Vec2 pts[2];
-            if (detail::cut_triangle(sd, xs, ys, pts) < 2) continue;
-            const Vec2 e = pts[1] - pts[0];
+            const double radius = rho * st[i];
+            Vec2 p, q;
+            if (!tri.cut(rho * ct[i], p, q)) continue;
+            const Vec2 e = q - p;
             double u[2];
-            const int n = detail::circle_segment(pts[0], e, radius * radius, u);
+            const int n = detail::circle_segment(p, e, radius * radius, u);
             for (int k = 0; k < n; ++k) {
-              const Vec2 x = pts[0] + u[k] * e;
+              const Vec2 x = p + u[k] * e;
               acc[std::size_t(i) * cols + j].offer(x.x(), x.y());
             }
           }
