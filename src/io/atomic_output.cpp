@@ -20,6 +20,24 @@ void AtomicOutput::add(const std::filesystem::path& path, std::string bytes) {
 }
 
 void AtomicOutput::commit() {
+  try {
+    write_temps();
+  } catch (...) {
+    remove_temps();
+    throw;
+  }
+  for (const Pending& p : pending_) {
+    std::error_code ec;
+    std::filesystem::rename(p.temp, p.target, ec);
+    if (ec) {
+      remove_temps();
+      throw OutputError(p.target.string(), "cannot rename into place: " + ec.message());
+    }
+  }
+  pending_.clear();
+}
+
+void AtomicOutput::write_temps() {
   for (const Pending& p : pending_) {
     std::error_code ec;
     const auto dir = p.target.parent_path();
@@ -33,12 +51,6 @@ void AtomicOutput::commit() {
     out.close();
     if (!out) throw OutputError(p.target.string(), "write failed (disk full?)");
   }
-  for (const Pending& p : pending_) {
-    std::error_code ec;
-    std::filesystem::rename(p.temp, p.target, ec);
-    if (ec) throw OutputError(p.target.string(), "cannot rename into place: " + ec.message());
-  }
-  pending_.clear();
 }
 
 void AtomicOutput::remove_temps() noexcept {

@@ -28,6 +28,7 @@ class AtomicOutput {
     std::string bytes;
   };
   std::vector<Pending> pending_;
+  void write_temps();
   void remove_temps() noexcept;
 };
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "core/errors.h"
 
@@ -112,6 +113,50 @@ class SceneReader {
   std::map<std::string, Vec3> bones_;
 };
 
+/// assimp's OFF importer clamps out-of-range face indices to the last vertex; this checks them
+/// first so that such a file is rejected instead of silently corrupted (ASCII OFF only).
+void check_off_indices(const std::filesystem::path& path, const std::string& file) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> tokens;  // header tokens until the counts are known
+  auto next_line = [&](std::string& out) {
+    while (std::getline(in, out)) {
+      const auto hash = out.find('#');
+      if (hash != std::string::npos) out.resize(hash);
+      if (out.find_first_not_of(" \t\r") != std::string::npos) return true;
+    }
+    return false;
+  };
+  if (!next_line(line)) return;
+  std::istringstream head(line);
+  std::string magic;
+  head >> magic;
+  if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0) return;
+  if (line.find("BINARY") != std::string::npos) return;
+  long nv = -1, nf = -1;
+  if (!(head >> nv >> nf)) {
+    if (!next_line(line)) return;
+    std::istringstream counts(line);
+    if (!(counts >> nv >> nf)) throw InputError(file, "OFF header lacks vertex and face counts");
+  }
+  if (nv < 0 || nf < 0) throw InputError(file, "OFF header has negative counts");
+  for (long v = 0; v < nv; ++v)
+    if (!next_line(line)) throw InputError(file, "truncated: expected " + std::to_string(nv) + " vertices");
+  for (long f = 0; f < nf; ++f) {
+    if (!next_line(line)) throw InputError(file, "truncated: expected " + std::to_string(nf) + " faces");
+    std::istringstream face(line);
+    long n = 0;
+    face >> n;
+    for (long k = 0; k < n; ++k) {
+      long idx = -1;
+      if (!(face >> idx)) throw InputError(file, "face " + std::to_string(f) + " is incomplete");
+      if (idx < 0 || idx >= nv)
+        throw InputError(file, "face " + std::to_string(f) + " refers to vertex " + std::to_string(idx) + " of " +
+                                   std::to_string(nv));
+    }
+  }
+}
+
 }  // namespace
 
 MeshAsset read_mesh_asset(const std::filesystem::path& path, const MeshReadLimits& limits) {
@@ -125,6 +170,10 @@ MeshAsset read_mesh_asset(const std::filesystem::path& path, const MeshReadLimit
   if (size > limits.max_file_bytes)
     throw InputError(file, "file is larger than the limit of " + std::to_string(limits.max_file_bytes) + " bytes");
   if (!std::ifstream(path, std::ios::binary)) throw InputError(file, "cannot open for reading");
+
+  std::string ext = path.extension().string();
+  for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext == ".off") check_off_indices(path, file);
 
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(

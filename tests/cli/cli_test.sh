@@ -1,1 +1,67 @@
-exit 0
+#!/usr/bin/env bash
+# End-to-end checks of the supple CLI: outputs of `convert`, and one-line errors with a non-zero
+# exit and no output for bad input.
+set -u
+supple=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+check() {  # check NAME COMMAND...
+  local name=$1; shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name"; fi
+}
+
+# convert writes the four outputs
+"$supple" convert "$root/examples/base_character.obj" -o "$tmp/out" --size 64 > "$tmp/log" 2>&1
+check "convert exits 0" test $? -eq 0
+for f in profile.npy profile.png points.ply transform.json; do check "convert writes $f" test -s "$tmp/out/$f"; done
+check "npy shape" grep -aq "'shape': (3, 64, 64)" "$tmp/out/profile.npy"
+check "npy size" test "$(stat -c %s "$tmp/out/profile.npy")" -eq $((128 + 3 * 64 * 64 * 4))
+check "png magic" bash -c "head -c 8 '$tmp/out/profile.png' | od -An -c | grep -q 'P   N   G'"
+check "transform has lambda" grep -q '"lambda"' "$tmp/out/transform.json"
+check "no temporaries" bash -c "! ls '$tmp/out' | grep -q tmp"
+
+# the same input gives byte-identical outputs, for any thread count
+"$supple" --threads 1 convert "$root/examples/base_character.obj" -o "$tmp/one" --size 64 > /dev/null
+"$supple" --threads 2 convert "$root/examples/base_character.obj" -o "$tmp/two" --size 64 > /dev/null
+for f in profile.npy points.ply transform.json; do check "deterministic $f" cmp -s "$tmp/one/$f" "$tmp/two/$f"; done
+
+# bad input: non-zero exit, one line naming the file and the problem, nothing written
+bad() {  # bad NAME FILE EXPECTED-FRAGMENT
+  local name=$1 file=$2 fragment=$3
+  "$supple" convert "$file" -o "$tmp/bad_$name" > "$tmp/stdout" 2> "$tmp/stderr"
+  local rc=$?
+  check "$name: non-zero exit" test $rc -ne 0
+  check "$name: one line" test "$(wc -l < "$tmp/stderr")" -eq 1
+  check "$name: names the file" grep -qF "$file" "$tmp/stderr"
+  check "$name: says why ($fragment)" grep -qi "$fragment" "$tmp/stderr"
+  check "$name: writes nothing" test ! -e "$tmp/bad_$name"
+}
+printf '' > "$tmp/empty.obj"
+printf 'v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n' > "$tmp/nan.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n' > "$tmp/range.obj"
+printf 'v 0 0 0\nv 1 0 0\n' > "$tmp/nofaces.obj"
+head -c 300 /dev/urandom > "$tmp/garbage.stl"
+bad missing "$tmp/missing.obj" "no such file"
+bad empty "$tmp/empty.obj" "empty"
+bad nan "$tmp/nan.obj" "non-finite"
+bad range "$tmp/range.obj" "parse"
+bad nofaces "$tmp/nofaces.obj" "no faces"
+bad garbage "$tmp/garbage.stl" "$tmp/garbage.stl"
+
+# an unwritable output directory
+"$supple" convert "$root/examples/base_character.obj" -o /proc/supple-cannot-write --size 16 > /dev/null 2> "$tmp/stderr"
+check "unwritable output: non-zero exit" test $? -ne 0
+check "unwritable output: names it" grep -q "/proc/supple-cannot-write" "$tmp/stderr"
+
+# bench and coverage run
+"$supple" bench convert --json --repeat 1 --realdata /nonexistent --reference-budget 1e6 > "$tmp/bench" 2>&1
+check "bench exits 0" test $? -eq 0
+check "bench json lines" test "$(grep -c '"fast_ms"' "$tmp/bench")" -eq 16
+"$supple" coverage "$root/examples/base_character.obj" --size 32 --json > "$tmp/cov" 2>&1
+check "coverage rows" test "$(grep -c '"total"' "$tmp/cov")" -eq 3
+
+echo "$passed passed, $failed failed"
+test $failed -eq 0

@@ -1,1 +1,87 @@
+#include "geometry/canonical_frame.h"
+
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "core/errors.h"
+#include "core/random.h"
+#include "geometry/primitive_shapes.h"
+
+namespace supple {
+namespace {
+
+/// An asymmetric blob with distinct principal variances and non-zero third moments.
+Mesh asymmetric_blob() {
+  Mesh m = make_uv_sphere(24, 48, 1.0, 0.1);
+  for (Vec3& v : m.vertices) {
+    v = Vec3(2.0 * v.x(), 1.0 * v.y(), 0.5 * v.z());
+    if (v.x() > 0) v.x() *= 1.4;   // skew along x
+    if (v.y() > 0) v.y() *= 1.25;  // skew along y
+    if (v.z() > 0) v.z() *= 1.3;   // skew along z
+  }
+  return m;
+}
+
+TEST(CanonicalFrame, LambdaIsTheRotationOfEquation5) {
+  const Mat3 L = lambda_matrix();
+  EXPECT_NEAR((L * L.transpose() - Mat3::Identity()).norm(), 0, 1e-12);
+  EXPECT_NEAR(L.determinant(), 1, 1e-12);
+  EXPECT_NEAR((L * Vec3::UnitX() - Vec3::Ones() / std::sqrt(3.0)).norm(), 0, 1e-12);
+}
+
+TEST(CanonicalFrame, InvariantToRigidMotionAndScale) {
+  const Mesh m = asymmetric_blob();
+  const Mesh c0 = to_canonical(m, estimate_canonical_frame(m));
+  Random rng(42);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::Quaterniond q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
+    const Mat3 R = q.normalized().toRotationMatrix();
+    const Vec3 t(rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-50, 50));
+    const double s = rng.uniform(0.01, 100);
+    Mesh moved = m;
+    for (Vec3& v : moved.vertices) v = s * (R * v) + t;
+    const Mesh c1 = to_canonical(moved, estimate_canonical_frame(moved));
+    double worst = 0;
+    for (std::size_t k = 0; k < m.num_vertices(); ++k) worst = std::max(worst, (c0.vertices[k] - c1.vertices[k]).norm());
+    EXPECT_LT(worst, 1e-5) << "trial " << trial;
+  }
+}
+
+TEST(CanonicalFrame, CanonicalMeshFitsInsideTheShrunkBall) {
+  const Mesh m = asymmetric_blob();
+  for (double eps : {0.0, 0.1, 0.3}) {
+    CanonicalOptions o;
+    o.epsilon = eps;
+    const CanonicalFrame f = estimate_canonical_frame(m, o);
+    const Mesh c = to_canonical(m, f);
+    double rmax = 0;
+    for (const Vec3& v : c.vertices) rmax = std::max(rmax, v.norm());
+    EXPECT_LE(rmax, 1 / (1 + eps) + 1e-12);
+    EXPECT_NEAR(rmax, 1 / (1 + eps), 1e-9);  // s is the largest vertex distance
+  }
+}
+
+TEST(CanonicalFrame, AxesFollowTheSignRuleAndRoundTrip) {
+  const Mesh m = asymmetric_blob();
+  const CanonicalFrame f = estimate_canonical_frame(m);
+  EXPECT_NEAR(f.axes.determinant(), 1, 1e-9);
+  // the first axis is the long one (x, stretched by 2 and skewed toward +x)
+  EXPECT_GT(f.axes.col(0).x(), 0.99);
+  const Vec3 p(0.3, -2.0, 7.0);
+  EXPECT_NEAR((f.to_input(f.to_canonical(p)) - p).norm(), 0, 1e-12);
+  CanonicalOptions none;
+  none.alignment = Alignment::none;
+  EXPECT_TRUE(estimate_canonical_frame(m, none).rotation().isIdentity(0));
+}
+
+TEST(CanonicalFrame, RejectsMeshesWithoutArea) {
+  Mesh m;
+  EXPECT_THROW(estimate_canonical_frame(m), InvalidArgument);
+  m.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)};
+  m.faces = {{0, 1, 2}};
+  EXPECT_THROW(estimate_canonical_frame(m), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace supple
