@@ -48,6 +48,9 @@ add_library(supple_profile
   src/profile/coverage.cpp)
 target_link_libraries(supple_profile PUBLIC supple_geometry PRIVATE TBB::tbb)
 
+add_library(supple_category src/category/category_layout.cpp)
+target_link_libraries(supple_category PUBLIC supple_core)
+
 add_library(supple_visual src/visual/colormap.cpp src/visual/profile_picture.cpp)
 target_link_libraries(supple_visual PUBLIC supple_core)
 

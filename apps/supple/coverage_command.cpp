@@ -19,23 +19,26 @@ namespace {
 struct CoverageArgs {
   std::vector<std::string> inputs;
   int size = 256;
+  double radius = 1e-3;
   bool json = false;
 };
 
 using Row = std::array<double, 4>;  // 3 channels + total, in percent
 
-Row pcr_of(const Mesh& canonical, const std::array<std::vector<Vec3>, 3>& pts) {
+Row pcr_of(const Mesh& canonical, const std::array<std::vector<Vec3>, 3>& pts, double radius) {
+  CoverageOptions o;
+  o.radius = radius;
   Row r;
   std::vector<Vec3> all;
   for (int c = 0; c < 3; ++c) {
-    r[c] = 100 * coverage_ratio(canonical, pts[c]);
+    r[c] = 100 * coverage_ratio(canonical, pts[c], o);
     all.insert(all.end(), pts[c].begin(), pts[c].end());
   }
-  r[3] = 100 * coverage_ratio(canonical, all);
+  r[3] = 100 * coverage_ratio(canonical, all, o);
   return r;
 }
 
-std::array<Row, 3> measure(const Mesh& mesh, int size) {
+std::array<Row, 3> measure(const Mesh& mesh, int size, double radius) {
   CanonicalOptions co;
   co.alignment = Alignment::pca;
   const Mesh pca = to_canonical(mesh, estimate_canonical_frame(mesh, co));
@@ -53,7 +56,7 @@ std::array<Row, 3> measure(const Mesh& mesh, int size) {
     b[k] = profile_points(rsc, ProfileChannel(k));
     c[k] = profile_points(rscl, ProfileChannel(k));
   }
-  return {pcr_of(pca, a), pcr_of(pca, b), pcr_of(lam, c)};
+  return {pcr_of(pca, a, radius), pcr_of(pca, b, radius), pcr_of(lam, c, radius)};
 }
 
 void run_coverage(const CoverageArgs& a) {
@@ -64,7 +67,7 @@ void run_coverage(const CoverageArgs& a) {
     std::cout << std::left << std::setw(34) << "mesh" << std::setw(14) << "projection" << std::right << std::setw(9)
               << "ch0 %" << std::setw(9) << "ch1 %" << std::setw(9) << "ch2 %" << std::setw(9) << "total %" << "\n";
   for (const auto& f : files) {
-    const auto rows = measure(read_mesh(f), a.size);
+    const auto rows = measure(read_mesh(f), a.size, a.radius);
     for (int p = 0; p < 3; ++p) {
       for (int k = 0; k < 4; ++k) sum[p][k] += rows[p][k] / files.size();
       if (a.json) {
@@ -94,6 +97,8 @@ void add_coverage_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("coverage", "projection coverage ratio (PCR) of P_xyz, P_rsc and P_rsc+Lambda");
   cmd->add_option("inputs", args->inputs, "mesh files or directories")->required();
   cmd->add_option("--size", args->size, "image size")->check(CLI::Range(8, 4096));
+  cmd->add_option("--radius", args->radius, "a sample is covered by a point within this distance (canonical units)")
+      ->check(CLI::Range(1e-6, 1.0));
   cmd->add_flag("--json", args->json, "one JSON object per mesh and projection");
   cmd->callback([args] { run_coverage(*args); });
 }

@@ -1,0 +1,46 @@
+#pragma once
+// Joint layouts of the three categories and their split into branches (DESIGN 8, paper Fig. 4),
+// as data in one place; the generator, heatmaps, networks, names and metrics all read it.
+//   body:      the SMPL 24-joint layout, root pelvis, 5 branches
+//   hand:      21 joints in MANO / MPII order (wrist + 4 per finger), root wrist, 5 branches
+//   quadruped: a SMAL-style 33-joint layout (spine, neck and head with jaw, 4 legs with paws,
+//              tail), root at the pelvis, 7 branches; the tail's length is free
+#include <string>
+#include <vector>
+
+namespace supple {
+
+enum class Category { body, hand, quadruped };
+
+/// A non-overlapping proximal-to-distal chain of joints hanging from a junction joint.
+struct Branch {
+  std::string name;
+  int junction = -1;           ///< the joint the chain attaches to (not part of the chain)
+  std::vector<int> joints;     ///< chain, proximal first; each joint's parent is the previous one
+};
+
+struct CategoryLayout {
+  Category category;
+  std::vector<std::string> joint_names;
+  std::vector<int> parents;    ///< per joint, -1 for the root
+  int root = 0;
+  std::vector<Branch> branches;
+
+  int num_joints() const { return int(joint_names.size()); }
+  int num_branches() const { return int(branches.size()); }
+  /// Index of a joint by name; throws InvalidArgument if absent.
+  int joint(const std::string& name) const;
+};
+
+/// The layout of a category (built once per call; cheap).
+CategoryLayout category_layout(Category category);
+
+/// "body" | "hand" | "quadruped" -> Category; throws InvalidArgument naming the accepted values.
+Category parse_category(const std::string& name);
+const char* category_name(Category category);
+
+/// Checks the layout's invariants (tree rooted at `root`, branches cover every non-root joint
+/// exactly once, chains follow parents, junctions precede their chains); throws InvalidArgument.
+void validate_layout(const CategoryLayout& layout);
+
+}  // namespace supple

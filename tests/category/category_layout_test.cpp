@@ -1,0 +1,56 @@
+#include "category/category_layout.h"
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+
+namespace supple {
+namespace {
+
+TEST(CategoryLayout, SizesRootsAndBranches) {
+  const CategoryLayout body = category_layout(Category::body);
+  EXPECT_EQ(body.num_joints(), 24);
+  EXPECT_EQ(body.joint_names[body.root], "pelvis");
+  EXPECT_EQ(body.num_branches(), 5);
+  EXPECT_EQ(body.joint("left_wrist"), 20);  // SMPL order
+  EXPECT_EQ(body.parents[body.joint("head")], body.joint("neck"));
+
+  const CategoryLayout hand = category_layout(Category::hand);
+  EXPECT_EQ(hand.num_joints(), 21);
+  EXPECT_EQ(hand.joint("index1"), 5);  // MPII order: wrist, thumb 1-4, index 5-8, ...
+  EXPECT_EQ(hand.joint("pinky4"), 20);
+  EXPECT_EQ(hand.num_branches(), 5);
+
+  const CategoryLayout quad = category_layout(Category::quadruped);
+  EXPECT_EQ(quad.num_joints(), 33);
+  EXPECT_EQ(quad.num_branches(), 7);
+}
+
+TEST(CategoryLayout, BranchesCoverEveryJointExactlyOnce) {
+  for (Category c : {Category::body, Category::hand, Category::quadruped}) {
+    const CategoryLayout l = category_layout(c);
+    EXPECT_NO_THROW(validate_layout(l)) << category_name(c);
+    std::vector<int> count(l.num_joints(), 0);
+    for (const Branch& b : l.branches)
+      for (int j : b.joints) ++count[j];
+    for (int j = 0; j < l.num_joints(); ++j) EXPECT_EQ(count[j], j == l.root ? 0 : 1) << l.joint_names[j];
+  }
+}
+
+TEST(CategoryLayout, ValidationCatchesBrokenLayouts) {
+  CategoryLayout l = category_layout(Category::hand);
+  l.branches[0].joints.pop_back();  // thumb4 uncovered
+  EXPECT_THROW(validate_layout(l), InvalidArgument);
+  l = category_layout(Category::hand);
+  std::swap(l.branches[1].joints[0], l.branches[1].joints[1]);  // chain out of order
+  EXPECT_THROW(validate_layout(l), InvalidArgument);
+}
+
+TEST(CategoryLayout, ParsesNames) {
+  EXPECT_EQ(parse_category("quadruped"), Category::quadruped);
+  EXPECT_THROW(parse_category("dragon"), InvalidArgument);
+  EXPECT_STREQ(category_name(parse_category("hand")), "hand");
+}
+
+}  // namespace
+}  // namespace supple
