@@ -109,7 +109,7 @@ struct VertexAzimuths {
       double a = approx_atan2(p.y(), p.x());
       if (a < 0) a += kTwoPi;
       phi[v] = a;
-      on_axis[v] = std::hypot(p.x(), p.y()) < 1e-9;
+      on_axis[v] = p.x() * p.x() + p.y() * p.y() < 1e-18;
     }
   }
   AzimuthRange of(const Triangle& t) const {
