@@ -51,15 +51,19 @@ target_link_libraries(supple_profile PUBLIC supple_geometry PRIVATE TBB::tbb)
 add_library(supple_category src/category/category_layout.cpp)
 target_link_libraries(supple_category PUBLIC supple_core)
 
-add_library(supple_visual src/visual/colormap.cpp src/visual/profile_picture.cpp)
+add_library(supple_synth src/synth/makehuman_model.cpp src/synth/human_generator.cpp)
+target_link_libraries(supple_synth PUBLIC supple_category supple_geometry PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
+
+add_library(supple_visual src/visual/colormap.cpp src/visual/profile_picture.cpp src/visual/mesh_render.cpp)
 target_link_libraries(supple_visual PUBLIC supple_core)
 
 add_executable(supple
   apps/supple/main.cpp
   apps/supple/convert_command.cpp
   apps/supple/coverage_command.cpp
-  apps/supple/bench_command.cpp)
-target_link_libraries(supple PRIVATE supple_io supple_geometry supple_profile supple_visual
+  apps/supple/bench_command.cpp
+  apps/supple/generate_command.cpp)
+target_link_libraries(supple PRIVATE supple_io supple_geometry supple_profile supple_visual supple_synth
   CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 set_target_properties(supple PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

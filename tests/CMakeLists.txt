@@ -9,13 +9,15 @@ add_executable(supple_tests
   io/mesh_reader_test.cpp
   io/npy_format_test.cpp
   io/skeleton_json_test.cpp
+  io/ply_writer_test.cpp
   io/atomic_output_test.cpp
   profile/spherical_profile_test.cpp
+  synth/human_generator_test.cpp
   profile/profile_inverse_test.cpp
   profile/cartesian_profile_test.cpp
   profile/coverage_test.cpp
   visual/profile_picture_test.cpp)
-target_link_libraries(supple_tests PRIVATE supple_io supple_geometry supple_profile supple_visual supple_category TBB::tbb GTest::gtest_main)
+target_link_libraries(supple_tests PRIVATE supple_io supple_geometry supple_profile supple_visual supple_category supple_synth TBB::tbb GTest::gtest_main)
 target_compile_definitions(supple_tests PRIVATE SUPPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SUPPLE_BINARY="$<TARGET_FILE:supple>")
 add_dependencies(supple_tests supple)

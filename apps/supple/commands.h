@@ -8,5 +8,6 @@ namespace supple::cli {
 void add_convert_command(CLI::App& app);
 void add_coverage_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_generate_command(CLI::App& app);
 
 }  // namespace supple::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   });
   supple::cli::add_convert_command(app);
   supple::cli::add_coverage_command(app);
+  supple::cli::add_generate_command(app);
   supple::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);

@@ -9,4 +9,7 @@ namespace supple {
 
 std::string encode_ply_points(const std::vector<Vec3>& points);
 
+/// Binary little-endian PLY of a triangle mesh (float32 x y z; int32 vertex_indices).
+std::string encode_ply_mesh(const Mesh& mesh);
+
 }  // namespace supple

@@ -63,5 +63,20 @@ check "bench json lines" test "$(grep -c '"fast_ms"' "$tmp/bench")" -eq 16
 "$supple" coverage "$root/examples/base_character.obj" --size 32 --json > "$tmp/cov" 2>&1
 check "coverage rows" test "$(grep -c '"total"' "$tmp/cov")" -eq 3
 
+# generate: deterministic by seed, one mesh and one skeleton per shape, a contact sheet
+if [ -f "$root/../shared/makehuman/base.obj" ]; then
+  for run in a b; do
+    "$supple" generate --category hand --count 3 --seed 7 -o "$tmp/gen_$run" --makehuman "$root/../shared/makehuman" --sheet "$tmp/sheet_$run.png" -q
+    check "generate exits 0 ($run)" test $? -eq 0
+  done
+  check "generate writes meshes" test "$(ls "$tmp/gen_a" | grep -c '\.ply$')" -eq 3
+  check "generate writes skeletons" grep -q '"category": "hand"' "$tmp/gen_a/hand_000002.json"
+  check "generate is deterministic" diff -r "$tmp/gen_a" "$tmp/gen_b"
+  check "generate writes a sheet" test -s "$tmp/sheet_a.png"
+  "$supple" generate --category dragon --count 1 -o "$tmp/gen_bad" 2> "$tmp/stderr"
+  check "unknown category fails" test $? -ne 0
+  check "unknown category named" grep -q "dragon" "$tmp/stderr"
+fi
+
 echo "$passed passed, $failed failed"
 test $failed -eq 0

@@ -1,0 +1,197 @@
+#include "synth/human_generator.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <map>
+
+#include "core/errors.h"
+#include "core/random.h"
+
+namespace supple {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kDecimetre = 0.1;  // MakeHuman units -> metres
+
+Mat3 euler(double x, double y, double z) {  // degrees; twist about y, then flex about x, then z
+  return (Eigen::AngleAxisd(z * kDeg, Vec3::UnitZ()) * Eigen::AngleAxisd(x * kDeg, Vec3::UnitX()) *
+          Eigen::AngleAxisd(y * kDeg, Vec3::UnitY()))
+      .toRotationMatrix();
+}
+
+/// Keeps the faces and the vertices they use, renumbered.
+Mesh compact(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces) {
+  std::vector<int> map(vertices.size(), -1);
+  Mesh m;
+  for (const Triangle& t : faces) {
+    Triangle u;
+    for (int k = 0; k < 3; ++k) {
+      if (map[t[k]] < 0) map[t[k]] = int(m.vertices.size()), m.vertices.push_back(vertices[t[k]]);
+      u[k] = map[t[k]];
+    }
+    m.faces.push_back(u);
+  }
+  return m;
+}
+
+MacroShape sample_macro(Random& rng) {
+  MacroShape s;
+  s.gender = rng.uniform();
+  s.age = rng.uniform(0.12, 1.0);  // from about 8 years to old age
+  s.muscle = rng.uniform();
+  s.weight = rng.uniform();
+  s.height = rng.uniform();
+  s.proportions = rng.uniform();
+  return s;
+}
+
+}  // namespace
+
+HumanGenerator::HumanGenerator(const MakeHumanModel& model, HumanGeneratorOptions options)
+    : model_(model), options_(options) {
+  const auto b = [&](const std::string& n) { return model_.bone(n); };
+  // Left-side ranges in degrees about the rest frame (x: flexion, y: twist, z: abduction);
+  // right-side ranges are mirrored (y and z negated).
+  struct Spec {
+    const char* bone;
+    double x0, x1, y0, y1, z0, z1;
+    bool sided;
+  };
+  const Spec specs[] = {
+      {"upperleg01", -95, 25, -30, 30, -25, 45, true},  {"lowerleg01", 0, 130, 0, 0, 0, 0, true},
+      {"foot", -25, 35, -10, 10, -15, 15, true},        {"spine03", -10, 25, -15, 15, -10, 10, false},
+      {"spine02", -10, 20, -15, 15, -10, 10, false},    {"spine01", -10, 20, -15, 15, -10, 10, false},
+      {"neck01", -20, 30, -30, 30, -15, 15, false},     {"head", -20, 25, -35, 35, -15, 15, false},
+      {"clavicle", -10, 10, -10, 10, -10, 20, true},    {"upperarm01", -100, 45, -60, 60, -50, 100, true},
+      {"lowerarm01", -140, 0, -40, 40, 0, 0, true},     {"wrist", -60, 60, -20, 20, -30, 30, true}};
+  for (const Spec& s : specs) {
+    if (!s.sided) {
+      body_limits_.push_back({b(s.bone), {s.x0, s.x1}, {s.y0, s.y1}, {s.z0, s.z1}});
+      continue;
+    }
+    body_limits_.push_back({b(std::string(s.bone) + ".L"), {s.x0, s.x1}, {s.y0, s.y1}, {s.z0, s.z1}});
+    body_limits_.push_back({b(std::string(s.bone) + ".R"), {s.x0, s.x1}, {-s.y1, -s.y0}, {-s.z1, -s.z0}});
+  }
+  // bone whose head is each SMPL joint, in the body layout's order (pelvis: root's tail)
+  const char* smpl[24] = {"root", "upperleg01.L", "upperleg01.R", "spine03", "lowerleg01.L", "lowerleg01.R",
+                          "spine02", "foot.L", "foot.R", "spine01", "toe3-1.L", "toe3-1.R", "neck01",
+                          "clavicle.L", "clavicle.R", "head", "upperarm01.L", "upperarm01.R", "lowerarm01.L",
+                          "lowerarm01.R", "wrist.L", "wrist.R", "finger3-1.L", "finger3-1.R"};
+  for (const char* n : smpl) smpl_bones_.push_back(b(n));
+  hand_bones_.push_back(b("wrist.L"));
+  for (int k = 1; k <= 4; ++k) hand_bones_.push_back(b("metacarpal" + std::to_string(k) + ".L"));
+  for (int f = 1; f <= 5; ++f)
+    for (int k = 1; k <= 3; ++k) hand_bones_.push_back(b("finger" + std::to_string(f) + "-" + std::to_string(k) + ".L"));
+}
+
+GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
+  Random rng(seed);
+  const std::vector<Vec3> rest = model_.shape(sample_macro(rng));
+  const std::vector<Vec3> joints = model_.joint_positions(rest);
+  std::vector<Mat3> rot(model_.bones().size(), Mat3::Identity());
+  const double mode = rng.uniform();
+  const double k = options_.pose_strength;
+  for (const JointLimit& l : body_limits_) {
+    double lo[3] = {l.x[0], l.y[0], l.z[0]}, hi[3] = {l.x[1], l.y[1], l.z[1]};
+    const std::string& name = model_.bones()[l.bone].name;
+    const bool leg = name.rfind("upperleg01", 0) == 0, knee = name.rfind("lowerleg01", 0) == 0;
+    const bool arm = name.rfind("upperarm01", 0) == 0;
+    const double side = name.back() == 'R' ? -1 : 1;
+    if (mode < 0.3) {  // everyday: the middle half of every range
+      for (int a = 0; a < 3; ++a) {
+        const double c = 0.5 * (lo[a] + hi[a]), h = 0.25 * (hi[a] - lo[a]);
+        lo[a] = c - h, hi[a] = c + h;
+      }
+    } else if (mode < 0.5) {  // sitting
+      if (leg) lo[0] = -110, hi[0] = -70;
+      if (knee) lo[0] = 70, hi[0] = 120;
+    } else if (mode < 0.65) {  // arms against the torso, legs crossed
+      if (arm) lo[2] = hi[2] = 0, lo[2] = side > 0 ? -50 : 30, hi[2] = side > 0 ? -30 : 50;
+      if (leg) lo[2] = side > 0 ? -25 : 10, hi[2] = side > 0 ? -10 : 25;
+    }
+    double e[3];
+    for (int a = 0; a < 3; ++a) e[a] = k * rng.uniform(lo[a], hi[a]);
+    rot[l.bone] = euler(e[0], e[1], e[2]);
+  }
+  const auto tr = model_.bone_transforms(joints, rot);
+  const std::vector<Vec3> posed = model_.skin(rest, tr);
+
+  GeneratedShape s;
+  s.category = Category::body;
+  s.mesh = compact(posed, model_.body_faces());
+  for (Vec3& v : s.mesh.vertices) v *= kDecimetre;
+  const CategoryLayout layout = category_layout(Category::body);
+  for (int j = 0; j < layout.num_joints(); ++j) {
+    const MakeHumanBone& bone = model_.bones()[smpl_bones_[j]];
+    const Vec3 p = j == 0 ? tr[smpl_bones_[j]](joints[bone.tail]) : tr[smpl_bones_[j]](joints[bone.head]);
+    s.skeleton.joints.push_back({layout.joint_names[j], layout.parents[j], kDecimetre * p, true, 1});
+  }
+  s.skeleton.category = "body";
+  return s;
+}
+
+GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
+  Random rng(seed ^ 0x68616e64ull);
+  const std::vector<Vec3> rest = model_.shape(sample_macro(rng));
+  const std::vector<Vec3> joints = model_.joint_positions(rest);
+  std::vector<Mat3> rot(model_.bones().size(), Mat3::Identity());
+  const Vec3 wrist = joints[model_.bones()[model_.bone("wrist.L")].head];
+  const double mode = rng.uniform();
+  const double k = options_.pose_strength;
+  for (int f = 1; f <= 5; ++f) {
+    // curl axis: normal of the plane through the wrist, the knuckle and the fingertip, signed so
+    // that positive angles move the tip toward the palm (the side the rest pose curls to)
+    const int b1 = model_.bone("finger" + std::to_string(f) + "-1.L");
+    const int b3 = model_.bone("finger" + std::to_string(f) + "-3.L");
+    const Vec3 knuckle = joints[model_.bones()[b1].head], tip = joints[model_.bones()[b3].tail];
+    const Vec3 line = (knuckle - wrist).normalized();
+    Vec3 palm = (tip - wrist) - line * line.dot(tip - wrist);
+    const double fist = mode < 0.25 ? 1.0 : 0.0, open = mode >= 0.25 && mode < 0.45 ? 1.0 : 0.0;
+    const bool pinch = mode >= 0.45 && mode < 0.6 && f <= 2;
+    for (int s = 1; s <= 3; ++s) {
+      const int b = model_.bone("finger" + std::to_string(f) + "-" + std::to_string(s) + ".L");
+      const MakeHumanBone& bone = model_.bones()[b];
+      const Vec3 dir = (joints[bone.tail] - joints[bone.head]).normalized();
+      Vec3 axis = dir.cross(palm).normalized();
+      if (!axis.allFinite()) axis = Vec3::UnitX();
+      const Vec3 spread = axis.cross(dir).normalized();
+      double curl = rng.uniform(-10, 90);
+      if (fist) curl = rng.uniform(60, 100);
+      if (open) curl = rng.uniform(-10, 15);
+      if (pinch) curl = rng.uniform(30, 60);
+      const double abduct = s == 1 ? rng.uniform(-15, 15) : 0.0;
+      rot[b] = (Eigen::AngleAxisd(k * abduct * kDeg, spread) * Eigen::AngleAxisd(k * curl * kDeg, axis)).toRotationMatrix();
+    }
+  }
+  const auto tr = model_.bone_transforms(joints, rot);
+  const std::vector<Vec3> posed = model_.skin(rest, tr);
+
+  const std::vector<double> w = model_.weight_of(hand_bones_);
+  std::vector<Triangle> faces;
+  for (const Triangle& t : model_.body_faces())
+    if (w[t[0]] >= 0.5 && w[t[1]] >= 0.5 && w[t[2]] >= 0.5) faces.push_back(t);
+  GeneratedShape s;
+  s.category = Category::hand;
+  s.mesh = compact(posed, faces);
+  const CategoryLayout layout = category_layout(Category::hand);
+  s.skeleton.category = "hand";
+  const Affine& wt = tr[model_.bone("wrist.L")];
+  s.skeleton.joints.push_back({layout.joint_names[0], -1, wt(wrist), true, 1});
+  for (int f = 1; f <= 5; ++f)
+    for (int q = 1; q <= 4; ++q) {
+      const int b = model_.bone("finger" + std::to_string(f) + "-" + std::to_string(std::min(q, 3)) + ".L");
+      const MakeHumanBone& bone = model_.bones()[b];
+      const Vec3 p = tr[b](joints[q == 4 ? bone.tail : bone.head]);
+      const int j = 1 + (f - 1) * 4 + (q - 1);
+      s.skeleton.joints.push_back({layout.joint_names[j], layout.parents[j], p, true, 1});
+    }
+  const bool mirror = rng.uniform() < 0.5;
+  for (Vec3& v : s.mesh.vertices) v = kDecimetre * Vec3(mirror ? -v.x() : v.x(), v.y(), v.z());
+  for (Joint& j : s.skeleton.joints) j.pos = kDecimetre * Vec3(mirror ? -j.pos.x() : j.pos.x(), j.pos.y(), j.pos.z());
+  if (mirror)
+    for (Triangle& t : s.mesh.faces) std::swap(t[1], t[2]);
+  return s;
+}
+
+}  // namespace supple

@@ -1,0 +1,38 @@
+#pragma once
+// Bodies and hands from the MakeHuman model: a random macro shape (child to old, slim to heavy,
+// female to male, short to tall), a random pose within joint limits (everyday, wide, sitting,
+// arms against the torso, crossed legs; for hands open, curled, fists and pinches), posed by
+// linear blend skinning. Bodies carry the SMPL 24-joint skeleton, hands (the left hand cut at
+// the wrist, mirrored to a right hand half of the time) the 21-joint MANO/MPII skeleton, both
+// read off the posed MakeHuman rig. Deterministic by seed.
+#include <cstdint>
+
+#include "synth/generated_shape.h"
+#include "synth/makehuman_model.h"
+
+namespace supple {
+
+struct HumanGeneratorOptions {
+  double pose_strength = 1.0;  ///< scales every joint range (0: rest A-pose)
+};
+
+class HumanGenerator {
+ public:
+  explicit HumanGenerator(const MakeHumanModel& model, HumanGeneratorOptions options = {});
+
+  GeneratedShape body(std::uint64_t seed) const;
+  GeneratedShape hand(std::uint64_t seed) const;
+
+ private:
+  struct JointLimit {
+    int bone;
+    double x[2], y[2], z[2];  // degrees about the rest-frame axes
+  };
+  const MakeHumanModel& model_;
+  HumanGeneratorOptions options_;
+  std::vector<JointLimit> body_limits_;
+  std::vector<int> smpl_bones_;   // bone whose head is each SMPL joint (-1: special)
+  std::vector<int> hand_bones_;   // bones of the left hand (wrist, metacarpals, fingers)
+};
+
+}  // namespace supple

@@ -1,0 +1,83 @@
+#include "synth/human_generator.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "../test_geometry.h"
+
+namespace supple {
+namespace {
+
+const std::filesystem::path kMakeHuman = std::filesystem::path(SUPPLE_SOURCE_DIR) / ".." / "shared" / "makehuman";
+
+const MakeHumanModel& model() {
+  static const MakeHumanModel m = MakeHumanModel::load(kMakeHuman);
+  return m;
+}
+
+#define REQUIRE_MAKEHUMAN() \
+  if (!std::filesystem::exists(kMakeHuman / "base.obj")) GTEST_SKIP() << "../shared/makehuman not present"
+
+TEST(MakeHumanModel, RestShapeAndRig) {
+  REQUIRE_MAKEHUMAN();
+  const auto v = model().shape({});
+  EXPECT_EQ(model().bones().size(), 163u);
+  double ymin = 1e9, ymax = -1e9;
+  for (const Triangle& t : model().body_faces())
+    for (int k : t) ymin = std::min(ymin, v[k].y()), ymax = std::max(ymax, v[k].y());
+  EXPECT_NEAR(ymax - ymin, 16.5, 1.5);  // decimetres
+  // identity rotations leave the mesh as it is
+  const auto j = model().joint_positions(v);
+  const auto tr = model().bone_transforms(j, std::vector<Mat3>(model().bones().size(), Mat3::Identity()));
+  const auto s = model().skin(v, tr);
+  for (std::size_t k = 0; k < v.size(); k += 97) EXPECT_NEAR((s[k] - v[k]).norm(), 0, 1e-9);
+}
+
+TEST(MakeHumanModel, AnatomicalRotationDirections) {
+  REQUIRE_MAKEHUMAN();
+  const auto v = model().shape({});
+  const auto j = model().joint_positions(v);
+  auto moved = [&](const std::string& bone, const Mat3& R, const std::string& probe) {
+    std::vector<Mat3> rot(model().bones().size(), Mat3::Identity());
+    rot[model().bone(bone)] = R;
+    const auto tr = model().bone_transforms(j, rot);
+    const int p = model().bone(probe);
+    return Vec3(tr[p](j[model().bones()[p].head]) - j[model().bones()[p].head]);
+  };
+  const Mat3 flex_neg = Eigen::AngleAxisd(-0.8, Vec3::UnitX()).toRotationMatrix();
+  const Mat3 flex_pos = Eigen::AngleAxisd(0.8, Vec3::UnitX()).toRotationMatrix();
+  EXPECT_GT(moved("upperleg01.L", flex_neg, "lowerleg01.L").z(), 0.5);  // hip flexion: knee forward
+  EXPECT_LT(moved("lowerleg01.L", flex_pos, "foot.L").z(), -0.5);      // knee flexion: ankle back
+  EXPECT_GT(moved("lowerarm01.L", flex_neg, "wrist.L").z(), 0.15);     // elbow flexion: hand forward
+}
+
+TEST(HumanGenerator, BodiesHaveSmplJointsInsideAndAreDeterministic) {
+  REQUIRE_MAKEHUMAN();
+  const HumanGenerator gen(model());
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const GeneratedShape s = gen.body(seed);
+    ASSERT_EQ(s.skeleton.joints.size(), 24u);
+    EXPECT_GT(s.mesh.num_vertices(), 10000u);
+    int inside = 0;
+    for (const Joint& jt : s.skeleton.joints) inside += test::inside_by_ray_parity(s.mesh, jt.pos);
+    EXPECT_GE(inside, 22) << "seed " << seed;  // the mesh is open at eyes and mouth
+  }
+  const GeneratedShape a = gen.body(3), b = gen.body(3);
+  EXPECT_EQ(a.mesh.vertices, b.mesh.vertices);
+  EXPECT_NE(a.mesh.vertices, gen.body(4).mesh.vertices);
+}
+
+TEST(HumanGenerator, HandsHave21JointsNearTheSurface) {
+  REQUIRE_MAKEHUMAN();
+  const HumanGenerator gen(model());
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const GeneratedShape s = gen.hand(seed);
+    ASSERT_EQ(s.skeleton.joints.size(), 21u);
+    EXPECT_GT(s.mesh.num_vertices(), 1000u);
+    for (const Joint& jt : s.skeleton.joints) EXPECT_LT(test::distance_to_mesh(s.mesh, jt.pos), 0.015) << jt.name;
+  }
+}
+
+}  // namespace
+}  // namespace supple
