@@ -12,6 +12,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SUPPLE_BUILD_TESTS "Build the unit tests" ON)
 
 include(cmake/Dependencies.cmake)
+# FindOpenVDB changes the default library type; supple builds one self-contained binary.
+set(BUILD_SHARED_LIBS OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 option(SUPPLE_NATIVE "Optimize for this machine's CPU (-march=native)" ON)
@@ -51,8 +53,13 @@ target_link_libraries(supple_profile PUBLIC supple_geometry PRIVATE TBB::tbb)
 add_library(supple_category src/category/category_layout.cpp)
 target_link_libraries(supple_category PUBLIC supple_core)
 
-add_library(supple_synth src/synth/makehuman_model.cpp src/synth/human_generator.cpp)
-target_link_libraries(supple_synth PUBLIC supple_category supple_geometry PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
+add_library(supple_synth
+  src/synth/makehuman_model.cpp
+  src/synth/human_generator.cpp
+  src/synth/implicit_surface.cpp
+  src/synth/quadruped_generator.cpp)
+target_link_libraries(supple_synth PUBLIC supple_category supple_geometry
+  PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader OpenVDB::openvdb)
 
 add_library(supple_visual src/visual/colormap.cpp src/visual/profile_picture.cpp src/visual/mesh_render.cpp)
 target_link_libraries(supple_visual PUBLIC supple_core)

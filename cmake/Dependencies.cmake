@@ -28,3 +28,6 @@ if(NOT TARGET tinyobjloader::tinyobjloader)
   add_library(tinyobjloader::tinyobjloader UNKNOWN IMPORTED)
   set_target_properties(tinyobjloader::tinyobjloader PROPERTIES IMPORTED_LOCATION ${TINYOBJLOADER_LIBRARY})
 endif()
+
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB /usr/lib/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libtbb-dev libassimp-dev libstb-dev
-  libcli11-dev nlohmann-json3-dev libgtest-dev libtinyobjloader-dev
+  libcli11-dev nlohmann-json3-dev libgtest-dev libtinyobjloader-dev libopenvdb-dev libboost-iostreams-dev
 )
 missing=()
 for p in "${packages[@]}"; do

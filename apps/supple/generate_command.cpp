@@ -1,5 +1,6 @@
 // supple generate --category C --count N --seed S -o DIR: articulated shapes with exact skeletons.
 #include <iomanip>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -11,6 +12,7 @@
 #include "io/skeleton_json.h"
 #include "progress_bar.h"
 #include "synth/human_generator.h"
+#include "synth/quadruped_generator.h"
 #include "visual/mesh_render.h"
 
 namespace supple::cli {
@@ -34,14 +36,18 @@ std::uint64_t shape_seed(std::uint64_t seed, std::size_t i) {
 
 void run_generate(const GenerateArgs& a) {
   const Category category = parse_category(a.category);
-  if (category == Category::quadruped)
-    throw InvalidArgument("generate: the quadruped generator is not implemented yet (body and hand are)");
-  if (!std::filesystem::exists(std::filesystem::path(a.makehuman) / "base.obj"))
-    throw InputError(a.makehuman, "MakeHuman data not found (set --makehuman DIR)");
-  const MakeHumanModel model = MakeHumanModel::load(a.makehuman);
-  HumanGeneratorOptions go;
-  go.pose_strength = a.pose_strength;
-  const HumanGenerator gen(model, go);
+  std::optional<MakeHumanModel> model;
+  std::optional<HumanGenerator> humans;
+  if (category != Category::quadruped) {
+    if (!std::filesystem::exists(std::filesystem::path(a.makehuman) / "base.obj"))
+      throw InputError(a.makehuman, "MakeHuman data not found (set --makehuman DIR)");
+    model = MakeHumanModel::load(a.makehuman);
+    HumanGeneratorOptions go;
+    go.pose_strength = a.pose_strength;
+    humans.emplace(*model, go);
+  }
+  QuadrupedGeneratorOptions qo;
+  qo.pose_strength = a.pose_strength;
   const CategoryLayout layout = category_layout(category);
   std::vector<int> branch_of(layout.num_joints(), -1);
   for (int b = 0; b < layout.num_branches(); ++b)
@@ -52,7 +58,9 @@ void run_generate(const GenerateArgs& a) {
   std::vector<RgbImage> thumbs;
   for (std::size_t i = 0; i < a.count; ++i) {
     const std::uint64_t s = shape_seed(a.seed, i);
-    const GeneratedShape shape = category == Category::body ? gen.body(s) : gen.hand(s);
+    const GeneratedShape shape = category == Category::body ? humans->body(s)
+                                 : category == Category::hand ? humans->hand(s)
+                                                              : generate_quadruped(s, qo);
     std::ostringstream id;
     id << a.category << "_" << std::setw(6) << std::setfill('0') << i;
     AtomicOutput out;

@@ -205,7 +205,7 @@ std::vector<Affine> MakeHumanModel::bone_transforms(const std::vector<Vec3>& joi
   std::vector<Affine> g(bones_.size());
   for (std::size_t b = 0; b < bones_.size(); ++b) {
     const Vec3& h = joints[bones_[b].head];
-    const Affine local{rot[b], h - rot[b] * h};
+    const Affine local = Affine::rotation_about(h, rot[b]);
     g[b] = bones_[b].parent < 0 ? local : g[bones_[b].parent] * local;
   }
   return g;

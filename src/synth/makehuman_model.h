@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/affine.h"
 #include "core/mesh.h"
 
 namespace supple {
@@ -20,14 +21,6 @@ struct MacroShape {
   double weight = 0.5;
   double height = 0.5;
   double proportions = 0.5;  ///< 0 uncommon, 1 ideal
-};
-
-/// A rigid transform p -> A p + t.
-struct Affine {
-  Mat3 A = Mat3::Identity();
-  Vec3 t = Vec3::Zero();
-  Vec3 operator()(const Vec3& p) const { return A * p + t; }
-  Affine operator*(const Affine& o) const { return {A * o.A, A * o.t + t}; }
 };
 
 struct MakeHumanBone {

@@ -1,0 +1,206 @@
+#include "synth/quadruped_generator.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "core/affine.h"
+#include "core/random.h"
+#include "synth/implicit_surface.h"
+
+namespace supple {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct Breed {
+  double length, leg, neck, neck_angle, head, muzzle, torso_r, leg_r, tail, tail_r, ear, chest;
+};
+
+/// Continuous breed parameters: a random mix of prototype animals, then jittered.
+Breed sample_breed(Random& rng) {
+  //                 length leg  neck angle head muzzle torso leg_r tail tail_r ear  chest
+  const Breed protos[] = {{0.45, 0.55, 0.22, 35, 0.22, 0.25, 0.17, 0.30, 1.10, 0.10, 0.55, 1.05},   // cat
+                          {0.75, 0.80, 0.30, 40, 0.28, 0.45, 0.17, 0.30, 0.55, 0.12, 0.50, 1.15},   // dog
+                          {0.65, 0.70, 0.28, 35, 0.27, 0.55, 0.14, 0.26, 0.80, 0.22, 0.70, 1.05},   // fox
+                          {0.95, 0.85, 0.32, 30, 0.28, 0.50, 0.16, 0.28, 0.55, 0.16, 0.55, 1.15},   // wolf
+                          {1.20, 1.15, 0.55, 55, 0.27, 0.45, 0.15, 0.20, 0.12, 0.10, 0.60, 1.05},   // deer
+                          {1.60, 1.05, 0.70, 50, 0.35, 0.40, 0.20, 0.22, 0.45, 0.10, 0.25, 1.15}};  // horse
+  const int n = 6;
+  double w[n], sum = 0;
+  const int main = int(rng.index(n));
+  for (int k = 0; k < n; ++k) sum += (w[k] = (k == main ? 3.0 : 0.0) + rng.uniform() * 0.6);
+  Breed b{};
+  double* dst = &b.length;
+  for (int k = 0; k < n; ++k) {
+    const double* src = &protos[k].length;
+    for (int f = 0; f < 12; ++f) dst[f] += w[k] / sum * src[f];
+  }
+  for (int f = 0; f < 12; ++f) dst[f] *= rng.uniform(0.85, 1.15);  // individual variation
+  b.tail *= rng.uniform() < 0.1 ? 0.15 : 1.0;                      // bobtails
+  return b;
+}
+
+}  // namespace
+
+GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOptions& o) {
+  Random rng(seed ^ 0x71756164ull);
+  const Breed br = sample_breed(rng);
+  const CategoryLayout layout = category_layout(Category::quadruped);
+  const int nj = layout.num_joints();
+  const auto J = [&](const std::string& name) { return layout.joint(name); };
+
+  // --- rest skeleton, standing: spine along +z at withers height
+  const double L = br.length, legl = br.leg * L, R = br.torso_r * L;
+  std::vector<Vec3> rest(nj, Vec3::Zero());
+  const double top = legl + R;
+  rest[J("pelvis")] = Vec3(0, top, 0);
+  for (int k = 1; k <= 6; ++k)
+    rest[J("spine" + std::to_string(k))] = Vec3(0, top + 0.05 * R * std::sin(M_PI * k / 6.0), L * k / 6.0);
+  const Vec3 withers = rest[J("spine6")];
+  const double na = br.neck_angle * kDeg, nl = br.neck * L;
+  const Vec3 ndir(0, std::sin(na), std::cos(na));
+  rest[J("neck1")] = withers + 0.45 * nl * ndir;
+  rest[J("neck2")] = withers + 0.9 * nl * ndir;
+  rest[J("head")] = withers + nl * ndir + Vec3(0, 0.05 * L, 0.02 * L);
+  const double hl = br.head * L;
+  rest[J("jaw")] = rest[J("head")] + Vec3(0, -0.25 * hl, 0.55 * hl * (0.6 + br.muzzle));
+  for (const char* leg : {"front_left", "front_right", "hind_left", "hind_right"}) {
+    const bool front = leg[0] == 'f', left = std::string(leg).find("left") != std::string::npos;
+    const double side = (left ? 1 : -1) * 0.55 * R * rng.uniform(0.95, 1.05);  // slight asymmetry
+    const Vec3 base = front ? withers : rest[J("pelvis")];
+    const double l = legl * rng.uniform(0.97, 1.03);
+    const std::string n(leg);
+    rest[J(n + "_upper")] = base + Vec3(side, -0.6 * R, front ? -0.05 * L : 0.04 * L);
+    rest[J(n + "_lower")] = rest[J(n + "_upper")] + Vec3(0, -0.38 * l, front ? -0.02 * l : 0.10 * l);
+    rest[J(n + "_ankle")] = rest[J(n + "_lower")] + Vec3(0, -0.40 * l, front ? 0.0 : -0.12 * l);
+    rest[J(n + "_paw")] = rest[J(n + "_ankle")] + Vec3(0, -0.22 * l + 0.03 * L, front ? 0.04 * l : 0.03 * l);
+  }
+  const double tl = br.tail * L;
+  for (int k = 1; k <= 6; ++k)
+    rest[J("tail" + std::to_string(k))] = rest[J("pelvis")] + Vec3(0, 0.10 * tl * k / 6.0, -0.03 * L - tl * (k - 1) / 5.0);
+
+  // --- pose: rotations about each joint's rest-frame axes, applied to its subtree
+  std::vector<Mat3> rot(nj, Mat3::Identity());
+  const double s = o.pose_strength;
+  auto rx = [&](double lo, double hi) { return Eigen::AngleAxisd(s * rng.uniform(lo, hi) * kDeg, Vec3::UnitX()).toRotationMatrix(); };
+  auto ry = [&](double lo, double hi) { return Eigen::AngleAxisd(s * rng.uniform(lo, hi) * kDeg, Vec3::UnitY()).toRotationMatrix(); };
+  auto rz = [&](double lo, double hi) { return Eigen::AngleAxisd(s * rng.uniform(lo, hi) * kDeg, Vec3::UnitZ()).toRotationMatrix(); };
+  const double mode = rng.uniform();
+  const bool sitting = mode >= 0.55 && mode < 0.75, lying = mode >= 0.75 && mode < 0.9;
+  for (int k = 1; k <= 6; ++k) rot[J("spine" + std::to_string(k))] = ry(-6, 6) * rx(-4, 4);
+  rot[J("neck1")] = ry(-25, 25) * rx(-30, 25);
+  rot[J("neck2")] = ry(-15, 15) * rx(-20, 20);
+  rot[J("head")] = rz(-15, 15) * ry(-30, 30) * rx(-30, 30);
+  const bool curled = rng.uniform() < 0.3;
+  for (int k = 1; k <= 6; ++k)
+    rot[J("tail" + std::to_string(k))] = curled ? ry(-10, 10) * rx(-55, -35) : ry(-25, 25) * rx(-35, 25);
+  for (const char* leg : {"front_left", "front_right", "hind_left", "hind_right"}) {
+    const std::string n(leg);
+    const bool front = leg[0] == 'f';
+    // rx(+) swings a hanging limb backward
+    if (sitting && !front) {
+      rot[J("pelvis")] = rx(-40, -25);  // the torso rises: hind legs carry it
+      rot[J(n + "_upper")] = rx(-100, -70);
+      rot[J(n + "_lower")] = rx(80, 120);
+      rot[J(n + "_ankle")] = rx(-80, -50);
+    } else if (lying) {
+      rot[J(n + "_upper")] = front ? rx(-90, -60) : rx(-80, -50);
+      rot[J(n + "_lower")] = front ? rx(40, 80) : rx(60, 110);
+      rot[J(n + "_ankle")] = rx(-20, 20);
+    } else {
+      rot[J(n + "_upper")] = rz(-10, 10) * rx(-35, 35);
+      rot[J(n + "_lower")] = front ? rx(-5, 60) : rx(-40, 10);
+      rot[J(n + "_ankle")] = front ? rx(-60, 10) : rx(-10, 50);
+    }
+  }
+  std::vector<Affine> g(nj);
+  std::vector<Vec3> posed(nj);
+  for (int j = 0; j < nj; ++j) {
+    const int p = layout.parents[j];
+    const Affine parent = p < 0 ? Affine{} : g[p];
+    posed[j] = parent(rest[j]);
+    g[j] = parent * Affine::rotation_about(rest[j], rot[j]);
+  }
+  if (lying) {  // lower the body so the folded legs rest under it
+    double ymin = 1e9;
+    for (const Vec3& p : posed) ymin = std::min(ymin, p.y());
+    for (Vec3& p : posed) p.y() -= ymin;
+  }
+
+  // --- surface: capsules along bones, ellipsoids for chest, belly, head, muzzle, ears
+  std::vector<ImplicitPrimitive> prims;
+  auto capsule = [&](int a, int b, double ra, double rb) {
+    ImplicitPrimitive q;
+    q.a = posed[a], q.b = posed[b], q.ra = ra, q.rb = rb;
+    prims.push_back(q);
+  };
+  auto ellipsoid = [&](const Vec3& c, const Mat3& axes) {
+    ImplicitPrimitive q;
+    q.ellipsoid = true, q.a = c, q.axes = axes;
+    prims.push_back(q);
+  };
+  auto frame_of = [](const Vec3& forward, double rx, double ry, double rz) {
+    const Vec3 f = forward.normalized();
+    Vec3 side = Vec3::UnitY().cross(f);
+    if (side.norm() < 1e-6) side = Vec3::UnitX();
+    side.normalize();
+    const Vec3 up = f.cross(side);
+    Mat3 m;
+    m.col(0) = rx * side, m.col(1) = ry * up, m.col(2) = rz * f;
+    return m;
+  };
+  int prev = J("pelvis");
+  for (int k = 1; k <= 6; ++k) {
+    const int cur = J("spine" + std::to_string(k));
+    const double t = k / 6.0;
+    capsule(prev, cur, R * (0.85 + 0.15 * t) * 0.9, R * (0.85 + 0.3 * t * br.chest) * 0.9);
+    prev = cur;
+  }
+  const Vec3 mid = 0.5 * (posed[J("spine1")] + posed[J("spine5")]);
+  ellipsoid(mid + Vec3(0, -0.15 * R, 0), frame_of(posed[J("spine5")] - posed[J("spine1")], 0.9 * R, 1.0 * R * br.chest, 0.45 * L));
+  capsule(J("spine6"), J("neck1"), 0.75 * R, 0.55 * R);
+  capsule(J("neck1"), J("neck2"), 0.55 * R, 0.45 * R);
+  capsule(J("neck2"), J("head"), 0.45 * R, 0.45 * R);
+  const Vec3 head = posed[J("head")], jaw = posed[J("jaw")];
+  ellipsoid(head, frame_of(jaw - head, 0.32 * hl, 0.34 * hl, 0.36 * hl));
+  capsule(J("head"), J("jaw"), 0.24 * hl, 0.14 * hl);
+  if (br.ear > 0.3)
+    for (double side : {1.0, -1.0}) {
+      const Mat3 A = g[J("head")].A;
+      const Vec3 base = head + A * Vec3(side * 0.2 * hl, 0.25 * hl, -0.05 * hl);
+      ImplicitPrimitive q;
+      q.a = base, q.b = base + A * Vec3(side * 0.08 * hl, 0.45 * hl * br.ear, -0.05 * hl);
+      q.ra = 0.09 * hl, q.rb = 0.02 * hl;
+      prims.push_back(q);
+    }
+  const double lr = br.leg_r * R;
+  for (const char* leg : {"front_left", "front_right", "hind_left", "hind_right"}) {
+    const std::string n(leg);
+    const bool front = leg[0] == 'f';
+    capsule(front ? J("spine6") : J("pelvis"), J(n + "_upper"), 0.8 * R, 1.6 * lr);
+    capsule(J(n + "_upper"), J(n + "_lower"), 1.5 * lr, 1.0 * lr);
+    capsule(J(n + "_lower"), J(n + "_ankle"), 1.0 * lr, 0.7 * lr);
+    capsule(J(n + "_ankle"), J(n + "_paw"), 0.7 * lr, 0.75 * lr);
+  }
+  prev = J("pelvis");
+  const double tr = 2.0 * br.tail_r * R;
+  const auto tail_r = [&](int k) { return tr * (1.2 - 0.15 * k) + 0.02 * R; };  // joint k (0: pelvis)
+  for (int k = 1; k <= 6; ++k) {
+    const int cur = J("tail" + std::to_string(k));
+    capsule(prev, cur, tail_r(k - 1), tail_r(k));
+    prev = cur;
+  }
+
+  ImplicitSurfaceOptions so;
+  so.voxel = L / o.cells_per_length;
+  so.blend = 0.35 * R;
+  GeneratedShape out;
+  out.category = Category::quadruped;
+  out.mesh = mesh_implicit_surface(prims, so);
+  out.skeleton.category = "quadruped";
+  for (int j = 0; j < nj; ++j) out.skeleton.joints.push_back({layout.joint_names[j], layout.parents[j], posed[j], true, 1});
+  return out;
+}
+
+}  // namespace supple

@@ -1,0 +1,22 @@
+#pragma once
+// Quadrupeds from a parametric template: breed proportions sampled continuously between cat,
+// dog, fox, wolf, deer and horse (body length, leg, neck, head and muzzle lengths, torso and limb
+// thickness, ears, tail length and thickness), left/right asymmetry, and a pose within joint
+// limits (standing, walking, sitting, lying, head up or down, straight or curled tails). The
+// surface is a smooth union of tapered capsules and ellipsoids around the skeleton, meshed by
+// marching cubes, so every joint lies inside it. Skeleton: the 33-joint quadruped layout.
+// Frame: metres, +y up, +z forward (head), +x the animal's left. Deterministic by seed.
+#include <cstdint>
+
+#include "synth/generated_shape.h"
+
+namespace supple {
+
+struct QuadrupedGeneratorOptions {
+  double pose_strength = 1.0;       ///< scales every joint range (0: standing rest pose)
+  double cells_per_length = 70;    ///< marching-cubes resolution: cells along the body length
+};
+
+GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOptions& options = {});
+
+}  // namespace supple
