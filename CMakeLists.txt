@@ -47,7 +47,8 @@ add_library(supple_profile
   src/profile/spherical_profile_reference.cpp
   src/profile/profile_inverse.cpp
   src/profile/cartesian_profile.cpp
-  src/profile/coverage.cpp)
+  src/profile/coverage.cpp
+  src/profile/profile_noise.cpp)
 target_link_libraries(supple_profile PUBLIC supple_geometry PRIVATE TBB::tbb)
 
 add_library(supple_category src/category/category_layout.cpp)
@@ -57,7 +58,8 @@ add_library(supple_synth
   src/synth/makehuman_model.cpp
   src/synth/human_generator.cpp
   src/synth/implicit_surface.cpp
-  src/synth/quadruped_generator.cpp)
+  src/synth/quadruped_generator.cpp
+  src/synth/mesh_augment.cpp)
 target_link_libraries(supple_synth PUBLIC supple_category supple_geometry
   PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader OpenVDB::openvdb)
 

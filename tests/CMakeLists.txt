@@ -13,6 +13,10 @@ add_executable(supple_tests
   io/atomic_output_test.cpp
   profile/spherical_profile_test.cpp
   synth/human_generator_test.cpp
+  synth/implicit_surface_test.cpp
+  synth/quadruped_generator_test.cpp
+  synth/mesh_augment_test.cpp
+  profile/profile_noise_test.cpp
   profile/profile_inverse_test.cpp
   profile/cartesian_profile_test.cpp
   profile/coverage_test.cpp

@@ -12,6 +12,7 @@
 #include "io/skeleton_json.h"
 #include "progress_bar.h"
 #include "synth/human_generator.h"
+#include "synth/mesh_augment.h"
 #include "synth/quadruped_generator.h"
 #include "visual/mesh_render.h"
 
@@ -19,7 +20,7 @@ namespace supple::cli {
 
 namespace {
 struct GenerateArgs {
-  std::string category = "body", out_dir, sheet, makehuman = "../shared/makehuman";
+  std::string category = "body", out_dir, sheet, makehuman = "../shared/makehuman", augment;
   std::size_t count = 10;
   std::uint64_t seed = 1;
   double pose_strength = 1.0;
@@ -46,6 +47,7 @@ void run_generate(const GenerateArgs& a) {
     go.pose_strength = a.pose_strength;
     humans.emplace(*model, go);
   }
+  const AugmentOptions aug = parse_augment_options(a.augment);
   QuadrupedGeneratorOptions qo;
   qo.pose_strength = a.pose_strength;
   const CategoryLayout layout = category_layout(category);
@@ -58,9 +60,10 @@ void run_generate(const GenerateArgs& a) {
   std::vector<RgbImage> thumbs;
   for (std::size_t i = 0; i < a.count; ++i) {
     const std::uint64_t s = shape_seed(a.seed, i);
-    const GeneratedShape shape = category == Category::body ? humans->body(s)
+    GeneratedShape shape = category == Category::body ? humans->body(s)
                                  : category == Category::hand ? humans->hand(s)
                                                               : generate_quadruped(s, qo);
+    augment_shape(shape.mesh, shape.skeleton, aug, s);
     std::ostringstream id;
     id << a.category << "_" << std::setw(6) << std::setfill('0') << i;
     AtomicOutput out;
@@ -89,6 +92,9 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--sheet", args->sheet, "contact sheet PNG of the first shapes (front and side views)");
   cmd->add_option("--makehuman", args->makehuman, "MakeHuman data directory");
   cmd->add_option("--pose-strength", args->pose_strength, "scale of joint ranges (0: rest pose)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--augment", args->augment,
+                  "surface augmentations, e.g. subdivide=1,decimate=0.01,normal_offset=0.002,delete_vertices=0.05,"
+                  "holes=0.1,extra_components=3,partial_scan,rigid");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar");
   cmd->callback([args] { run_generate(*args); });
 }

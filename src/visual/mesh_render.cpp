@@ -26,7 +26,7 @@ void draw_line(RgbImage& im, double x0, double y0, double x1, double y1, const s
   const int n = int(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))) + 1;
   for (int k = 0; k <= n; ++k) {
     const double t = double(k) / n;
-    draw_disc(im, x0 + t * (x1 - x0), y0 + t * (y1 - y0), 1, c);
+    draw_disc(im, x0 + t * (x1 - x0), y0 + t * (y1 - y0), 0, c);
   }
 }
 
@@ -91,9 +91,9 @@ RgbImage render_shape(const Mesh& mesh, const Skeleton& skel, const std::vector<
   static const std::uint8_t black[3] = {0, 0, 0};
   for (std::size_t j = 0; j < skel.joints.size(); ++j) {
     const Vec2 p = to_px(view.rotation * skel.joints[j].pos);
-    draw_disc(im, p.x(), p.y(), 3, black);
+    draw_disc(im, p.x(), p.y(), 2, black);
     const std::uint8_t* col = kPalette[(j < branch.size() && branch[j] >= 0 ? branch[j] : 7) % 8];
-    draw_disc(im, p.x(), p.y(), 2, col);
+    draw_disc(im, p.x(), p.y(), 1, col);
   }
   return im;
 }
