@@ -14,6 +14,8 @@
 #include "io/mesh_reader.h"
 #include "mesh_inputs.h"
 #include "profile/spherical_profile.h"
+#include "progress_bar.h"
+#include "shape_source.h"
 
 namespace supple::cli {
 
@@ -99,6 +101,85 @@ void run_bench(const BenchArgs& a) {
     report(a, bm.name, bm.mesh.num_vertices(), "all", total_fast, run_ref ? total_ref : -1);
   }
 }
+struct GenerateBenchArgs {
+  std::vector<std::string> categories = {"body", "hand", "quadruped"};
+  std::size_t count = 50;
+  std::uint64_t seed = 1;
+  std::string makehuman = "../shared/makehuman";
+  bool json = false;
+};
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[std::min(v.size() - 1, std::size_t(q * (v.size() - 1) + 0.5))];
+}
+
+/// Generation rate (one thread) and variety: per bone, the spread of its share of the total
+/// bone length; per joint with a grandparent, the spread of the bend angle at its parent.
+void run_bench_generate(const GenerateBenchArgs& a) {
+  if (!a.json)
+    std::cout << std::left << std::setw(11) << "category" << std::right << std::setw(8) << "shapes" << std::setw(10)
+              << "shapes/s" << std::setw(10) << "vertices" << std::setw(15) << "bone_ratio_cv" << std::setw(16)
+              << "angle_5-95_deg" << std::setw(14) << "angle_max_deg" << std::endl;
+  tbb::task_arena arena(1);
+  for (const std::string& name : a.categories) {
+    const Category c = parse_category(name);
+    const ShapeSource source(c, a.makehuman, 1.0);
+    const CategoryLayout layout = category_layout(c);
+    const int n = layout.num_joints();
+    std::vector<std::vector<double>> ratio(n), angle(n);
+    double seconds = 0, vertices = 0;
+    ProgressBar bar("bench generate " + name, a.count, !a.json);
+    for (std::size_t i = 0; i < a.count; ++i) {
+      GeneratedShape shape;
+      seconds += time_ms([&] { arena.execute([&] { shape = source(ShapeSource::shape_seed(a.seed, i)); }); }) / 1000;
+      vertices += shape.mesh.num_vertices();
+      const auto& j = shape.skeleton.joints;
+      double total = 0;
+      for (int k = 0; k < n; ++k)
+        if (j[k].parent >= 0) total += (j[k].pos - j[j[k].parent].pos).norm();
+      for (int k = 0; k < n; ++k) {
+        const int p = j[k].parent;
+        if (p < 0) continue;
+        ratio[k].push_back((j[k].pos - j[p].pos).norm() / total);
+        const int g = j[p].parent;
+        if (g < 0) continue;
+        const Vec3 u = (j[p].pos - j[g].pos).normalized(), w = (j[k].pos - j[p].pos).normalized();
+        angle[k].push_back(std::acos(std::clamp(u.dot(w), -1.0, 1.0)) * 180 / M_PI);
+      }
+      bar.update(i + 1);
+    }
+    double cv = 0, range = 0, range_max = 0;
+    int nb = 0, na = 0;
+    for (int k = 0; k < n; ++k) {
+      if (!ratio[k].empty()) {
+        double m = 0, s2 = 0;
+        for (double r : ratio[k]) m += r;
+        m /= ratio[k].size();
+        for (double r : ratio[k]) s2 += (r - m) * (r - m);
+        cv += std::sqrt(s2 / ratio[k].size()) / m, ++nb;
+      }
+      if (!angle[k].empty()) {
+        const double r = percentile(angle[k], 0.95) - percentile(angle[k], 0.05);
+        range += r, ++na, range_max = std::max(range_max, r);
+      }
+    }
+    cv /= std::max(1, nb);
+    range /= std::max(1, na);
+    const double rate = a.count / seconds, verts = vertices / a.count;
+    if (a.json) {
+      std::cout << nlohmann::json{{"category", name}, {"shapes", a.count}, {"shapes_per_s", rate}, {"mean_vertices", verts},
+                                  {"bone_ratio_cv", cv}, {"angle_range_deg", range}, {"angle_range_max_deg", range_max}}
+                       .dump()
+                << std::endl;
+    } else {
+      std::cout << "\r" << std::left << std::setw(11) << name << std::right << std::setw(8) << a.count << std::fixed
+                << std::setprecision(1) << std::setw(10) << rate << std::setw(10) << std::setprecision(0) << verts
+                << std::setw(15) << std::setprecision(3) << cv << std::setw(16) << std::setprecision(1) << range
+                << std::setw(14) << range_max << std::endl;
+    }
+  }
+}
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
@@ -114,6 +195,15 @@ void add_bench_command(CLI::App& app) {
                   "run the brute force only where triangles x pixels is at most this");
   cmd->add_option("--realdata", args->realdata, "directory of real meshes (skipped when missing)");
   cmd->callback([args] { run_bench(*args); });
+
+  auto gargs = std::make_shared<GenerateBenchArgs>();
+  CLI::App* gen = bench->add_subcommand("generate", "shape generation rate (one thread) and variety of the skeletons");
+  gen->add_option("--category", gargs->categories, "categories (default: all three)");
+  gen->add_option("--count", gargs->count, "shapes per category")->check(CLI::Range(std::size_t(1), std::size_t(1000000)));
+  gen->add_option("--seed", gargs->seed, "run seed");
+  gen->add_option("--makehuman", gargs->makehuman, "MakeHuman data directory");
+  gen->add_flag("--json", gargs->json, "one JSON object per category");
+  gen->callback([gargs] { run_bench_generate(*gargs); });
 }
 
 }  // namespace supple::cli

@@ -1,6 +1,5 @@
 // supple generate --category C --count N --seed S -o DIR: articulated shapes with exact skeletons.
 #include <iomanip>
-#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -11,9 +10,8 @@
 #include "io/png_writer.h"
 #include "io/skeleton_json.h"
 #include "progress_bar.h"
-#include "synth/human_generator.h"
+#include "shape_source.h"
 #include "synth/mesh_augment.h"
-#include "synth/quadruped_generator.h"
 #include "visual/mesh_render.h"
 
 namespace supple::cli {
@@ -27,29 +25,10 @@ struct GenerateArgs {
   bool quiet = false;
 };
 
-/// Seed of the i-th shape of a run (splitmix64 of seed and index).
-std::uint64_t shape_seed(std::uint64_t seed, std::size_t i) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + i + 1;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
 void run_generate(const GenerateArgs& a) {
   const Category category = parse_category(a.category);
-  std::optional<MakeHumanModel> model;
-  std::optional<HumanGenerator> humans;
-  if (category != Category::quadruped) {
-    if (!std::filesystem::exists(std::filesystem::path(a.makehuman) / "base.obj"))
-      throw InputError(a.makehuman, "MakeHuman data not found (set --makehuman DIR)");
-    model = MakeHumanModel::load(a.makehuman);
-    HumanGeneratorOptions go;
-    go.pose_strength = a.pose_strength;
-    humans.emplace(*model, go);
-  }
+  const ShapeSource source(category, a.makehuman, a.pose_strength);
   const AugmentOptions aug = parse_augment_options(a.augment);
-  QuadrupedGeneratorOptions qo;
-  qo.pose_strength = a.pose_strength;
   const CategoryLayout layout = category_layout(category);
   std::vector<int> branch_of(layout.num_joints(), -1);
   for (int b = 0; b < layout.num_branches(); ++b)
@@ -59,10 +38,8 @@ void run_generate(const GenerateArgs& a) {
   ProgressBar bar("generate " + a.category, a.count, !a.quiet);
   std::vector<RgbImage> thumbs;
   for (std::size_t i = 0; i < a.count; ++i) {
-    const std::uint64_t s = shape_seed(a.seed, i);
-    GeneratedShape shape = category == Category::body ? humans->body(s)
-                                 : category == Category::hand ? humans->hand(s)
-                                                              : generate_quadruped(s, qo);
+    const std::uint64_t s = ShapeSource::shape_seed(a.seed, i);
+    GeneratedShape shape = source(s);
     augment_shape(shape.mesh, shape.skeleton, aug, s);
     std::ostringstream id;
     id << a.category << "_" << std::setw(6) << std::setfill('0') << i;

@@ -85,6 +85,14 @@ HumanGenerator::HumanGenerator(const MakeHumanModel& model, HumanGeneratorOption
     for (int k = 1; k <= 3; ++k) hand_bones_.push_back(b("finger" + std::to_string(f) + "-" + std::to_string(k) + ".L"));
 }
 
+std::vector<double> HumanGenerator::bone_stretch(Random& rng, const std::vector<std::string>& prefixes) const {
+  std::vector<double> s(model_.bones().size(), 1.0);
+  for (std::size_t b = 0; b < s.size(); ++b)
+    for (const std::string& p : prefixes)
+      if (model_.bones()[b].name.rfind(p, 0) == 0) s[b] = 1 + options_.bone_jitter * rng.uniform(-1, 1);
+  return s;
+}
+
 GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   Random rng(seed);
   const std::vector<Vec3> rest = model_.shape(sample_macro(rng));
@@ -114,7 +122,8 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
     for (int a = 0; a < 3; ++a) e[a] = k * rng.uniform(lo[a], hi[a]);
     rot[l.bone] = euler(e[0], e[1], e[2]);
   }
-  const auto tr = model_.bone_transforms(joints, rot);
+  const auto tr = model_.bone_transforms(joints, rot, bone_stretch(rng, {"upperleg", "lowerleg", "foot", "upperarm",
+                                                                          "lowerarm", "neck", "spine", "clavicle"}));
   const std::vector<Vec3> posed = model_.skin(rest, tr);
 
   GeneratedShape s;
@@ -164,7 +173,7 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
       rot[b] = (Eigen::AngleAxisd(k * abduct * kDeg, spread) * Eigen::AngleAxisd(k * curl * kDeg, axis)).toRotationMatrix();
     }
   }
-  const auto tr = model_.bone_transforms(joints, rot);
+  const auto tr = model_.bone_transforms(joints, rot, bone_stretch(rng, {"finger", "metacarpal"}));
   const std::vector<Vec3> posed = model_.skin(rest, tr);
 
   const std::vector<double> w = model_.weight_of(hand_bones_);

@@ -7,6 +7,8 @@
 // read off the posed MakeHuman rig. Deterministic by seed.
 #include <cstdint>
 
+#include "core/random.h"
+
 #include "synth/generated_shape.h"
 #include "synth/makehuman_model.h"
 
@@ -14,6 +16,7 @@ namespace supple {
 
 struct HumanGeneratorOptions {
   double pose_strength = 1.0;  ///< scales every joint range (0: rest A-pose)
+  double bone_jitter = 0.08;   ///< limb and finger bones are lengthened by up to +-this fraction, each side on its own
 };
 
 class HumanGenerator {
@@ -28,6 +31,7 @@ class HumanGenerator {
     int bone;
     double x[2], y[2], z[2];  // degrees about the rest-frame axes
   };
+  std::vector<double> bone_stretch(Random& rng, const std::vector<std::string>& prefixes) const;
   const MakeHumanModel& model_;
   HumanGeneratorOptions options_;
   std::vector<JointLimit> body_limits_;

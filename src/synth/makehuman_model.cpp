@@ -200,12 +200,19 @@ std::vector<Vec3> MakeHumanModel::joint_positions(const std::vector<Vec3>& verti
   return out;
 }
 
-std::vector<Affine> MakeHumanModel::bone_transforms(const std::vector<Vec3>& joints, const std::vector<Mat3>& rot) const {
+std::vector<Affine> MakeHumanModel::bone_transforms(const std::vector<Vec3>& joints, const std::vector<Mat3>& rot,
+                                                    const std::vector<double>& stretch) const {
   SUPPLE_CHECK(rot.size() == bones_.size(), "bone_transforms: one rotation per bone");
+  SUPPLE_CHECK(stretch.empty() || stretch.size() == bones_.size(), "bone_transforms: one stretch per bone");
   std::vector<Affine> g(bones_.size());
   for (std::size_t b = 0; b < bones_.size(); ++b) {
     const Vec3& h = joints[bones_[b].head];
-    const Affine local = Affine::rotation_about(h, rot[b]);
+    Mat3 M = rot[b];
+    if (!stretch.empty() && stretch[b] != 1) {
+      const Vec3 d = (joints[bones_[b].tail] - h).normalized();
+      if (d.allFinite()) M = M * (Mat3::Identity() + (stretch[b] - 1) * d * d.transpose());
+    }
+    const Affine local = Affine::rotation_about(h, M);
     g[b] = bones_[b].parent < 0 ? local : g[bones_[b].parent] * local;
   }
   return g;

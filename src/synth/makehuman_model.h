@@ -43,8 +43,10 @@ class MakeHumanModel {
   std::vector<Vec3> joint_positions(const std::vector<Vec3>& vertices) const;
 
   /// Global bone transforms for per-bone rotations about their heads, given in the rest
-  /// frame (rotations[b] = identity leaves bone b as its parent moves it).
-  std::vector<Affine> bone_transforms(const std::vector<Vec3>& joints, const std::vector<Mat3>& rotations) const;
+  /// frame (rotations[b] = identity leaves bone b as its parent moves it). `stretch` (empty, or
+  /// one factor per bone) lengthens each bone along its rest direction before it is rotated.
+  std::vector<Affine> bone_transforms(const std::vector<Vec3>& joints, const std::vector<Mat3>& rotations,
+                                      const std::vector<double>& stretch = {}) const;
 
   /// Linear blend skinning of the vertices by the bone transforms.
   std::vector<Vec3> skin(const std::vector<Vec3>& vertices, const std::vector<Affine>& transforms) const;

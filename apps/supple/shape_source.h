@@ -1,0 +1,49 @@
+#pragma once
+// One place that turns (category, seed) into a generated shape, for the generate and bench
+// commands: MakeHuman bodies and hands, parametric quadrupeds.
+#include <filesystem>
+#include <memory>
+
+#include "core/errors.h"
+#include "synth/human_generator.h"
+#include "synth/quadruped_generator.h"
+
+namespace supple::cli {
+
+class ShapeSource {
+ public:
+  ShapeSource(Category category, const std::filesystem::path& makehuman, double pose_strength) : category_(category) {
+    quadruped_.pose_strength = pose_strength;
+    if (category == Category::quadruped) return;
+    if (!std::filesystem::exists(makehuman / "base.obj"))
+      throw InputError(makehuman.string(), "MakeHuman data not found (set --makehuman DIR)");
+    model_ = std::make_unique<MakeHumanModel>(MakeHumanModel::load(makehuman));
+    HumanGeneratorOptions o;
+    o.pose_strength = pose_strength;
+    humans_ = std::make_unique<HumanGenerator>(*model_, o);
+  }
+  GeneratedShape operator()(std::uint64_t seed) const {
+    switch (category_) {
+      case Category::body: return humans_->body(seed);
+      case Category::hand: return humans_->hand(seed);
+      case Category::quadruped: return generate_quadruped(seed, quadruped_);
+    }
+    throw InvalidArgument("unknown category");
+  }
+
+  /// Seed of the i-th shape of a run (splitmix64 of the run seed and the index).
+  static std::uint64_t shape_seed(std::uint64_t seed, std::size_t i) {
+    std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + i + 1;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+
+ private:
+  Category category_;
+  std::unique_ptr<MakeHumanModel> model_;
+  std::unique_ptr<HumanGenerator> humans_;
+  QuadrupedGeneratorOptions quadruped_;
+};
+
+}  // namespace supple::cli
