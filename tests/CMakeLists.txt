@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(supple_tests
   category/category_layout_test.cpp
   geometry/canonical_frame_test.cpp
+  heatmap/joint_heatmap_test.cpp
   geometry/surface_sampling_test.cpp
   geometry/triangle_distance_test.cpp
   io/mesh_reader_test.cpp
@@ -21,7 +22,7 @@ add_executable(supple_tests
   profile/cartesian_profile_test.cpp
   profile/coverage_test.cpp
   visual/profile_picture_test.cpp)
-target_link_libraries(supple_tests PRIVATE supple_io supple_geometry supple_profile supple_visual supple_category supple_synth TBB::tbb GTest::gtest_main)
+target_link_libraries(supple_tests PRIVATE supple_io supple_geometry supple_profile supple_visual supple_category supple_synth supple_heatmap TBB::tbb GTest::gtest_main)
 target_compile_definitions(supple_tests PRIVATE SUPPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SUPPLE_BINARY="$<TARGET_FILE:supple>")
 add_dependencies(supple_tests supple)

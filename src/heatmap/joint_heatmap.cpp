@@ -1,0 +1,144 @@
+#include "heatmap/joint_heatmap.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+
+namespace supple {
+
+namespace {
+
+struct ChannelAxes {
+  // which spherical coordinate runs along rows / cols, its range, and whether it wraps
+  int row_coord, col_coord;  // 0 rho, 1 theta, 2 phi
+};
+constexpr ChannelAxes kAxes[3] = {{2, 1}, {0, 2}, {1, 0}};
+constexpr double kRange[3] = {1.0, M_PI, 2 * M_PI};
+
+double coord(const Spherical& s, int c) { return c == 0 ? s.rho : c == 1 ? s.theta : s.phi; }
+
+/// Continuous pixel position of coordinate value x along an axis of n pixels.
+double to_pixel(double x, int c, int n) { return x / kRange[c] * n - 0.5; }
+double from_pixel(double p, int c, int n) {
+  double x = (p + 0.5) / n * kRange[c];
+  if (c == 2) x = std::fmod(std::fmod(x, 2 * M_PI) + 2 * M_PI, 2 * M_PI);
+  return x;
+}
+
+/// Signed offset i - u, wrapped to the nearest copy when the axis is periodic.
+double offset(double i, double u, int n, bool wrap) {
+  double d = i - u;
+  if (wrap) d -= n * std::round(d / n);
+  return d;
+}
+
+/// Sub-pixel offset of a peak from three samples (log-parabola), in [-0.5, 0.5].
+double refine(double a, double b, double c) {
+  const double eps = 1e-12;
+  const double la = std::log(std::max(a, eps)), lb = std::log(std::max(b, eps)), lc = std::log(std::max(c, eps));
+  const double den = la - 2 * lb + lc;
+  if (!(den < 0)) return 0;
+  return std::clamp(0.5 * (la - lc) / den, -0.5, 0.5);
+}
+
+struct ChannelPeak {
+  double row = 0, col = 0, value = 0;
+};
+
+ChannelPeak channel_peak(const ImageStack& h, int c) {
+  const float* d = h.channel(c);
+  const std::size_t n = std::size_t(h.rows) * h.cols;
+  const std::size_t k = std::size_t(std::max_element(d, d + n) - d);
+  const int r = int(k / h.cols), q = int(k % h.cols);
+  const bool wrap_r = kAxes[c].row_coord == 2, wrap_c = kAxes[c].col_coord == 2;
+  auto at = [&](int rr, int cc) -> double {
+    if (wrap_r) rr = (rr % h.rows + h.rows) % h.rows;
+    if (wrap_c) cc = (cc % h.cols + h.cols) % h.cols;
+    if (rr < 0 || rr >= h.rows || cc < 0 || cc >= h.cols) return 0.0;
+    return d[std::size_t(rr) * h.cols + cc];
+  };
+  ChannelPeak p;
+  p.value = d[k];
+  p.row = r + ((wrap_r || (r > 0 && r + 1 < h.rows)) ? refine(at(r - 1, q), at(r, q), at(r + 1, q)) : 0.0);
+  p.col = q + ((wrap_c || (q > 0 && q + 1 < h.cols)) ? refine(at(r, q - 1), at(r, q), at(r, q + 1)) : 0.0);
+  return p;
+}
+
+}  // namespace
+
+ImageStack joint_heatmap(const std::vector<Spherical>& joints, const HeatmapOptions& o) {
+  SUPPLE_CHECK(o.rows > 0 && o.cols > 0 && o.sigma > 0, "joint_heatmap: bad options");
+  ImageStack h(3, o.rows, o.cols);
+  const double inv = 1.0 / (2 * o.sigma * o.sigma);
+  const int reach = int(std::ceil(4 * o.sigma));
+  for (const Spherical& j : joints)
+    for (int c = 0; c < 3; ++c) {
+      const int rc = kAxes[c].row_coord, cc = kAxes[c].col_coord;
+      const double u = to_pixel(coord(j, rc), rc, o.rows), v = to_pixel(coord(j, cc), cc, o.cols);
+      float* d = h.channel(c);
+      for (int di = -reach; di <= reach; ++di) {
+        int i = int(std::round(u)) + di;
+        if (rc == 2) i = (i % o.rows + o.rows) % o.rows;
+        else if (i < 0 || i >= o.rows) continue;
+        const double du = offset(i, u, o.rows, rc == 2);
+        for (int dj = -reach; dj <= reach; ++dj) {
+          int k = int(std::round(v)) + dj;
+          if (cc == 2) k = (k % o.cols + o.cols) % o.cols;
+          else if (k < 0 || k >= o.cols) continue;
+          const double dv = offset(k, v, o.cols, cc == 2);
+          float& x = d[std::size_t(i) * o.cols + k];
+          x = std::max(x, float(std::exp(-(du * du + dv * dv) * inv)));
+        }
+      }
+    }
+  return h;
+}
+
+ParsedJoint parse_joint(const ImageStack& h) {
+  SUPPLE_CHECK(h.channels == 3 && h.rows > 0 && h.cols > 0, "parse_joint: expected a [3, H, W] heatmap");
+  ChannelPeak p[3];
+  for (int c = 0; c < 3; ++c) p[c] = channel_peak(h, c);
+  // candidates for each coordinate: (channel, along rows?)
+  double value[3] = {0, 0, 0}, best[3] = {-1, -1, -1};
+  for (int c = 0; c < 3; ++c) {
+    const int rc = kAxes[c].row_coord, cc = kAxes[c].col_coord;
+    if (p[c].value > best[rc]) best[rc] = p[c].value, value[rc] = from_pixel(p[c].row, rc, h.rows);
+    if (p[c].value > best[cc]) best[cc] = p[c].value, value[cc] = from_pixel(p[c].col, cc, h.cols);
+  }
+  ParsedJoint out;
+  out.position = {std::clamp(value[0], 0.0, 1.0), std::clamp(value[1], 0.0, M_PI), value[2]};
+  out.confidence = (best[0] + best[1] + best[2]) / 3.0;
+  return out;
+}
+
+int count_peaks(const ImageStack& h, const PeakOptions& o) {
+  int most = 0;
+  for (int c = 0; c < 3; ++c) {
+    const bool wrap_r = kAxes[c].row_coord == 2, wrap_c = kAxes[c].col_coord == 2;
+    const float* d = h.channel(c);
+    int n = 0;
+    for (int i = 0; i < h.rows; ++i)
+      for (int j = 0; j < h.cols; ++j) {
+        const float v = d[std::size_t(i) * h.cols + j];
+        if (v <= o.threshold) continue;
+        bool is_max = true;
+        for (int di = -o.radius; di <= o.radius && is_max; ++di)
+          for (int dj = -o.radius; dj <= o.radius; ++dj) {
+            if (!di && !dj) continue;
+            int a = i + di, b = j + dj;
+            if (wrap_r) a = (a % h.rows + h.rows) % h.rows;
+            if (wrap_c) b = (b % h.cols + h.cols) % h.cols;
+            if (a < 0 || a >= h.rows || b < 0 || b >= h.cols) continue;
+            const float w = d[std::size_t(a) * h.cols + b];
+            // ties: the first pixel in row-major order (after wrapping) is the peak
+            if (w > v || (w == v && (a < i || (a == i && b < j)))) { is_max = false; break; }
+          }
+        n += is_max;
+      }
+    most = std::max(most, n);
+  }
+  return most;
+}
+
+}  // namespace supple

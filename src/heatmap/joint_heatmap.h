@@ -1,0 +1,41 @@
+#pragma once
+// Joint SUPPLE heatmaps and their parsing (DESIGN 6, paper 3.3, Eqns. 6-8). Joints are given in
+// canonical spherical coordinates; heatmaps are [3, rows, cols] with the channel layout of
+// profile/profile_grid.h (ray: rows phi / cols theta; longitude: rows rho / cols phi; latitude:
+// rows theta / cols rho). A coordinate c of range R maps to the continuous pixel position
+// c / R * n - 0.5 (pixel i's centre is at i). Gaussians wrap around in phi.
+#include <vector>
+
+#include "core/image_stack.h"
+#include "profile/profile_grid.h"
+
+namespace supple {
+
+struct HeatmapOptions {
+  int rows = 128;       ///< Hb
+  int cols = 128;       ///< Wb
+  double sigma = 2.0;   ///< Gaussian standard deviation, pixels
+};
+
+/// Eqn. 7: pixel-wise maximum of the joints' Gaussians (Eqn. 6). No joints: all zero.
+ImageStack joint_heatmap(const std::vector<Spherical>& joints, const HeatmapOptions& options = {});
+
+struct ParsedJoint {
+  Spherical position;
+  double confidence = 0;  ///< the larger channel peak used for each coordinate, averaged
+};
+
+/// Eqn. 8 with sub-pixel refinement: per channel the arg-max, refined by fitting a parabola to
+/// the log values along each axis (exact for a sampled Gaussian), wrap-aware in phi; each of
+/// rho, theta, phi is taken from the channel whose peak is larger.
+ParsedJoint parse_joint(const ImageStack& heatmap);
+
+struct PeakOptions {
+  double threshold = 0.3;  ///< a peak must exceed this value
+  int radius = 3;          ///< and be the maximum of the (2 radius + 1)^2 window around it
+};
+
+/// Number of local maxima per channel; the largest of the three is the joint count (n_p).
+int count_peaks(const ImageStack& heatmap, const PeakOptions& options = {});
+
+}  // namespace supple

@@ -1,0 +1,54 @@
+#include "heatmap/joint_heatmap.h"
+
+#include <gtest/gtest.h>
+
+#include "core/random.h"
+
+namespace supple {
+namespace {
+
+double wrapped(double a, double b, double period) {
+  double d = std::fmod(std::abs(a - b), period);
+  return std::min(d, period - d);
+}
+
+TEST(JointHeatmap, RoundTripWithinAQuarterPixel) {
+  Random rng(11);
+  const HeatmapOptions o;  // 128 x 128, sigma 2
+  for (int trial = 0; trial < 300; ++trial) {
+    Spherical j{rng.uniform(0.03, 0.97), rng.uniform(0.05, M_PI - 0.05), rng.uniform(0, 2 * M_PI)};
+    if (trial < 10) j.phi = trial % 2 ? 0.001 * trial : 2 * M_PI - 0.001 * trial;  // across the seam
+    const ParsedJoint p = parse_joint(joint_heatmap({j}, o));
+    EXPECT_LT(std::abs(p.position.rho - j.rho) * o.rows, 0.25) << trial;
+    EXPECT_LT(std::abs(p.position.theta - j.theta) / M_PI * o.rows, 0.25) << trial;
+    EXPECT_LT(wrapped(p.position.phi, j.phi, 2 * M_PI) / (2 * M_PI) * o.rows, 0.25) << trial;
+    EXPECT_GT(p.confidence, 0.85);
+  }
+}
+
+TEST(JointHeatmap, GaussianValuesWrapInPhiAndPeakAtOne) {
+  HeatmapOptions o;
+  o.rows = o.cols = 64;
+  const Spherical j{0.5, M_PI / 2, 0.01};  // right at the seam
+  const ImageStack h = joint_heatmap({j}, o);
+  // ray channel rows are phi: the last row is as hot as the first (both next to phi = 0)
+  const int col = int(j.theta / M_PI * 64 - 0.5 + 0.5);
+  EXPECT_GT(h.at(0, 63, col), 0.8f);
+  EXPECT_GT(h.at(0, 0, col), 0.8f);
+  float mx = 0;
+  for (float v : h.data) mx = std::max(mx, v);
+  EXPECT_LE(mx, 1.0f);
+  EXPECT_GT(mx, 0.9f);
+}
+
+TEST(JointHeatmap, MaximumNotSumAndPeakCounting) {
+  const std::vector<Spherical> joints = {{0.2, 0.8, 1.0}, {0.5, 1.6, 3.0}, {0.8, 2.4, 5.0}, {0.35, 1.2, 2.0}};
+  const ImageStack h = joint_heatmap(joints);
+  for (float v : h.data) EXPECT_LE(v, 1.0f);
+  EXPECT_EQ(count_peaks(h), 4);
+  EXPECT_EQ(count_peaks(joint_heatmap({joints[0]})), 1);
+  EXPECT_EQ(count_peaks(joint_heatmap({})), 0);
+}
+
+}  // namespace
+}  // namespace supple
