@@ -54,6 +54,9 @@ target_link_libraries(supple_profile PUBLIC supple_geometry PRIVATE TBB::tbb)
 add_library(supple_heatmap src/heatmap/joint_heatmap.cpp)
 target_link_libraries(supple_heatmap PUBLIC supple_core)
 
+add_library(supple_metrics src/metrics/skeleton_metrics.cpp)
+target_link_libraries(supple_metrics PUBLIC supple_core)
+
 add_library(supple_category src/category/category_layout.cpp)
 target_link_libraries(supple_category PUBLIC supple_core)
 

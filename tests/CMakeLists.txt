@@ -8,6 +8,7 @@ add_executable(supple_tests
   geometry/surface_sampling_test.cpp
   geometry/triangle_distance_test.cpp
   io/mesh_reader_test.cpp
+  metrics/skeleton_metrics_test.cpp
   io/npy_format_test.cpp
   io/skeleton_json_test.cpp
   io/ply_writer_test.cpp
@@ -22,7 +23,7 @@ add_executable(supple_tests
   profile/cartesian_profile_test.cpp
   profile/coverage_test.cpp
   visual/profile_picture_test.cpp)
-target_link_libraries(supple_tests PRIVATE supple_io supple_geometry supple_profile supple_visual supple_category supple_synth supple_heatmap TBB::tbb GTest::gtest_main)
+target_link_libraries(supple_tests PRIVATE supple_io supple_geometry supple_profile supple_visual supple_category supple_synth supple_heatmap supple_metrics TBB::tbb GTest::gtest_main)
 target_compile_definitions(supple_tests PRIVATE SUPPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SUPPLE_BINARY="$<TARGET_FILE:supple>")
 add_dependencies(supple_tests supple)

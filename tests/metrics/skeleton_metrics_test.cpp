@@ -1,0 +1,85 @@
+#include "metrics/skeleton_metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "core/random.h"
+
+namespace supple {
+namespace {
+
+Skeleton tree(const std::vector<int>& parents) {
+  Skeleton s;
+  for (int p : parents) s.joints.push_back({"", p, Vec3::Zero(), true, 1});
+  return s;
+}
+
+TEST(SkeletonMetrics, ChamferHandComputed) {
+  const std::vector<Vec3> p = {Vec3(0, 0, 0)}, g = {Vec3(1, 0, 0), Vec3(0, 2, 0)};
+  EXPECT_DOUBLE_EQ(chamfer_joint_distance(p, g), 100 * 0.5 * (1.0 + 1.5));
+  EXPECT_DOUBLE_EQ(chamfer_joint_distance(g, g), 0.0);
+  // weights: the far true joint counts three times as much
+  EXPECT_DOUBLE_EQ(chamfer_joint_distance(p, g, {}, {1, 3}), 100 * 0.5 * (1.0 + (1 + 6) / 4.0));
+}
+
+TEST(SkeletonMetrics, DistalWeights) {
+  // root 0; branch {1, 2, 3}; branch {4}
+  const auto w = cdj_distal_weights(5, 0, {{1, 2, 3}, {4}});
+  EXPECT_DOUBLE_EQ(w[0], 1.0 / 3);
+  EXPECT_DOUBLE_EQ(w[1], 1.0 / 3);
+  EXPECT_DOUBLE_EQ(w[3], 1.0);
+  EXPECT_DOUBLE_EQ(w[4], 1.0);
+}
+
+TEST(SkeletonMetrics, HungarianMatchesBruteForce) {
+  Random rng(3);
+  for (auto [r, c] : {std::pair{5, 5}, {4, 6}, {6, 3}, {1, 4}}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<double> cost(r * c);
+      for (double& x : cost) x = rng.uniform(0, 10);
+      const auto m = hungarian_assignment(cost, r, c);
+      double got = 0;
+      for (int i = 0; i < r; ++i)
+        if (m[i] >= 0) got += cost[i * c + m[i]];
+      // brute force over injections of the smaller side
+      const int small = std::min(r, c), big = std::max(r, c);
+      std::vector<int> perm(big);
+      std::iota(perm.begin(), perm.end(), 0);
+      double best = 1e18;
+      do {
+        double s = 0;
+        for (int k = 0; k < small; ++k) s += r <= c ? cost[k * c + perm[k]] : cost[perm[k] * c + k];
+        best = std::min(best, s);
+      } while (std::next_permutation(perm.begin(), perm.end()));
+      EXPECT_NEAR(got, best, 1e-9);
+      int matched = 0;
+      for (int x : m) matched += x >= 0;
+      EXPECT_EQ(matched, small);
+    }
+  }
+}
+
+TEST(SkeletonMetrics, IouHandComputed) {
+  const std::vector<Vec3> g = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)};
+  const std::vector<Vec3> p = {Vec3(0.05, 0, 0), Vec3(1.5, 0, 0)};
+  // matching: p0-g0 (0.05 < 0.1: hit), p1-g1 or g2 (0.5 > 0.1: miss): I = 1, IoU = 1 / (2 + 3 - 1)
+  EXPECT_DOUBLE_EQ(joint_iou(p, g, {0.1, 0.1, 0.1}), 0.25);
+  EXPECT_DOUBLE_EQ(joint_iou(g, g, {0.1, 0.1, 0.1}), 1.0);
+}
+
+TEST(SkeletonMetrics, TreeEditDistanceHandComputed) {
+  const Skeleton chain3 = tree({-1, 0, 1}), chain4 = tree({-1, 0, 1, 2}), fork = tree({-1, 0, 0});
+  EXPECT_EQ(tree_edit_distance(chain3, chain3), 0);
+  EXPECT_EQ(tree_edit_distance(chain3, chain4), 1);
+  EXPECT_EQ(tree_edit_distance(chain4, chain3), 1);
+  EXPECT_EQ(tree_edit_distance(fork, chain3), 2);
+  // numbering within a level does not matter
+  const Skeleton a = tree({-1, 0, 0, 1, 1, 2}), b = tree({-1, 0, 0, 2, 2, 1});
+  EXPECT_EQ(tree_edit_distance(a, b), 0);
+  EXPECT_EQ(tree_edit_distance(a, chain3), 3);
+}
+
+}  // namespace
+}  // namespace supple
