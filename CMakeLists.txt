@@ -72,6 +72,18 @@ target_link_libraries(supple_synth PUBLIC supple_category supple_geometry
 add_library(supple_visual src/visual/colormap.cpp src/visual/profile_picture.cpp src/visual/mesh_render.cpp)
 target_link_libraries(supple_visual PUBLIC supple_core)
 
+add_library(supple_train_data src/train/training_sample.cpp)
+target_link_libraries(supple_train_data PUBLIC supple_synth supple_heatmap supple_profile)
+
+# LibTorch is optional: geometry, profiles, the generator and their tests build without it.
+find_package(Torch QUIET)
+if(Torch_FOUND)
+  add_library(supple_nn src/nn/backbone.cpp)
+  target_link_libraries(supple_nn PUBLIC ${TORCH_LIBRARIES} supple_core)
+  add_library(supple_train src/train/trainer.cpp)
+  target_link_libraries(supple_train PUBLIC supple_nn supple_train_data PRIVATE nlohmann_json::nlohmann_json)
+endif()
+
 add_executable(supple
   apps/supple/main.cpp
   apps/supple/convert_command.cpp
@@ -81,6 +93,11 @@ add_executable(supple
 target_link_libraries(supple PRIVATE supple_io supple_geometry supple_profile supple_visual supple_synth
   CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 set_target_properties(supple PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(Torch_FOUND)
+  target_sources(supple PRIVATE apps/supple/train_command.cpp)
+  target_link_libraries(supple PRIVATE supple_train)
+  target_compile_definitions(supple PRIVATE SUPPLE_HAVE_TORCH)
+endif()
 
 if(SUPPLE_BUILD_TESTS)
   enable_testing()

@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libtbb-dev libassimp-dev libstb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libtinyobjloader-dev libopenvdb-dev libboost-iostreams-dev
+  libtorch-dev libopenblas0-openmp
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -30,3 +30,10 @@ add_dependencies(supple_tests supple)
 gtest_discover_tests(supple_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:supple> ${PROJECT_SOURCE_DIR})
+
+if(Torch_FOUND)
+  add_executable(supple_nn_tests nn/backbone_test.cpp train/trainer_test.cpp)
+  target_link_libraries(supple_nn_tests PRIVATE supple_train GTest::gtest_main)
+  target_compile_definitions(supple_nn_tests PRIVATE SUPPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(supple_nn_tests DISCOVERY_TIMEOUT 120)
+endif()

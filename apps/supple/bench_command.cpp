@@ -15,7 +15,7 @@
 #include "mesh_inputs.h"
 #include "profile/spherical_profile.h"
 #include "progress_bar.h"
-#include "shape_source.h"
+#include "synth/shape_source.h"
 
 namespace supple::cli {
 

@@ -9,5 +9,8 @@ void add_convert_command(CLI::App& app);
 void add_coverage_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
+#ifdef SUPPLE_HAVE_TORCH
+void add_train_command(CLI::App& app);
+#endif
 
 }  // namespace supple::cli

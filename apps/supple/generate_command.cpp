@@ -10,7 +10,7 @@
 #include "io/png_writer.h"
 #include "io/skeleton_json.h"
 #include "progress_bar.h"
-#include "shape_source.h"
+#include "synth/shape_source.h"
 #include "synth/mesh_augment.h"
 #include "visual/mesh_render.h"
 

@@ -8,7 +8,7 @@
 #include "synth/human_generator.h"
 #include "synth/quadruped_generator.h"
 
-namespace supple::cli {
+namespace supple {
 
 class ShapeSource {
  public:
@@ -46,4 +46,4 @@ class ShapeSource {
   QuadrupedGeneratorOptions quadruped_;
 };
 
-}  // namespace supple::cli
+}  // namespace supple

@@ -1,0 +1,35 @@
+// supple train --category C --module locnet [--steps N] [--resume] -o models/C
+#include <iostream>
+
+#include "commands.h"
+#include "train/trainer.h"
+
+namespace supple::cli {
+
+void add_train_command(CLI::App& app) {
+  auto o = std::make_shared<TrainOptions>();
+  auto category = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("train", "train a SUPPLE module on generated shapes (CPU, or CUDA when present)");
+  cmd->add_option("--category", *category, "body | hand | quadruped")->required();
+  cmd->add_option("--module", o->module, "locnet");
+  cmd->add_option("--steps", o->steps, "total optimisation steps")->check(CLI::PositiveNumber);
+  cmd->add_option("--batch", o->batch, "batch size")->check(CLI::Range(1, 1024));
+  cmd->add_option("--lr", o->learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "run seed of the training shapes");
+  cmd->add_option("--validate-every", o->validate_every, "steps between validations")->check(CLI::PositiveNumber);
+  cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")->check(CLI::PositiveNumber);
+  cmd->add_option("--validation-shapes", o->validation_shapes, "size of the fixed validation set")->check(CLI::Range(1, 10000));
+  cmd->add_option("--makehuman", o->makehuman, "MakeHuman data directory");
+  cmd->add_flag("--resume", o->resume, "continue from the checkpoint in the output directory");
+  cmd->add_flag("-q,--quiet", [o](std::int64_t) { o->progress = false; }, "no progress bar");
+  cmd->add_option("-o,--output", o->output, "model directory")->required();
+  cmd->callback([o, category] {
+    o->category = parse_category(*category);
+    const TrainSummary s = train(*o);
+    std::cout << "trained " << o->module << " to step " << s.steps << ": loss " << s.first_loss << " -> " << s.last_loss
+              << ", validation loss " << s.val_loss << ", root error " << s.val_root_error << ", joint counts "
+              << 100 * s.val_count_accuracy << "% right, " << s.seconds << " s in total\n";
+  });
+}
+
+}  // namespace supple::cli

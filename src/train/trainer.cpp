@@ -1,0 +1,239 @@
+#include "train/trainer.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "core/errors.h"
+#include "heatmap/joint_heatmap.h"
+#include "nn/backbone.h"
+#include "train/training_sample.h"
+
+namespace supple {
+
+namespace {
+
+using Batch = std::vector<TrainingSample>;
+
+torch::Tensor stack_images(const std::vector<const ImageStack*>& images) {
+  const ImageStack& f = *images[0];
+  torch::Tensor t = torch::empty({long(images.size()), f.channels, f.rows, f.cols});
+  for (std::size_t k = 0; k < images.size(); ++k)
+    std::memcpy(t[long(k)].data_ptr<float>(), images[k]->data.data(), images[k]->data.size() * sizeof(float));
+  return t;
+}
+
+torch::Tensor profiles_of(const Batch& b, int heatmap_size) {
+  std::vector<const ImageStack*> p;
+  for (const auto& s : b) p.push_back(&s.profile);
+  torch::Tensor x = stack_images(p);
+  const int k = int(x.size(2)) / heatmap_size;  // inputs of another size are average-pooled
+  if (k > 1) x = torch::avg_pool2d(x, k);
+  return x.contiguous(torch::MemoryFormat::ChannelsLast);
+}
+
+torch::Tensor targets_of(const Batch& b) {
+  std::vector<const ImageStack*> p;
+  for (const auto& s : b) p.push_back(&s.branch_heatmaps);
+  return stack_images(p);
+}
+
+/// Bounded producer-consumer queue of batches made by one background thread.
+class BatchQueue {
+ public:
+  BatchQueue(const ShapeSource& source, const CategoryLayout& layout, std::uint64_t seed, std::int64_t first, int batch)
+      : worker_([=, &source, &layout] {
+          for (std::int64_t step = first;; ++step) {
+            Batch b;
+            for (int i = 0; i < batch; ++i)
+              b.push_back(make_training_sample(source, layout, ShapeSource::shape_seed(seed, std::size_t(step * batch + i))));
+            std::unique_lock<std::mutex> lock(m_);
+            cv_.wait(lock, [&] { return stop_ || q_.size() < 4; });
+            if (stop_) return;
+            q_.push_back(std::move(b));
+            cv_.notify_all();
+          }
+        }) {}
+  ~BatchQueue() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    worker_.join();
+  }
+  Batch pop() {
+    std::unique_lock<std::mutex> lock(m_);
+    cv_.wait(lock, [&] { return !q_.empty(); });
+    Batch b = std::move(q_.front());
+    q_.pop_front();
+    cv_.notify_all();
+    return b;
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<Batch> q_;
+  bool stop_ = false;
+  std::thread worker_;
+};
+
+struct Validation {
+  double loss = 0, root_error = 0, count_accuracy = 0;
+};
+
+Validation validate(nn::Backbone& model, const Batch& val, const CategoryLayout& layout, const torch::Device& device) {
+  torch::NoGradGuard guard;
+  model->eval();
+  Validation v;
+  const int hb = val[0].branch_heatmaps.rows;
+  int counted = 0;
+  for (std::size_t k = 0; k < val.size(); k += 8) {
+    const Batch chunk(val.begin() + k, val.begin() + std::min(val.size(), k + 8));
+    const torch::Tensor out = model->forward(profiles_of(chunk, hb).to(device)).first.to(torch::kCPU).contiguous();
+    v.loss += torch::mse_loss(out, targets_of(chunk)).item<double>() * chunk.size();
+    for (std::size_t i = 0; i < chunk.size(); ++i) {
+      ImageStack sum(3, hb, hb);
+      for (int b = 0; b < layout.num_branches(); ++b) {
+        ImageStack one(3, hb, hb);
+        std::memcpy(one.data.data(), out[long(i)].data_ptr<float>() + std::size_t(3 * b) * hb * hb, one.data.size() * 4);
+        for (std::size_t p = 0; p < sum.data.size(); ++p) sum.data[p] += one.data[p];
+        v.count_accuracy += count_peaks(one) - 1 == int(layout.branches[b].joints.size());
+        ++counted;
+      }
+      const Spherical root = parse_joint(sum).position, truth = chunk[i].joints[layout.root];
+      v.root_error += 100 * (to_cartesian(root) - to_cartesian(truth)).norm();
+    }
+  }
+  v.loss /= val.size();
+  v.root_error /= val.size();
+  v.count_accuracy /= std::max(1, counted);
+  model->train();
+  return v;
+}
+
+}  // namespace
+
+TrainSummary train(const TrainOptions& o) {
+  if (o.module != "locnet") throw InvalidArgument("train: module '" + o.module + "' is not implemented yet (locnet is)");
+  SUPPLE_CHECK(o.steps > 0 && o.batch > 0 && o.learning_rate > 0, "train: steps, batch and learning rate must be positive");
+  torch::manual_seed(o.seed);
+  torch::set_num_threads(1);  // one training thread; the data thread takes the other core
+  const torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
+  const CategoryLayout layout = category_layout(o.category);
+  const ShapeSource source(o.category, o.makehuman, 1.0);
+  const SampleOptions so;
+
+  nn::BackboneOptions bo;
+  bo.out_channels = 3 * layout.num_branches();
+  nn::Backbone model(bo);
+  std::filesystem::create_directories(o.output);
+  const auto weights = o.output / (o.module + ".pt"), opt_path = o.output / (o.module + ".opt.pt");
+  const auto state_path = o.output / (o.module + ".json"), log_path = o.output / (o.module + "_log.csv");
+  torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(o.learning_rate));
+  std::int64_t step = 0;
+  double wall = 0;
+  if (o.resume && std::filesystem::exists(weights)) {
+    try {
+      torch::load(model, weights.string());
+      torch::load(optimizer, opt_path.string());
+    } catch (const c10::Error& e) {
+      throw InputError(weights.string(), "cannot resume from this checkpoint: " + std::string(e.what()).substr(0, 200));
+    }
+    std::ifstream in(state_path);
+    const nlohmann::json st = nlohmann::json::parse(in, nullptr, false);
+    if (st.is_discarded() || !st.contains("step")) throw InputError(state_path.string(), "missing or invalid training state");
+    step = st["step"].get<std::int64_t>();
+    wall = st.value("wall_seconds", 0.0);
+  }
+  model->to(device);
+  nn::to_channels_last(*model);
+
+  Batch val;
+  for (int i = 0; i < o.validation_shapes; ++i)
+    val.push_back(make_training_sample(source, layout, ShapeSource::shape_seed(o.validation_seed, std::size_t(i)), so));
+
+  const bool new_log = !(o.resume && std::filesystem::exists(log_path));
+  std::ofstream log(log_path, new_log ? std::ios::trunc : std::ios::app);
+  if (new_log) log << "step,loss,aux_loss,samples_per_s,val_loss,val_root_error,val_count_accuracy\n";
+
+  auto save = [&] {
+    torch::save(model, (weights.string() + ".tmp"));
+    torch::save(optimizer, (opt_path.string() + ".tmp"));
+    std::filesystem::rename(weights.string() + ".tmp", weights);
+    std::filesystem::rename(opt_path.string() + ".tmp", opt_path);
+    nlohmann::json st = {{"category", category_name(o.category)}, {"module", o.module}, {"step", step},
+                         {"batch", o.batch}, {"learning_rate", o.learning_rate}, {"seed", o.seed},
+                         {"widths", bo.widths}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
+                         {"heatmap_size", so.heatmap.rows}, {"profile_size", so.profile_size}, {"sigma", so.heatmap.sigma}};
+    std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";
+    std::filesystem::rename(state_path.string() + ".tmp", state_path);
+  };
+
+  TrainSummary summary;
+  BatchQueue queue(source, layout, o.seed, step, o.batch);
+  const auto t0 = std::chrono::steady_clock::now();
+  double since = 0, loss_avg = 0;
+  const std::int64_t first = step;
+  auto t_last = t0;
+  while (step < o.steps) {
+    const Batch b = queue.pop();
+    const torch::Tensor x = profiles_of(b, so.heatmap.rows).to(device), y = targets_of(b).to(device);
+    const auto [out, aux] = model->forward(x);
+    const torch::Tensor loss = torch::mse_loss(out, y);
+    const torch::Tensor aux_loss = torch::mse_loss(aux, torch::avg_pool2d(y, 2));
+    optimizer.zero_grad();
+    (loss + 0.5 * aux_loss).backward();
+    optimizer.step();
+    ++step;
+    const double l = loss.item<double>();
+    if (step == first + 1) summary.first_loss = l;
+    loss_avg = step == first + 1 ? l : 0.98 * loss_avg + 0.02 * l;
+    summary.last_loss = loss_avg;
+    const auto now = std::chrono::steady_clock::now();
+    since += std::chrono::duration<double>(now - t_last).count();
+    t_last = now;
+    const double rate = (step - first) * o.batch / std::chrono::duration<double>(now - t0).count();
+    if (o.progress) {
+      const int width = 30, fill = int(width * step / o.steps);
+      std::fprintf(stderr, "\rtrain %s %s [%s%s] %lld/%lld loss %.3e %.1f samples/s ", category_name(o.category),
+                   o.module.c_str(), std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(),
+                   (long long)step, (long long)o.steps, loss_avg, rate);
+    }
+    const bool do_val = step % o.validate_every == 0 || step == o.steps;
+    Validation v;
+    if (do_val) {
+      v = validate(model, val, layout, device);
+      summary.val_loss = v.loss, summary.val_root_error = v.root_error, summary.val_count_accuracy = v.count_accuracy;
+      if (o.progress)
+        std::fprintf(stderr, "\n  step %lld: val loss %.3e, root error %.2f, joint counts %.1f%% right\n", (long long)step,
+                     v.loss, v.root_error, 100 * v.count_accuracy);
+    }
+    if (step % 20 == 0 || do_val) {
+      log << step << "," << l << "," << aux_loss.item<double>() << "," << rate << ",";
+      if (do_val) log << v.loss << "," << v.root_error << "," << v.count_accuracy;
+      else log << ",,";
+      log << "\n" << std::flush;
+    }
+    if (step % o.checkpoint_every == 0 || step == o.steps) {
+      wall += since;
+      since = 0;
+      save();
+    }
+  }
+  if (o.progress) std::fputc('\n', stderr);
+  summary.steps = step;
+  summary.seconds = wall;
+  return summary;
+}
+
+}  // namespace supple

@@ -1,0 +1,42 @@
+#pragma once
+// `supple train`: trains a SUPPLE module on shapes generated on the fly (a background data
+// thread feeds a bounded queue), Adam on MSE with deep supervision, checkpoints and resume, a
+// CSV log of losses and periodic validation on a fixed generated set. Currently: LocNet.
+// Uses CUDA when LibTorch sees a GPU.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "category/category_layout.h"
+
+namespace supple {
+
+struct TrainOptions {
+  Category category = Category::body;
+  std::string module = "locnet";
+  std::int64_t steps = 1000;           ///< total steps (a resumed run continues up to this)
+  int batch = 8;
+  double learning_rate = 5e-4;
+  std::uint64_t seed = 1;              ///< training shapes: seeds drawn from this run seed
+  std::uint64_t validation_seed = 0x56414c;  ///< a different run seed: disjoint shapes
+  int validation_shapes = 32;
+  int validate_every = 500;
+  int checkpoint_every = 200;
+  bool resume = false;
+  bool progress = true;
+  std::filesystem::path output;        ///< directory: <module>.pt, <module>.opt.pt, <module>.json, <module>_log.csv
+  std::filesystem::path makehuman = "../shared/makehuman";
+};
+
+struct TrainSummary {
+  std::int64_t steps = 0;
+  double last_loss = 0, first_loss = 0;
+  double val_loss = 0, val_root_error = 0, val_count_accuracy = 0;
+  double seconds = 0;
+};
+
+/// Throws InvalidArgument for an unknown module, InputError for a missing data set or a
+/// checkpoint that does not fit.
+TrainSummary train(const TrainOptions& options);
+
+}  // namespace supple
