@@ -1,4 +1,4 @@
-// supple train --category C --module locnet [--steps N] [--resume] -o models/C
+// supple train --category C --module locnet|eraser|filter|mounter [--steps N] [--resume] -o models/C
 #include <iostream>
 
 #include "commands.h"
@@ -11,7 +11,7 @@ void add_train_command(CLI::App& app) {
   auto category = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("train", "train a SUPPLE module on generated shapes (CPU, or CUDA when present)");
   cmd->add_option("--category", *category, "body | hand | quadruped")->required();
-  cmd->add_option("--module", o->module, "locnet");
+  cmd->add_option("--module", o->module, "locnet | eraser | filter | mounter");
   cmd->add_option("--steps", o->steps, "total optimisation steps")->check(CLI::PositiveNumber);
   cmd->add_option("--batch", o->batch, "batch size")->check(CLI::Range(1, 1024));
   cmd->add_option("--lr", o->learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
@@ -27,7 +27,7 @@ void add_train_command(CLI::App& app) {
     o->category = parse_category(*category);
     const TrainSummary s = train(*o);
     std::cout << "trained " << o->module << " to step " << s.steps << ": loss " << s.first_loss << " -> " << s.last_loss
-              << ", validation loss " << s.val_loss << ", root error " << s.val_root_error << ", joint counts "
+              << ", validation loss " << s.val_loss << ", joint error " << s.val_joint_error << ", joint counts "
               << 100 * s.val_count_accuracy << "% right, " << s.seconds << " s in total\n";
   });
 }

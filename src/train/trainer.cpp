@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -21,7 +22,7 @@ namespace supple {
 
 namespace {
 
-using Batch = std::vector<TrainingSample>;
+using Batch = std::vector<NetSample>;
 
 torch::Tensor stack_images(const std::vector<const ImageStack*>& images) {
   const ImageStack& f = *images[0];
@@ -31,30 +32,28 @@ torch::Tensor stack_images(const std::vector<const ImageStack*>& images) {
   return t;
 }
 
-torch::Tensor profiles_of(const Batch& b, int heatmap_size) {
+torch::Tensor inputs_of(const Batch& b) {
   std::vector<const ImageStack*> p;
-  for (const auto& s : b) p.push_back(&s.profile);
-  torch::Tensor x = stack_images(p);
-  const int k = int(x.size(2)) / heatmap_size;  // inputs of another size are average-pooled
-  if (k > 1) x = torch::avg_pool2d(x, k);
-  return x.contiguous(torch::MemoryFormat::ChannelsLast);
+  for (const auto& s : b) p.push_back(&s.input);
+  return stack_images(p).contiguous(torch::MemoryFormat::ChannelsLast);
 }
 
 torch::Tensor targets_of(const Batch& b) {
   std::vector<const ImageStack*> p;
-  for (const auto& s : b) p.push_back(&s.branch_heatmaps);
+  for (const auto& s : b) p.push_back(&s.target);
   return stack_images(p);
 }
 
 /// Bounded producer-consumer queue of batches made by one background thread.
 class BatchQueue {
  public:
-  BatchQueue(const ShapeSource& source, const CategoryLayout& layout, std::uint64_t seed, std::int64_t first, int batch)
-      : worker_([=, &source, &layout] {
+  BatchQueue(Module m, const ShapeSource* source, const CategoryLayout& layout, std::uint64_t seed, std::int64_t first,
+             int batch)
+      : worker_([=, &layout] {
           for (std::int64_t step = first;; ++step) {
             Batch b;
             for (int i = 0; i < batch; ++i)
-              b.push_back(make_training_sample(source, layout, ShapeSource::shape_seed(seed, std::size_t(step * batch + i))));
+              b.push_back(make_net_sample(m, source, layout, ShapeSource::shape_seed(seed, std::size_t(step * batch + i))));
             std::unique_lock<std::mutex> lock(m_);
             cv_.wait(lock, [&] { return stop_ || q_.size() < 4; });
             if (stop_) return;
@@ -88,35 +87,44 @@ class BatchQueue {
 };
 
 struct Validation {
-  double loss = 0, root_error = 0, count_accuracy = 0;
+  double loss = 0, joint_error = 0, count_accuracy = 0;
 };
 
-Validation validate(nn::Backbone& model, const Batch& val, const CategoryLayout& layout, const torch::Device& device) {
+/// Validation loss; the error (canonical units x 100) of the joint the output encodes (locnet:
+/// the root, parsed from the summed branch maps; filter, mounter: the single joint); and, for
+/// locnet, the share of branches whose peak count minus one gives their joint count.
+Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& device) {
   torch::NoGradGuard guard;
   model->eval();
   Validation v;
-  const int hb = val[0].branch_heatmaps.rows;
-  int counted = 0;
+  const int hb = val[0].target.rows, wb = val[0].target.cols;
+  int counted = 0, located = 0;
   for (std::size_t k = 0; k < val.size(); k += 8) {
     const Batch chunk(val.begin() + k, val.begin() + std::min(val.size(), k + 8));
-    const torch::Tensor out = model->forward(profiles_of(chunk, hb).to(device)).first.to(torch::kCPU).contiguous();
+    const torch::Tensor out = model->forward(inputs_of(chunk).to(device)).first.to(torch::kCPU).contiguous();
     v.loss += torch::mse_loss(out, targets_of(chunk)).item<double>() * chunk.size();
     for (std::size_t i = 0; i < chunk.size(); ++i) {
-      ImageStack sum(3, hb, hb);
-      for (int b = 0; b < layout.num_branches(); ++b) {
-        ImageStack one(3, hb, hb);
-        std::memcpy(one.data.data(), out[long(i)].data_ptr<float>() + std::size_t(3 * b) * hb * hb, one.data.size() * 4);
+      const NetSample& s = chunk[i];
+      const int groups = int(out.size(1)) / 3;
+      ImageStack sum(3, hb, wb);
+      for (int g = 0; g < groups; ++g) {
+        ImageStack one(3, hb, wb);
+        std::memcpy(one.data.data(), out[long(i)].data_ptr<float>() + std::size_t(3 * g) * hb * wb, one.data.size() * 4);
         for (std::size_t p = 0; p < sum.data.size(); ++p) sum.data[p] += one.data[p];
-        v.count_accuracy += count_peaks(one) - 1 == int(layout.branches[b].joints.size());
-        ++counted;
+        if (g < int(s.branch_joint_counts.size())) {
+          v.count_accuracy += count_peaks(one) - 1 == s.branch_joint_counts[g];
+          ++counted;
+        }
       }
-      const Spherical root = parse_joint(sum).position, truth = chunk[i].joints[layout.root];
-      v.root_error += 100 * (to_cartesian(root) - to_cartesian(truth)).norm();
+      if (s.has_joint) {
+        v.joint_error += 100 * (to_cartesian(parse_joint(sum).position) - to_cartesian(s.joint)).norm();
+        ++located;
+      }
     }
   }
   v.loss /= val.size();
-  v.root_error /= val.size();
-  v.count_accuracy /= std::max(1, counted);
+  v.joint_error /= std::max(1, located);
+  v.count_accuracy = counted ? v.count_accuracy / counted : 0.0;
   model->train();
   return v;
 }
@@ -124,17 +132,20 @@ Validation validate(nn::Backbone& model, const Batch& val, const CategoryLayout&
 }  // namespace
 
 TrainSummary train(const TrainOptions& o) {
-  if (o.module != "locnet") throw InvalidArgument("train: module '" + o.module + "' is not implemented yet (locnet is)");
+  const Module module = parse_module(o.module);
   SUPPLE_CHECK(o.steps > 0 && o.batch > 0 && o.learning_rate > 0, "train: steps, batch and learning rate must be positive");
   torch::manual_seed(o.seed);
   torch::set_num_threads(1);  // one training thread; the data thread takes the other core
   const torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
   const CategoryLayout layout = category_layout(o.category);
-  const ShapeSource source(o.category, o.makehuman, 1.0);
+  // the eraser is universal: random points in the unit ball, no shapes
+  std::unique_ptr<ShapeSource> source;
+  if (module != Module::eraser) source = std::make_unique<ShapeSource>(o.category, o.makehuman, 1.0);
   const SampleOptions so;
 
   nn::BackboneOptions bo;
-  bo.out_channels = 3 * layout.num_branches();
+  bo.in_channels = module_input_channels(module, layout);
+  bo.out_channels = module_output_channels(module, layout);
   nn::Backbone model(bo);
   std::filesystem::create_directories(o.output);
   const auto weights = o.output / (o.module + ".pt"), opt_path = o.output / (o.module + ".opt.pt");
@@ -160,11 +171,11 @@ TrainSummary train(const TrainOptions& o) {
 
   Batch val;
   for (int i = 0; i < o.validation_shapes; ++i)
-    val.push_back(make_training_sample(source, layout, ShapeSource::shape_seed(o.validation_seed, std::size_t(i)), so));
+    val.push_back(make_net_sample(module, source.get(), layout, ShapeSource::shape_seed(o.validation_seed, std::size_t(i)), so));
 
   const bool new_log = !(o.resume && std::filesystem::exists(log_path));
   std::ofstream log(log_path, new_log ? std::ios::trunc : std::ios::app);
-  if (new_log) log << "step,loss,aux_loss,samples_per_s,val_loss,val_root_error,val_count_accuracy\n";
+  if (new_log) log << "step,loss,aux_loss,samples_per_s,val_loss,val_joint_error,val_count_accuracy\n";
 
   auto save = [&] {
     torch::save(model, (weights.string() + ".tmp"));
@@ -173,21 +184,21 @@ TrainSummary train(const TrainOptions& o) {
     std::filesystem::rename(opt_path.string() + ".tmp", opt_path);
     nlohmann::json st = {{"category", category_name(o.category)}, {"module", o.module}, {"step", step},
                          {"batch", o.batch}, {"learning_rate", o.learning_rate}, {"seed", o.seed},
-                         {"widths", bo.widths}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
+                         {"widths", bo.widths}, {"in_channels", bo.in_channels}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
                          {"heatmap_size", so.heatmap.rows}, {"profile_size", so.profile_size}, {"sigma", so.heatmap.sigma}};
     std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";
     std::filesystem::rename(state_path.string() + ".tmp", state_path);
   };
 
   TrainSummary summary;
-  BatchQueue queue(source, layout, o.seed, step, o.batch);
+  BatchQueue queue(module, source.get(), layout, o.seed, step, o.batch);
   const auto t0 = std::chrono::steady_clock::now();
   double since = 0, loss_avg = 0;
   const std::int64_t first = step;
   auto t_last = t0;
   while (step < o.steps) {
     const Batch b = queue.pop();
-    const torch::Tensor x = profiles_of(b, so.heatmap.rows).to(device), y = targets_of(b).to(device);
+    const torch::Tensor x = inputs_of(b).to(device), y = targets_of(b).to(device);
     const auto [out, aux] = model->forward(x);
     const torch::Tensor loss = torch::mse_loss(out, y);
     const torch::Tensor aux_loss = torch::mse_loss(aux, torch::avg_pool2d(y, 2));
@@ -212,15 +223,15 @@ TrainSummary train(const TrainOptions& o) {
     const bool do_val = step % o.validate_every == 0 || step == o.steps;
     Validation v;
     if (do_val) {
-      v = validate(model, val, layout, device);
-      summary.val_loss = v.loss, summary.val_root_error = v.root_error, summary.val_count_accuracy = v.count_accuracy;
+      v = validate(model, val, device);
+      summary.val_loss = v.loss, summary.val_joint_error = v.joint_error, summary.val_count_accuracy = v.count_accuracy;
       if (o.progress)
-        std::fprintf(stderr, "\n  step %lld: val loss %.3e, root error %.2f, joint counts %.1f%% right\n", (long long)step,
-                     v.loss, v.root_error, 100 * v.count_accuracy);
+        std::fprintf(stderr, "\n  step %lld: val loss %.3e, joint error %.2f, joint counts %.1f%% right\n", (long long)step,
+                     v.loss, v.joint_error, 100 * v.count_accuracy);
     }
     if (step % 20 == 0 || do_val) {
       log << step << "," << l << "," << aux_loss.item<double>() << "," << rate << ",";
-      if (do_val) log << v.loss << "," << v.root_error << "," << v.count_accuracy;
+      if (do_val) log << v.loss << "," << v.joint_error << "," << v.count_accuracy;
       else log << ",,";
       log << "\n" << std::flush;
     }

@@ -1,7 +1,8 @@
 #pragma once
 // `supple train`: trains a SUPPLE module on shapes generated on the fly (a background data
 // thread feeds a bounded queue), Adam on MSE with deep supervision, checkpoints and resume, a
-// CSV log of losses and periodic validation on a fixed generated set. Currently: LocNet.
+// CSV log of losses and periodic validation on a fixed generated set. Modules: locnet, eraser
+// (universal), filter, mounter (see train/training_sample.h).
 // Uses CUDA when LibTorch sees a GPU.
 #include <cstdint>
 #include <filesystem>
@@ -13,7 +14,7 @@ namespace supple {
 
 struct TrainOptions {
   Category category = Category::body;
-  std::string module = "locnet";
+  std::string module = "locnet";     ///< locnet | eraser | filter | mounter
   std::int64_t steps = 1000;           ///< total steps (a resumed run continues up to this)
   int batch = 8;
   double learning_rate = 5e-4;
@@ -31,7 +32,7 @@ struct TrainOptions {
 struct TrainSummary {
   std::int64_t steps = 0;
   double last_loss = 0, first_loss = 0;
-  double val_loss = 0, val_root_error = 0, val_count_accuracy = 0;
+  double val_loss = 0, val_joint_error = 0, val_count_accuracy = 0;
   double seconds = 0;
 };
 

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 
+#include "core/errors.h"
 #include "core/random.h"
 #include "geometry/canonical_frame.h"
 #include "profile/profile_noise.h"
@@ -11,21 +12,14 @@
 
 namespace supple {
 
-ImageStack branch_root_heatmaps(const std::vector<Spherical>& joints, const CategoryLayout& layout,
-                                const HeatmapOptions& o) {
-  ImageStack out(3 * layout.num_branches(), o.rows, o.cols);
-  for (int b = 0; b < layout.num_branches(); ++b) {
-    std::vector<Spherical> set = {joints[layout.root]};
-    for (int j : layout.branches[b].joints) set.push_back(joints[j]);
-    const ImageStack h = joint_heatmap(set, o);
-    std::copy(h.data.begin(), h.data.end(), out.data.begin() + std::size_t(3 * b) * o.rows * o.cols);
-  }
-  return out;
-}
+namespace {
 
-TrainingSample make_training_sample(const ShapeSource& source, const CategoryLayout& layout, std::uint64_t seed,
-                                    const SampleOptions& o) {
-  Random rng(seed ^ 0x747261696eull);
+struct CanonicalShape {
+  ImageStack profile;              // pooled to the heatmap size
+  std::vector<Spherical> joints;   // layout order, canonical
+};
+
+CanonicalShape canonical_shape(const ShapeSource& source, std::uint64_t seed, const SampleOptions& o, Random& rng) {
   GeneratedShape shape = source(seed);
   if (o.augment) {
     AugmentOptions a;
@@ -42,19 +36,159 @@ TrainingSample make_training_sample(const ShapeSource& source, const CategoryLay
   const Mat3 jitter = Eigen::AngleAxisd(rng.uniform(0, o.frame_jitter_deg) * M_PI / 180, axis).toRotationMatrix();
   Mesh canonical = to_canonical(shape.mesh, frame);
   for (Vec3& v : canonical.vertices) v = jitter * v;
-
-  TrainingSample s;
+  CanonicalShape c;
   ProfileOptions po;
   po.rows = po.cols = o.profile_size;
-  s.profile = convert_to_profile(canonical, po);
+  ImageStack profile = convert_to_profile(canonical, po);
   if (o.augment && rng.uniform() < 0.3) {
     ProfileNoiseOptions n;
     n.gaussian = rng.uniform(0, 0.01);
     n.salt_pepper = rng.uniform(0, 0.01);
-    add_profile_noise(s.profile, n, seed);
+    add_profile_noise(profile, n, seed);
   }
-  for (const Joint& j : shape.skeleton.joints) s.joints.push_back(to_spherical(jitter * frame.to_canonical(j.pos)));
-  s.branch_heatmaps = branch_root_heatmaps(s.joints, layout, o.heatmap);
+  c.profile = average_pool(profile, o.profile_size / o.heatmap.rows);
+  for (const Joint& j : shape.skeleton.joints) c.joints.push_back(to_spherical(jitter * frame.to_canonical(j.pos)));
+  return c;
+}
+
+/// A joint moved by a small random offset (heatmap pixels), as a network would misplace it.
+Spherical perturbed(const Spherical& s, double pixels, const HeatmapOptions& h, Random& rng) {
+  Spherical p = s;
+  p.rho = std::clamp(p.rho + rng.normal() * pixels / h.rows, 0.0, 1.0);
+  p.theta = std::clamp(p.theta + rng.normal() * pixels * M_PI / h.rows, 0.0, M_PI);
+  p.phi = std::fmod(p.phi + rng.normal() * pixels * 2 * M_PI / h.rows + 4 * M_PI, 2 * M_PI);
+  return p;
+}
+
+/// Heatmap of joints, optionally perturbed in position and amplitude (teacher forcing).
+ImageStack noisy_heatmap(const std::vector<Spherical>& joints, const SampleOptions& o, Random& rng) {
+  if (!o.augment) return joint_heatmap(joints, o.heatmap);
+  std::vector<Spherical> moved;
+  for (const Spherical& j : joints) moved.push_back(perturbed(j, rng.uniform(0, 1.0), o.heatmap, rng));
+  ImageStack h = joint_heatmap(moved, o.heatmap);
+  const float gain = float(rng.uniform(0.7, 1.0));
+  for (float& v : h.data) v *= gain;
+  return h;
+}
+
+void put(ImageStack& dst, int channel, const ImageStack& src) {
+  std::copy(src.data.begin(), src.data.end(), dst.data.begin() + std::size_t(channel) * dst.rows * dst.cols);
+}
+
+Spherical random_ball_point(Random& rng) {
+  for (;;) {
+    const Vec3 p(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    if (p.norm() <= 1) return to_spherical(p / 1.1);
+  }
+}
+
+}  // namespace
+
+Module parse_module(const std::string& n) {
+  if (n == "locnet") return Module::locnet;
+  if (n == "eraser") return Module::eraser;
+  if (n == "filter") return Module::filter;
+  if (n == "mounter") return Module::mounter;
+  throw InvalidArgument("unknown module '" + n + "' (expected locnet, eraser, filter or mounter)");
+}
+const char* module_name(Module m) {
+  return m == Module::locnet ? "locnet" : m == Module::eraser ? "eraser" : m == Module::filter ? "filter" : "mounter";
+}
+
+int module_input_channels(Module m, const CategoryLayout& l) {
+  return m == Module::locnet ? 3 : m == Module::eraser ? 6 : m == Module::filter ? 9 : 3 * l.num_branches();
+}
+int module_output_channels(Module m, const CategoryLayout& l) { return m == Module::locnet ? 3 * l.num_branches() : 3; }
+
+ImageStack average_pool(const ImageStack& im, int k) {
+  SUPPLE_CHECK(k >= 1 && im.rows % k == 0 && im.cols % k == 0, "average_pool: size must divide by the factor");
+  if (k == 1) return im;
+  ImageStack out(im.channels, im.rows / k, im.cols / k);
+  for (int c = 0; c < im.channels; ++c)
+    for (int i = 0; i < im.rows; ++i)
+      for (int j = 0; j < im.cols; ++j) out.at(c, i / k, j / k) += im.at(c, i, j) / float(k * k);
+  return out;
+}
+
+ImageStack branch_root_heatmaps(const std::vector<Spherical>& joints, const CategoryLayout& layout,
+                                const HeatmapOptions& o) {
+  ImageStack out(3 * layout.num_branches(), o.rows, o.cols);
+  for (int b = 0; b < layout.num_branches(); ++b) {
+    std::vector<Spherical> set = {joints[layout.root]};
+    for (int j : layout.branches[b].joints) set.push_back(joints[j]);
+    put(out, 3 * b, joint_heatmap(set, o));
+  }
+  return out;
+}
+
+NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLayout& layout, std::uint64_t seed,
+                          const SampleOptions& o) {
+  Random rng(seed ^ 0x747261696eull);
+  const int hb = o.heatmap.rows, wb = o.heatmap.cols;
+  NetSample s;
+  s.input = ImageStack(module_input_channels(m, layout), hb, wb);
+  s.target = ImageStack(module_output_channels(m, layout), hb, wb);
+  if (m == Module::eraser) {
+    const int k = int(rng.index(9));  // 0..8 points; none: all-zero in, all-zero out
+    std::vector<Spherical> pts;
+    for (int i = 0; i < k; ++i) pts.push_back(random_ball_point(rng));
+    if (k == 0) return s;
+    const int pick = int(rng.index(k));
+    std::vector<Spherical> rest = pts;
+    rest.erase(rest.begin() + pick);
+    put(s.input, 0, noisy_heatmap({pts[pick]}, o, rng));
+    put(s.input, 3, noisy_heatmap(pts, o, rng));
+    put(s.target, 0, joint_heatmap(rest, o.heatmap));
+    return s;
+  }
+  SUPPLE_CHECK(source != nullptr, "make_net_sample: this module needs a shape source");
+  const CanonicalShape c = canonical_shape(*source, seed, o, rng);
+  const auto& J = c.joints;
+  if (m == Module::locnet) {
+    put(s.input, 0, c.profile);
+    s.target = branch_root_heatmaps(J, layout, o.heatmap);
+    s.joint = J[layout.root];
+    s.has_joint = true;
+    for (const Branch& b : layout.branches) s.branch_joint_counts.push_back(int(b.joints.size()));
+    return s;
+  }
+  const int b = int(rng.index(layout.num_branches()));
+  const Branch& br = layout.branches[b];
+  if (m == Module::filter) {
+    // step k: previous joint (root for k = 0), the branch joints not yet found, the next one;
+    // k = J_b gives the all-zero case (nothing left)
+    const int jb = int(br.joints.size());
+    const int k = int(rng.index(jb + 1));
+    const Spherical prev = k == 0 ? J[layout.root] : J[br.joints[k - 1]];
+    std::vector<Spherical> remaining;
+    for (int q = k; q < jb; ++q) remaining.push_back(J[br.joints[q]]);
+    put(s.input, 0, noisy_heatmap({prev}, o, rng));
+    put(s.input, 3, noisy_heatmap(remaining, o, rng));
+    put(s.input, 6, c.profile);
+    if (k < jb) {
+      put(s.target, 0, joint_heatmap({J[br.joints[k]]}, o.heatmap));
+      s.joint = J[br.joints[k]];
+      s.has_joint = true;
+    }
+    return s;
+  }
+  // mounter: branch b's map plus the profile, then the other branches in order
+  const ImageStack all = branch_root_heatmaps(J, layout, o.heatmap);
+  std::vector<Spherical> mine = {J[layout.root]};
+  for (int j : br.joints) mine.push_back(J[j]);
+  ImageStack own = noisy_heatmap(mine, o, rng);
+  for (std::size_t p = 0; p < own.data.size(); ++p) own.data[p] += c.profile.data[p];
+  put(s.input, 0, own);
+  int slot = 1;
+  for (int d = 0; d < layout.num_branches(); ++d) {
+    if (d == b) continue;
+    ImageStack other(3, hb, wb);
+    std::copy_n(all.data.begin() + std::size_t(3 * d) * hb * wb, other.data.size(), other.data.begin());
+    put(s.input, 3 * slot++, other);
+  }
+  put(s.target, 0, joint_heatmap({J[br.junction]}, o.heatmap));
+  s.joint = J[br.junction];
+  s.has_joint = true;
   return s;
 }
 

@@ -1,8 +1,16 @@
 #pragma once
-// Training samples made on the fly from the generator (no disk): a generated shape, lightly
-// augmented, canonicalized under a random perturbation of the canonical frame, converted to its
-// SUPPLE image, with the branch-root heatmaps of its skeleton as the LocNet target. No torch.
+// Training samples made on the fly (no disk) for the four SUPPLE modules (DESIGN 7, paper 4):
+//   locnet  : P_rsc (3)                                    -> H(root + branch b) for every b (3 B)
+//   eraser  : H(j_k) (3) + H(remaining) (3)                -> H(remaining - j_k) (3)
+//             on random points in the unit ball (universal, no shape needed)
+//   filter  : H(previous) (3) + H(remaining in branch) (3) + P_rsc (3) -> H(next joint) (3)
+//   mounter : H(root + branch b) + P_rsc (3) + the other branches' maps (3 (B - 1)) -> H(junction of b) (3)
+// Shapes come from the generator, lightly augmented, canonicalized under a random perturbation of
+// the canonical frame. Heatmap inputs of filter and mounter are perturbed (joints jittered,
+// amplitudes scaled) so the modules cope with predicted maps (teacher forcing). Inputs are at
+// the heatmap size (P_rsc average-pooled). No torch.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "category/category_layout.h"
@@ -12,25 +20,40 @@
 
 namespace supple {
 
+enum class Module { locnet, eraser, filter, mounter };
+Module parse_module(const std::string& name);  ///< throws InvalidArgument naming the accepted values
+const char* module_name(Module m);
+
 struct SampleOptions {
-  int profile_size = 256;          ///< Ha = Wa
+  int profile_size = 256;          ///< Ha = Wa (pooled to the heatmap size for the networks)
   HeatmapOptions heatmap;          ///< Hb, Wb, sigma
   double frame_jitter_deg = 10;    ///< random rotation of the canonical frame
-  bool augment = true;             ///< random surface and image augmentations
+  bool augment = true;             ///< random surface, image and heatmap augmentations
 };
 
-struct TrainingSample {
-  ImageStack profile;              ///< [3, Ha, Wa]
-  ImageStack branch_heatmaps;      ///< [3 B, Hb, Wb]: branch b's channels 3b..3b+2 hold H(root + branch b)
-  std::vector<Spherical> joints;   ///< canonical joints in the layout's order
+/// Channels in and out of a module for a layout with B branches.
+int module_input_channels(Module m, const CategoryLayout& layout);
+int module_output_channels(Module m, const CategoryLayout& layout);
+
+struct NetSample {
+  ImageStack input;                ///< [module_input_channels, Hb, Wb]
+  ImageStack target;               ///< [module_output_channels, Hb, Wb]
+  /// Canonical joints the target holds, for validation: locnet: the root; filter and mounter:
+  /// the target joint; eraser: none. `has_joint` false for all-zero targets.
+  Spherical joint;
+  bool has_joint = false;
+  std::vector<int> branch_joint_counts;  ///< locnet: joints per branch (for peak-count checks)
 };
 
-/// Builds sample `seed` of a category. Deterministic by seed.
-TrainingSample make_training_sample(const ShapeSource& source, const CategoryLayout& layout, std::uint64_t seed,
-                                    const SampleOptions& options = {});
+/// Sample `seed` for module m of a category. Deterministic by seed. The eraser ignores source.
+NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLayout& layout, std::uint64_t seed,
+                          const SampleOptions& options = {});
 
 /// Channels 3b..3b+2 for every branch b: the multi-joint heatmap of the root and branch b.
 ImageStack branch_root_heatmaps(const std::vector<Spherical>& joints, const CategoryLayout& layout,
                                 const HeatmapOptions& options);
+
+/// Average-pools every channel by an integer factor (rows and cols must divide).
+ImageStack average_pool(const ImageStack& image, int factor);
 
 }  // namespace supple

@@ -10,25 +10,48 @@ namespace {
 
 const std::filesystem::path kMakeHuman = std::filesystem::path(SUPPLE_SOURCE_DIR) / ".." / "shared" / "makehuman";
 
-TEST(TrainingSample, TargetsHoldRootAndBranchJoints) {
+ImageStack group(const ImageStack& s, int g) {
+  ImageStack one(3, s.rows, s.cols);
+  std::copy_n(s.data.begin() + std::size_t(3 * g) * s.rows * s.cols, one.data.size(), one.data.begin());
+  return one;
+}
+
+TEST(TrainingSample, LocNetTargetsHoldRootAndBranchJoints) {
   const ShapeSource source(Category::quadruped, kMakeHuman, 1.0);
   const CategoryLayout layout = category_layout(Category::quadruped);
-  const TrainingSample s = make_training_sample(source, layout, 5);
-  EXPECT_EQ(s.profile.channels, 3);
-  EXPECT_EQ(s.profile.rows, 256);
-  EXPECT_EQ(s.branch_heatmaps.channels, 3 * layout.num_branches());
-  EXPECT_EQ(s.joints.size(), 33u);
-  for (const Spherical& j : s.joints) EXPECT_LT(j.rho, 1.0 / 1.1 + 1e-9);
-  // branch b's map counts its joints plus the root
-  for (int b = 0; b < layout.num_branches(); ++b) {
-    ImageStack one(3, 128, 128);
-    std::copy_n(s.branch_heatmaps.data.begin() + std::size_t(3 * b) * 128 * 128, one.data.size(), one.data.begin());
-    const int peaks = count_peaks(one);
+  const NetSample s = make_net_sample(Module::locnet, &source, layout, 5);
+  EXPECT_EQ(s.input.channels, 3);
+  EXPECT_EQ(s.input.rows, 128);
+  EXPECT_EQ(s.target.channels, 3 * layout.num_branches());
+  EXPECT_LT(s.joint.rho, 1.0 / 1.1 + 1e-9);
+  for (int b = 0; b < layout.num_branches(); ++b) {  // the root plus the branch's joints
+    const int peaks = count_peaks(group(s.target, b));
     EXPECT_GE(peaks, 2) << layout.branches[b].name;
     EXPECT_LE(peaks, int(layout.branches[b].joints.size()) + 1) << layout.branches[b].name;
   }
-  // deterministic by seed
-  EXPECT_EQ(make_training_sample(source, layout, 5).profile.data, s.profile.data);
+  EXPECT_EQ(make_net_sample(Module::locnet, &source, layout, 5).input.data, s.input.data);  // deterministic
+}
+
+TEST(TrainingSample, AssemblyModulesHaveTheirChannelsAndTargets) {
+  const ShapeSource source(Category::quadruped, kMakeHuman, 1.0);
+  const CategoryLayout layout = category_layout(Category::quadruped);
+  int zero_targets = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const NetSample e = make_net_sample(Module::eraser, nullptr, layout, seed);
+    EXPECT_EQ(e.input.channels, 6);
+    // the erased map has one peak fewer than the full one (or both are empty)
+    const int before = count_peaks(group(e.input, 1)), after = count_peaks(e.target);
+    if (before > 0) EXPECT_LE(after, before - 1);
+    const NetSample f = make_net_sample(Module::filter, &source, layout, seed);
+    EXPECT_EQ(f.input.channels, 9);
+    EXPECT_EQ(f.target.channels, 3);
+    if (f.has_joint) EXPECT_EQ(count_peaks(f.target), 1);
+    else zero_targets += *std::max_element(f.target.data.begin(), f.target.data.end()) == 0;
+  }
+  const NetSample m = make_net_sample(Module::mounter, &source, layout, 3);
+  EXPECT_EQ(m.input.channels, 3 * layout.num_branches());
+  EXPECT_EQ(count_peaks(m.target), 1);
+  EXPECT_THROW(parse_module("dragon"), InvalidArgument);
 }
 
 TEST(Trainer, ShortRunLowersTheLossAndResumes) {
