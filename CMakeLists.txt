@@ -57,6 +57,9 @@ target_link_libraries(supple_heatmap PUBLIC supple_core)
 add_library(supple_metrics src/metrics/skeleton_metrics.cpp)
 target_link_libraries(supple_metrics PUBLIC supple_core)
 
+add_library(supple_skeleton src/skeleton/skeleton_assembly.cpp)
+target_link_libraries(supple_skeleton PUBLIC supple_heatmap supple_category)
+
 add_library(supple_category src/category/category_layout.cpp)
 target_link_libraries(supple_category PUBLIC supple_core)
 

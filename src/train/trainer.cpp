@@ -86,6 +86,12 @@ class BatchQueue {
   std::thread worker_;
 };
 
+/// Mean of (1 + w y) (out - y)^2: plain MSE for w = 0.
+torch::Tensor heatmap_loss(const torch::Tensor& out, const torch::Tensor& y, double w) {
+  const torch::Tensor se = (out - y).pow(2);
+  return w > 0 ? ((1 + w * y) * se).mean() : se.mean();
+}
+
 struct Validation {
   double loss = 0, joint_error = 0, count_accuracy = 0;
 };
@@ -183,7 +189,7 @@ TrainSummary train(const TrainOptions& o) {
     std::filesystem::rename(weights.string() + ".tmp", weights);
     std::filesystem::rename(opt_path.string() + ".tmp", opt_path);
     nlohmann::json st = {{"category", category_name(o.category)}, {"module", o.module}, {"step", step},
-                         {"batch", o.batch}, {"learning_rate", o.learning_rate}, {"seed", o.seed},
+                         {"batch", o.batch}, {"learning_rate", o.learning_rate}, {"foreground_weight", o.foreground_weight}, {"seed", o.seed},
                          {"widths", bo.widths}, {"in_channels", bo.in_channels}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
                          {"heatmap_size", so.heatmap.rows}, {"profile_size", so.profile_size}, {"sigma", so.heatmap.sigma}};
     std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";
@@ -200,8 +206,9 @@ TrainSummary train(const TrainOptions& o) {
     const Batch b = queue.pop();
     const torch::Tensor x = inputs_of(b).to(device), y = targets_of(b).to(device);
     const auto [out, aux] = model->forward(x);
-    const torch::Tensor loss = torch::mse_loss(out, y);
-    const torch::Tensor aux_loss = torch::mse_loss(aux, torch::avg_pool2d(y, 2));
+    const torch::Tensor y2 = torch::avg_pool2d(y, 2);
+    const torch::Tensor loss = heatmap_loss(out, y, o.foreground_weight);
+    const torch::Tensor aux_loss = heatmap_loss(aux, y2, o.foreground_weight);
     optimizer.zero_grad();
     (loss + 0.5 * aux_loss).backward();
     optimizer.step();

@@ -18,6 +18,7 @@ struct TrainOptions {
   std::int64_t steps = 1000;           ///< total steps (a resumed run continues up to this)
   int batch = 8;
   double learning_rate = 5e-4;
+  double foreground_weight = 0;        ///< MSE weight 1 + w * target: stresses the Gaussians over the empty background
   std::uint64_t seed = 1;              ///< training shapes: seeds drawn from this run seed
   std::uint64_t validation_seed = 0x56414c;  ///< a different run seed: disjoint shapes
   int validation_shapes = 32;
