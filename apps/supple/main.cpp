@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   supple::cli::add_bench_command(app);
 #ifdef SUPPLE_HAVE_TORCH
   supple::cli::add_train_command(app);
+  supple::cli::add_extract_command(app);
 #endif
   try {
     app.parse(argc, argv);

@@ -78,5 +78,25 @@ if [ -f "$root/../shared/makehuman/base.obj" ]; then
   check "unknown category named" grep -q "dragon" "$tmp/stderr"
 fi
 
+# extract: end to end with (barely) trained models; clear errors without them
+if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/base.obj" ]; then
+  for m in locnet filter mounter; do
+    "$supple" train --category hand --module $m --steps 2 --batch 2 --validate-every 2 --validation-shapes 2 -q \
+      --makehuman "$root/../shared/makehuman" -o "$tmp/models/hand" > /dev/null 2>&1
+  done
+  "$supple" train --category hand --module eraser --steps 2 --batch 2 --validate-every 2 --validation-shapes 2 -q \
+    -o "$tmp/models/eraser" > /dev/null 2>&1
+  "$supple" extract "$root/examples/base_character.obj" --category hand --models "$tmp/models" -o "$tmp/skel.json" \
+    --rig "$tmp/skel.txt" > /dev/null 2>&1
+  check "extract exits 0" test $? -eq 0
+  check "extract writes joints" grep -q '"joints"' "$tmp/skel.json"
+  check "extract writes timing" grep -q '"embed"' "$tmp/skel.json"
+  check "extract writes a RigNet root" grep -q '^root ' "$tmp/skel.txt"
+  "$supple" extract "$root/examples/base_character.obj" --category body --models "$tmp/models" -o "$tmp/none.json" 2> "$tmp/stderr"
+  check "missing model fails" test $? -ne 0
+  check "missing model named" grep -q "locnet.pt" "$tmp/stderr"
+  check "missing model writes nothing" test ! -e "$tmp/none.json"
+fi
+
 echo "$passed passed, $failed failed"
 test $failed -eq 0

@@ -1,0 +1,106 @@
+#include "nn/torch_networks.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+#include "nn/backbone.h"
+
+namespace supple::nn {
+
+namespace {
+
+Backbone load_module(const std::filesystem::path& dir, const std::string& name, int in, int out) {
+  const auto weights = dir / (name + ".pt"), arch = dir / (name + ".json");
+  if (!std::filesystem::exists(weights)) throw InputError(weights.string(), "model file not found (train it with `supple train`)");
+  std::ifstream in_json(arch);
+  const nlohmann::json j = nlohmann::json::parse(in_json, nullptr, false);
+  if (j.is_discarded() || !j.contains("widths")) throw InputError(arch.string(), "missing or invalid model description");
+  BackboneOptions o;
+  o.in_channels = j.value("in_channels", in);
+  o.out_channels = j.value("out_channels", out);
+  o.widths = j["widths"].get<std::vector<int>>();
+  if (o.in_channels != in || o.out_channels != out)
+    throw InputError(arch.string(), "model has " + std::to_string(o.in_channels) + " -> " + std::to_string(o.out_channels) +
+                                        " channels, expected " + std::to_string(in) + " -> " + std::to_string(out));
+  Backbone m(o);
+  try {
+    torch::load(m, weights.string());
+  } catch (const c10::Error& e) {
+    throw InputError(weights.string(), "cannot load model: " + std::string(e.what()).substr(0, 200));
+  }
+  m->eval();
+  to_channels_last(*m);
+  return m;
+}
+
+torch::Tensor to_tensor(const std::vector<std::vector<const ImageStack*>>& rows) {
+  // rows[i] lists the stacks concatenated along channels for batch entry i
+  int channels = 0;
+  for (const ImageStack* s : rows[0]) channels += s->channels;
+  const int H = rows[0][0]->rows, W = rows[0][0]->cols;
+  torch::Tensor t = torch::empty({long(rows.size()), channels, H, W});
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    float* dst = t[long(i)].data_ptr<float>();
+    for (const ImageStack* s : rows[i]) dst = std::copy(s->data.begin(), s->data.end(), dst);
+  }
+  return t.contiguous(torch::MemoryFormat::ChannelsLast);
+}
+
+std::vector<ImageStack> from_tensor(const torch::Tensor& t) {
+  const torch::Tensor c = t.to(torch::kCPU).contiguous();
+  std::vector<ImageStack> out;
+  for (long i = 0; i < c.size(0); ++i) {
+    ImageStack s(int(c.size(1)), int(c.size(2)), int(c.size(3)));
+    std::memcpy(s.data.data(), c[i].data_ptr<float>(), s.data.size() * sizeof(float));
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace
+
+struct TorchAssemblyNetworks::Impl {
+  torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
+  Backbone locnet{nullptr}, eraser{nullptr}, filter{nullptr}, mounter{nullptr};
+  std::vector<ImageStack> run(Backbone& m, const std::vector<std::vector<const ImageStack*>>& rows) {
+    torch::NoGradGuard g;
+    return from_tensor(m->forward(to_tensor(rows).to(device)).first);
+  }
+};
+
+TorchAssemblyNetworks::TorchAssemblyNetworks(const std::filesystem::path& dir, const std::filesystem::path& eraser_dir,
+                                             const CategoryLayout& layout)
+    : impl_(std::make_unique<Impl>()) {
+  const int B = layout.num_branches();
+  impl_->locnet = load_module(dir, "locnet", 3, 3 * B);
+  impl_->filter = load_module(dir, "filter", 9, 3);
+  impl_->mounter = load_module(dir, "mounter", 3 * B, 3);
+  impl_->eraser = load_module(eraser_dir, "eraser", 6, 3);
+  for (Backbone* m : {&impl_->locnet, &impl_->filter, &impl_->mounter, &impl_->eraser}) (*m)->to(impl_->device);
+}
+
+TorchAssemblyNetworks::~TorchAssemblyNetworks() = default;
+
+ImageStack TorchAssemblyNetworks::locate(const ImageStack& profile) { return impl_->run(impl_->locnet, {{&profile}})[0]; }
+
+std::vector<ImageStack> TorchAssemblyNetworks::erase(const std::vector<ImageStack>& joint, const std::vector<ImageStack>& rem) {
+  std::vector<std::vector<const ImageStack*>> rows;
+  for (std::size_t b = 0; b < joint.size(); ++b) rows.push_back({&joint[b], &rem[b]});
+  return impl_->run(impl_->eraser, rows);
+}
+
+std::vector<ImageStack> TorchAssemblyNetworks::filter(const std::vector<ImageStack>& prev, const std::vector<ImageStack>& rem,
+                                                      const ImageStack& profile) {
+  std::vector<std::vector<const ImageStack*>> rows;
+  for (std::size_t b = 0; b < prev.size(); ++b) rows.push_back({&prev[b], &rem[b], &profile});
+  return impl_->run(impl_->filter, rows);
+}
+
+ImageStack TorchAssemblyNetworks::mount(int, const ImageStack& own, const std::vector<ImageStack>& others) {
+  std::vector<const ImageStack*> row = {&own};
+  for (const ImageStack& o : others) row.push_back(&o);
+  return impl_->run(impl_->mounter, {row})[0];
+}
+
+}  // namespace supple::nn

@@ -1,0 +1,32 @@
+#pragma once
+// The trained modules behind the AssemblyNetworks interface: loads <module>.pt with its
+// <module>.json (architecture) from model directories written by `supple train`, and runs them
+// on the CPU (or CUDA when present) in inference mode.
+#include <filesystem>
+#include <memory>
+
+#include "category/category_layout.h"
+#include "skeleton/skeleton_assembly.h"
+
+namespace supple::nn {
+
+class TorchAssemblyNetworks : public AssemblyNetworks {
+ public:
+  /// category_dir holds locnet, filter and mounter; eraser_dir holds the universal eraser.
+  /// Throws InputError naming the first missing or unreadable model file.
+  TorchAssemblyNetworks(const std::filesystem::path& category_dir, const std::filesystem::path& eraser_dir,
+                        const CategoryLayout& layout);
+  ~TorchAssemblyNetworks() override;
+
+  ImageStack locate(const ImageStack& profile) override;
+  std::vector<ImageStack> erase(const std::vector<ImageStack>& joint, const std::vector<ImageStack>& remaining) override;
+  std::vector<ImageStack> filter(const std::vector<ImageStack>& previous, const std::vector<ImageStack>& remaining,
+                                 const ImageStack& profile) override;
+  ImageStack mount(int branch, const ImageStack& branch_map_plus_profile, const std::vector<ImageStack>& others) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace supple::nn
