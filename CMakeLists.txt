@@ -57,8 +57,8 @@ target_link_libraries(supple_heatmap PUBLIC supple_core)
 add_library(supple_metrics src/metrics/skeleton_metrics.cpp)
 target_link_libraries(supple_metrics PUBLIC supple_core)
 
-add_library(supple_skeleton src/skeleton/skeleton_assembly.cpp)
-target_link_libraries(supple_skeleton PUBLIC supple_heatmap supple_category)
+add_library(supple_skeleton src/skeleton/skeleton_assembly.cpp src/skeleton/extract_pipeline.cpp)
+target_link_libraries(supple_skeleton PUBLIC supple_heatmap supple_category supple_profile)
 
 add_library(supple_category src/category/category_layout.cpp)
 target_link_libraries(supple_category PUBLIC supple_core)
@@ -97,8 +97,9 @@ target_link_libraries(supple PRIVATE supple_io supple_geometry supple_profile su
   CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 set_target_properties(supple PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 if(Torch_FOUND)
-  target_sources(supple PRIVATE apps/supple/train_command.cpp apps/supple/extract_command.cpp)
-  target_link_libraries(supple PRIVATE supple_train)
+  target_sources(supple PRIVATE apps/supple/train_command.cpp apps/supple/extract_command.cpp
+    apps/supple/eval_command.cpp)
+  target_link_libraries(supple PRIVATE supple_train supple_metrics)
   target_compile_definitions(supple PRIVATE SUPPLE_HAVE_TORCH)
 endif()
 

@@ -12,6 +12,7 @@ void add_generate_command(CLI::App& app);
 #ifdef SUPPLE_HAVE_TORCH
 void add_train_command(CLI::App& app);
 void add_extract_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 #endif
 
 }  // namespace supple::cli

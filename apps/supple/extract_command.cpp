@@ -8,12 +8,10 @@
 #include <sstream>
 
 #include "commands.h"
-#include "geometry/canonical_frame.h"
 #include "io/atomic_output.h"
 #include "io/mesh_reader.h"
 #include "nn/torch_networks.h"
-#include "profile/spherical_profile.h"
-#include "train/training_sample.h"
+#include "skeleton/extract_pipeline.h"
 
 namespace supple::cli {
 
@@ -43,25 +41,21 @@ void run_extract(const ExtractArgs& a) {
 
   const auto t0 = clock::now();
   const Mesh mesh = read_mesh(a.input);
-  const auto t1 = clock::now();
-  const CanonicalFrame frame = estimate_canonical_frame(mesh);
-  const ImageStack profile = average_pool(convert_to_profile(to_canonical(mesh, frame)), 2);
-  const auto t2 = clock::now();
-  Skeleton s = assemble_skeleton(profile, layout, nets);
-  for (Joint& j : s.joints) j.pos = frame.to_input(j.pos);
-  const auto t3 = clock::now();
+  const double load_ms = ms(clock::now() - t0);
+  const ExtractResult r = extract_skeleton(mesh, layout, nets);
+  const Skeleton& s = r.skeleton;
 
   nlohmann::json j = {{"category", a.category}, {"input", a.input}, {"joints", nlohmann::json::array()}};
   for (const Joint& jt : s.joints)
     j["joints"].push_back({{"name", jt.name}, {"parent", jt.parent}, {"pos", {jt.pos.x(), jt.pos.y(), jt.pos.z()}},
                            {"confidence", jt.confidence}});
-  j["timing_ms"] = {{"load", ms(t1 - t0)}, {"convert", ms(t2 - t1)}, {"embed", ms(t3 - t2)}};
+  j["timing_ms"] = {{"load", load_ms}, {"convert", r.convert_ms}, {"embed", r.embed_ms}};
   AtomicOutput out;
   out.add(a.output, j.dump(2) + "\n");
   if (!a.rig.empty()) out.add(a.rig, rignet_text(s));
   out.commit();
-  std::cout << a.input << ": " << s.joints.size() << " joints -> " << a.output << " (load " << ms(t1 - t0) << " ms, convert "
-            << ms(t2 - t1) << " ms, embed " << ms(t3 - t2) << " ms)\n";
+  std::cout << a.input << ": " << s.joints.size() << " joints -> " << a.output << " (load " << load_ms << " ms, convert "
+            << r.convert_ms << " ms, embed " << r.embed_ms << " ms)\n";
 }
 }  // namespace
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
 #ifdef SUPPLE_HAVE_TORCH
   supple::cli::add_train_command(app);
   supple::cli::add_extract_command(app);
+  supple::cli::add_eval_command(app);
 #endif
   try {
     app.parse(argc, argv);

@@ -101,6 +101,50 @@ std::vector<double> cdj_distal_weights(int n, int root, const std::vector<std::v
   return w;
 }
 
+std::vector<double> tree_distal_weights(const Skeleton& s) {
+  const int n = int(s.joints.size());
+  std::vector<int> children(n, 0);
+  for (const Joint& j : s.joints)
+    if (j.parent >= 0) ++children[j.parent];
+  std::vector<std::vector<int>> chains;
+  std::vector<int> chain_of(n, -1);
+  // joints are visited parent-first only if parents precede children; walk up instead
+  for (int j = 0; j < n; ++j) {
+    if (s.joints[j].parent < 0) continue;
+    const int p = s.joints[j].parent;
+    const bool starts = s.joints[p].parent < 0 || children[p] != 1;
+    if (!starts) continue;
+    std::vector<int> chain = {j};
+    for (int cur = j; children[cur] == 1;) {
+      int next = -1;
+      for (int k = 0; k < n; ++k)
+        if (s.joints[k].parent == cur) next = k;
+      chain.push_back(next);
+      cur = next;
+    }
+    chains.push_back(chain);
+  }
+  int root = -1;
+  for (int j = 0; j < n; ++j)
+    if (s.joints[j].parent < 0) root = j;
+  return cdj_distal_weights(n, root, chains);
+}
+
+Skeleton weighted_joints(const Skeleton& s) {
+  Skeleton out;
+  out.category = s.category;
+  std::vector<int> index(s.joints.size(), -1);
+  for (std::size_t j = 0; j < s.joints.size(); ++j)
+    if (s.joints[j].weighted) index[j] = int(out.joints.size()), out.joints.push_back(s.joints[j]);
+  for (std::size_t j = 0; j < s.joints.size(); ++j) {
+    if (index[j] < 0) continue;
+    int p = s.joints[j].parent, steps = 0;
+    while (p >= 0 && index[p] < 0 && steps++ <= int(s.joints.size())) p = s.joints[p].parent;
+    out.joints[index[j]].parent = p >= 0 ? index[p] : -1;
+  }
+  return out;
+}
+
 std::vector<int> hungarian_assignment(const std::vector<double>& cost, int rows, int cols) {
   SUPPLE_CHECK(rows >= 0 && cols >= 0 && cost.size() == std::size_t(rows) * cols, "hungarian_assignment: bad matrix");
   if (rows == 0 || cols == 0) return std::vector<int>(rows, -1);

@@ -20,6 +20,14 @@ double chamfer_joint_distance(const std::vector<Vec3>& predicted, const std::vec
 /// branch's joint indices proximal to distal; joints in no branch other than the root weigh 1.
 std::vector<double> cdj_distal_weights(int num_joints, int root, const std::vector<std::vector<int>>& branches);
 
+/// CDJ-d weights of any tree: it is cut into chains from each branching joint (or the root) to
+/// the next branching joint or leaf; a chain's k-th joint of n weighs k / n, the root 1 / (the
+/// longest chain). For the category layouts this matches their branch split.
+std::vector<double> tree_distal_weights(const Skeleton& skeleton);
+
+/// The joints with weighted = true, parents re-linked to the nearest weighted ancestor.
+Skeleton weighted_joints(const Skeleton& skeleton);
+
 /// Minimum-cost perfect matching of the smaller set into the larger one (Hungarian algorithm,
 /// O(n^3)); returns for each row the matched column, or -1. cost is rows x cols, row-major.
 std::vector<int> hungarian_assignment(const std::vector<double>& cost, int rows, int cols);

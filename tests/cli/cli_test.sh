@@ -92,6 +92,12 @@ if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/ba
   check "extract writes joints" grep -q '"joints"' "$tmp/skel.json"
   check "extract writes timing" grep -q '"embed"' "$tmp/skel.json"
   check "extract writes a RigNet root" grep -q '^root ' "$tmp/skel.txt"
+  # eval: a tiny run on generated hands with ground truth
+  "$supple" generate --category hand --count 2 --seed 99 -o "$tmp/evaldata" --makehuman "$root/../shared/makehuman" -q
+  "$supple" eval --category hand --data "$tmp/evaldata" --models "$tmp/models" --json --csv "$tmp/eval.csv" > "$tmp/eval.json" 2>/dev/null
+  check "eval exits 0" test $? -eq 0
+  check "eval summary" grep -q '"cdj_mean"' "$tmp/eval.json"
+  check "eval per-mesh csv" test "$(wc -l < "$tmp/eval.csv")" -eq 3
   "$supple" extract "$root/examples/base_character.obj" --category body --models "$tmp/models" -o "$tmp/none.json" 2> "$tmp/stderr"
   check "missing model fails" test $? -ne 0
   check "missing model named" grep -q "locnet.pt" "$tmp/stderr"

@@ -33,6 +33,22 @@ TEST(SkeletonMetrics, DistalWeights) {
   EXPECT_DOUBLE_EQ(w[4], 1.0);
 }
 
+TEST(SkeletonMetrics, TreeWeightsAndWeightedJoints) {
+  // root 0 with chains 1-2-3 and 4
+  const Skeleton t = tree({-1, 0, 1, 2, 0});
+  const auto w = tree_distal_weights(t);
+  EXPECT_DOUBLE_EQ(w[0], 1.0 / 3);
+  EXPECT_DOUBLE_EQ(w[1], 1.0 / 3);
+  EXPECT_DOUBLE_EQ(w[3], 1.0);
+  EXPECT_DOUBLE_EQ(w[4], 1.0);
+  Skeleton u = t;
+  u.joints[1].weighted = false;  // joint 2 re-links to the root
+  const Skeleton v = weighted_joints(u);
+  ASSERT_EQ(v.joints.size(), 4u);
+  EXPECT_EQ(v.joints[1].parent, 0);
+  EXPECT_EQ(v.joints[2].parent, 1);
+}
+
 TEST(SkeletonMetrics, HungarianMatchesBruteForce) {
   Random rng(3);
   for (auto [r, c] : {std::pair{5, 5}, {4, 6}, {6, 3}, {1, 4}}) {

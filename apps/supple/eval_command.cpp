@@ -1,0 +1,152 @@
+// supple eval --category C --data DIR: extraction on every mesh with a ground-truth skeleton,
+// per-mesh CSV, summary table (and JSON). A mesh that fails is counted and named; the run goes on.
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <numeric>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.h"
+#include "geometry/triangle_distance.h"
+#include "io/atomic_output.h"
+#include "io/mesh_reader.h"
+#include "io/skeleton_json.h"
+#include "mesh_inputs.h"
+#include "metrics/skeleton_metrics.h"
+#include "nn/torch_networks.h"
+#include "progress_bar.h"
+#include "skeleton/extract_pipeline.h"
+
+namespace supple::cli {
+
+namespace {
+struct EvalArgs {
+  std::string category, data, models = "models", report, csv = "eval.csv";
+  bool json = false;
+};
+
+struct Row {
+  std::string name;
+  std::size_t vertices = 0;
+  int predicted = 0, truth = 0, ted = 0;
+  double cdj = 0, cdj_d = 0, iou = 0, convert_ms = 0, embed_ms = 0;
+};
+
+/// A ground-truth skeleton for a mesh: <stem>.json beside it, or skeleton.json in its folder.
+std::filesystem::path truth_of(const std::filesystem::path& mesh) {
+  auto p = mesh;
+  p.replace_extension(".json");
+  if (std::filesystem::exists(p)) return p;
+  return mesh.parent_path() / "skeleton.json";
+}
+
+bool same_category(const std::string& truth, const std::string& wanted) {
+  if (truth.empty()) return true;
+  if (wanted == "body") return truth.rfind("human", 0) == 0 || truth == "body";
+  return truth == wanted;
+}
+
+double mean(const std::vector<double>& v) { return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size(); }
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void run_eval(const EvalArgs& a) {
+  const Category category = parse_category(a.category);
+  const CategoryLayout layout = category_layout(category);
+  torch::set_num_threads(2);
+  nn::TorchAssemblyNetworks nets(std::filesystem::path(a.models) / a.category, std::filesystem::path(a.models) / "eraser", layout);
+  std::vector<std::filesystem::path> meshes;
+  for (const auto& m : collect_mesh_files({a.data}))
+    if (std::filesystem::exists(truth_of(m))) meshes.push_back(m);
+  if (meshes.empty()) throw InputError(a.data, "no meshes with ground-truth skeletons");
+
+  std::vector<Row> rows;
+  std::vector<std::string> failures;
+  ProgressBar bar("eval " + a.category, meshes.size(), !a.json);
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    bar.update(k);
+    try {
+      Skeleton truth = read_skeleton_json(truth_of(meshes[k]));
+      if (!same_category(truth.category, a.category)) continue;
+      truth = weighted_joints(truth);
+      const Mesh mesh = read_mesh(meshes[k]);
+      const ExtractResult r = extract_skeleton(mesh, layout, nets);
+      // metrics in the canonical unit ball of the input mesh
+      const Mesh canonical = to_canonical(mesh, r.frame);
+      std::vector<Vec3> p, g;
+      std::vector<double> thr;
+      for (const Joint& j : r.skeleton.joints) p.push_back(r.frame.to_canonical(j.pos));
+      for (const Joint& j : truth.joints) {
+        g.push_back(r.frame.to_canonical(j.pos));
+        thr.push_back(distance_to_mesh_brute_force(g.back(), canonical));
+      }
+      Row row;
+      row.name = mesh_display_name(meshes[k]);
+      row.vertices = mesh.num_vertices();
+      row.predicted = int(p.size());
+      row.truth = int(g.size());
+      row.cdj = chamfer_joint_distance(p, g);
+      row.cdj_d = chamfer_joint_distance(p, g, tree_distal_weights(r.skeleton), tree_distal_weights(truth));
+      row.iou = 100 * joint_iou(p, g, thr);
+      row.ted = tree_edit_distance(r.skeleton, truth);
+      row.convert_ms = r.convert_ms;
+      row.embed_ms = r.embed_ms;
+      rows.push_back(row);
+    } catch (const Error& e) {
+      failures.push_back(mesh_display_name(meshes[k]) + ": " + e.what());
+    }
+  }
+  bar.update(meshes.size());
+
+  std::ostringstream csv;
+  csv << "mesh,vertices,predicted_joints,true_joints,cdj,cdj_d,iou,ted,convert_ms,embed_ms\n";
+  for (const Row& r : rows)
+    csv << r.name << "," << r.vertices << "," << r.predicted << "," << r.truth << "," << r.cdj << "," << r.cdj_d << ","
+        << r.iou << "," << r.ted << "," << r.convert_ms << "," << r.embed_ms << "\n";
+  std::vector<double> cdj, cdjd, iou, ted, pj, tj, cv, em;
+  for (const Row& r : rows) {
+    cdj.push_back(r.cdj), cdjd.push_back(r.cdj_d), iou.push_back(r.iou), ted.push_back(r.ted);
+    pj.push_back(r.predicted), tj.push_back(r.truth), cv.push_back(r.convert_ms), em.push_back(r.embed_ms);
+  }
+  const nlohmann::json summary = {{"category", a.category}, {"meshes", rows.size()}, {"failures", failures.size()},
+                                  {"cdj_mean", mean(cdj)}, {"cdj_median", median(cdj)}, {"cdj_d_mean", mean(cdjd)},
+                                  {"iou_mean", mean(iou)}, {"iou_median", median(iou)}, {"ted_mean", mean(ted)},
+                                  {"predicted_joints_mean", mean(pj)}, {"true_joints_mean", mean(tj)},
+                                  {"convert_ms_mean", mean(cv)}, {"embed_ms_mean", mean(em)}};
+  std::ostringstream table;
+  table << std::fixed << std::setprecision(2) << "| metric | mean | median |\n|---|---|---|\n"
+        << "| CDJ | " << mean(cdj) << " | " << median(cdj) << " |\n| CDJ-d | " << mean(cdjd) << " | " << median(cdjd) << " |\n"
+        << "| IoU % | " << mean(iou) << " | " << median(iou) << " |\n| TED | " << mean(ted) << " | " << median(ted) << " |\n"
+        << "| joints predicted / true | " << mean(pj) << " / " << mean(tj) << " | |\n"
+        << "| convert / embed ms | " << mean(cv) << " / " << mean(em) << " | |\n"
+        << "\n" << rows.size() << " meshes evaluated, " << failures.size() << " failed\n";
+  for (const std::string& f : failures) table << "- failed: " << f << "\n";
+  AtomicOutput out;
+  out.add(a.csv, csv.str());
+  if (!a.report.empty()) out.add(a.report, "# supple eval: " + a.category + " on " + a.data + "\n\n" + table.str());
+  out.commit();
+  if (a.json) std::cout << summary.dump() << std::endl;
+  else std::cout << table.str();
+}
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto a = std::make_shared<EvalArgs>();
+  CLI::App* cmd = app.add_subcommand("eval", "extract and score skeletons on meshes with ground truth (CDJ, CDJ-d, IoU, TED)");
+  cmd->add_option("--category", a->category, "body | hand | quadruped")->required();
+  cmd->add_option("--data", a->data, "directory of meshes with <stem>.json or skeleton.json beside them")->required();
+  cmd->add_option("--models", a->models, "model directory");
+  cmd->add_option("-o,--report", a->report, "markdown report");
+  cmd->add_option("--csv", a->csv, "per-mesh CSV");
+  cmd->add_flag("--json", a->json, "print the summary as one JSON object");
+  cmd->callback([a] { run_eval(*a); });
+}
+
+}  // namespace supple::cli

@@ -1,0 +1,22 @@
+#pragma once
+// Mesh -> skeleton in the mesh's own coordinates: canonicalize, convert to P_rsc (Ha = Wa =
+// 2 Hb), pool to the heatmap size, assemble with the given networks, map back. Times each stage.
+#include "category/category_layout.h"
+#include "core/mesh.h"
+#include "core/skeleton.h"
+#include "geometry/canonical_frame.h"
+#include "skeleton/skeleton_assembly.h"
+
+namespace supple {
+
+struct ExtractResult {
+  Skeleton skeleton;        ///< input coordinates
+  CanonicalFrame frame;     ///< the mesh's canonical frame
+  double convert_ms = 0;    ///< canonicalization and conversion
+  double embed_ms = 0;      ///< networks and assembly
+};
+
+ExtractResult extract_skeleton(const Mesh& mesh, const CategoryLayout& layout, AssemblyNetworks& nets,
+                               const AssemblyOptions& options = {});
+
+}  // namespace supple
