@@ -98,7 +98,7 @@ target_link_libraries(supple PRIVATE supple_io supple_geometry supple_profile su
 set_target_properties(supple PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 if(Torch_FOUND)
   target_sources(supple PRIVATE apps/supple/train_command.cpp apps/supple/extract_command.cpp
-    apps/supple/eval_command.cpp)
+    apps/supple/eval_command.cpp apps/supple/bench_nn_command.cpp)
   target_link_libraries(supple PRIVATE supple_train supple_metrics)
   target_compile_definitions(supple PRIVATE SUPPLE_HAVE_TORCH)
 endif()

@@ -13,6 +13,7 @@ void add_generate_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_extract_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_bench_nn_command(CLI::App& app);  ///< after add_bench_command
 #endif
 
 }  // namespace supple::cli

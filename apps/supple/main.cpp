@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   supple::cli::add_train_command(app);
   supple::cli::add_extract_command(app);
   supple::cli::add_eval_command(app);
+  supple::cli::add_bench_nn_command(app);
 #endif
   try {
     app.parse(argc, argv);
