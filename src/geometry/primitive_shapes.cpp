@@ -102,4 +102,18 @@ void append_mesh(Mesh& a, const Mesh& b) {
   for (const Triangle& t : b.faces) a.faces.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }
 
+Mesh compact_mesh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces) {
+  std::vector<int> map(vertices.size(), -1);
+  Mesh m;
+  for (const Triangle& t : faces) {
+    Triangle u;
+    for (int k = 0; k < 3; ++k) {
+      if (map[t[k]] < 0) map[t[k]] = int(m.vertices.size()), m.vertices.push_back(vertices[t[k]]);
+      u[k] = map[t[k]];
+    }
+    m.faces.push_back(u);
+  }
+  return m;
+}
+
 }  // namespace supple

@@ -1,5 +1,6 @@
 #pragma once
-// Closed triangle meshes built in code, for tests, benchmarks and as generator parts.
+// Closed triangle meshes built in code, for tests, benchmarks and as generator parts, and two
+// mesh utilities (appending, compaction).
 #include "core/mesh.h"
 
 namespace supple {
@@ -25,5 +26,8 @@ Mesh make_cylinder(const CylinderOptions& options);
 
 /// Appends b's vertices and faces to a.
 void append_mesh(Mesh& a, const Mesh& b);
+
+/// The given faces and only the vertices they use, renumbered in order of first use.
+Mesh compact_mesh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces);
 
 }  // namespace supple

@@ -22,6 +22,26 @@ double directed(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const st
   return wsum > 0 ? sum / wsum : 0.0;
 }
 
+/// Joints of a forest in post-order (iterative: no recursion depth controlled by input).
+std::vector<int> post_order(const std::vector<std::vector<int>>& children, const std::vector<int>& roots) {
+  std::vector<int> post;
+  std::vector<std::pair<int, std::size_t>> stack;
+  for (int r : roots) {
+    stack.push_back({r, 0});
+    while (!stack.empty()) {
+      auto& [v, k] = stack.back();
+      if (k < children[v].size()) {
+        const int c = children[v][k++];
+        stack.push_back({c, 0});
+      } else {
+        post.push_back(v);
+        stack.pop_back();
+      }
+    }
+  }
+  return post;
+}
+
 /// Postorder numbering of a skeleton with children in canonical order.
 struct OrderedTree {
   std::vector<int> leftmost;  // l(i) for postorder index i
@@ -32,50 +52,20 @@ struct OrderedTree {
     std::vector<int> roots;
     for (int j = 0; j < n; ++j) (s.joints[j].parent < 0 ? roots : children[s.joints[j].parent]).push_back(j);
     std::vector<int> subtree(n, 1);
-    // iterative post-order (no recursion depth controlled by input) for the subtree sizes
-    std::vector<int> post;
-    post.reserve(n);
-    {
-      std::vector<std::pair<int, std::size_t>> stack;
-      for (int r : roots) {
-        stack.push_back({r, 0});
-        while (!stack.empty()) {
-          auto& [v, k] = stack.back();
-          if (k < children[v].size()) {
-            const int c = children[v][k++];
-            stack.push_back({c, 0});
-          } else {
-            post.push_back(v);
-            stack.pop_back();
-          }
-        }
-      }
-    }
-    for (int v : post)
+    for (int v : post_order(children, roots))
       for (int c : children[v]) subtree[v] += subtree[c];
-    for (auto& ch : children)
-      std::sort(ch.begin(), ch.end(), [&](int x, int y) { return subtree[x] != subtree[y] ? subtree[x] > subtree[y] : x < y; });
-    std::sort(roots.begin(), roots.end(), [&](int x, int y) { return subtree[x] != subtree[y] ? subtree[x] > subtree[y] : x < y; });
+    const auto canonical = [&](int x, int y) { return subtree[x] != subtree[y] ? subtree[x] > subtree[y] : x < y; };
+    for (auto& ch : children) std::sort(ch.begin(), ch.end(), canonical);
+    std::sort(roots.begin(), roots.end(), canonical);
     // a forest is treated as children of a virtual root
     size = n + 1;
     leftmost.assign(size, 0);
-    int counter = 0;
     std::vector<int> index(n);
-    std::vector<std::pair<int, std::size_t>> stack;
-    for (int r : roots) {
-      stack.push_back({r, 0});
-      while (!stack.empty()) {
-        auto& [v, k] = stack.back();
-        if (k < children[v].size()) {
-          const int c = children[v][k++];
-          stack.push_back({c, 0});
-        } else {
-          index[v] = counter;
-          leftmost[counter] = children[v].empty() ? counter : leftmost[index[children[v][0]]];
-          ++counter;
-          stack.pop_back();
-        }
-      }
+    int counter = 0;
+    for (int v : post_order(children, roots)) {
+      index[v] = counter;
+      leftmost[counter] = children[v].empty() ? counter : leftmost[index[children[v][0]]];
+      ++counter;
     }
     leftmost[n] = roots.empty() ? n : leftmost[index[roots[0]]];
   }

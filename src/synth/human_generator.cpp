@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/random.h"
+#include "geometry/primitive_shapes.h"
 
 namespace supple {
 
@@ -18,21 +19,6 @@ Mat3 euler(double x, double y, double z) {  // degrees; twist about y, then flex
   return (Eigen::AngleAxisd(z * kDeg, Vec3::UnitZ()) * Eigen::AngleAxisd(x * kDeg, Vec3::UnitX()) *
           Eigen::AngleAxisd(y * kDeg, Vec3::UnitY()))
       .toRotationMatrix();
-}
-
-/// Keeps the faces and the vertices they use, renumbered.
-Mesh compact(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces) {
-  std::vector<int> map(vertices.size(), -1);
-  Mesh m;
-  for (const Triangle& t : faces) {
-    Triangle u;
-    for (int k = 0; k < 3; ++k) {
-      if (map[t[k]] < 0) map[t[k]] = int(m.vertices.size()), m.vertices.push_back(vertices[t[k]]);
-      u[k] = map[t[k]];
-    }
-    m.faces.push_back(u);
-  }
-  return m;
 }
 
 MacroShape sample_macro(Random& rng) {
@@ -128,7 +114,7 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
 
   GeneratedShape s;
   s.category = Category::body;
-  s.mesh = compact(posed, model_.body_faces());
+  s.mesh = compact_mesh(posed, model_.body_faces());
   for (Vec3& v : s.mesh.vertices) v *= kDecimetre;
   const CategoryLayout layout = category_layout(Category::body);
   for (int j = 0; j < layout.num_joints(); ++j) {
@@ -182,7 +168,7 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
     if (w[t[0]] >= 0.5 && w[t[1]] >= 0.5 && w[t[2]] >= 0.5) faces.push_back(t);
   GeneratedShape s;
   s.category = Category::hand;
-  s.mesh = compact(posed, faces);
+  s.mesh = compact_mesh(posed, faces);
   const CategoryLayout layout = category_layout(Category::hand);
   s.skeleton.category = "hand";
   const Affine& wt = tr[model_.bone("wrist.L")];

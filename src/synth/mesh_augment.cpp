@@ -23,20 +23,7 @@ double diagonal(const Mesh& m) {
   return (hi - lo).norm();
 }
 
-/// Drops unused vertices and renumbers.
-Mesh compact(const Mesh& m) {
-  std::vector<int> map(m.num_vertices(), -1);
-  Mesh out;
-  for (const Triangle& t : m.faces) {
-    Triangle u;
-    for (int k = 0; k < 3; ++k) {
-      if (map[t[k]] < 0) map[t[k]] = int(out.vertices.size()), out.vertices.push_back(m.vertices[t[k]]);
-      u[k] = map[t[k]];
-    }
-    out.faces.push_back(u);
-  }
-  return out;
-}
+Mesh compact(const Mesh& m) { return compact_mesh(m.vertices, m.faces); }
 
 using Edge = std::pair<int, int>;
 Edge edge(int a, int b) { return a < b ? Edge(a, b) : Edge(b, a); }
