@@ -55,10 +55,13 @@ void add_bench_nn_command(CLI::App& app) {
         std::cout << std::left << std::setw(11) << category_name(c) << std::setw(9) << mods[k].name << std::right
                   << std::fixed << std::setprecision(1) << std::setw(12) << t[k][0] << std::setw(12) << t[k][1] << "\n";
       }
-      // locnet once, T rounds of eraser + filter on all B branches, B mounter calls
-      const double embed = t[0][0] + T * (t[1][1] + t[2][1]) + B * t[3][0];
+      // locnet once, T rounds of eraser + filter on all B branches, B mounter calls; batched, or
+      // one branch at a time as extract runs on the CPU
+      const double batched = t[0][0] + T * (t[1][1] + t[2][1]) + B * t[3][0];
+      const double single = t[0][0] + T * B * (t[1][0] + t[2][0]) + B * t[3][0];
       std::cout << std::left << std::setw(11) << category_name(c) << "embed estimate (T = " << T << ", B = " << B
-                << "): " << std::fixed << std::setprecision(0) << embed << " ms\n";
+                << "): batched " << std::fixed << std::setprecision(0) << batched << " ms, one at a time " << single
+                << " ms\n";
     }
   });
 }

@@ -63,9 +63,14 @@ std::vector<ImageStack> from_tensor(const torch::Tensor& t) {
 struct TorchAssemblyNetworks::Impl {
   torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
   Backbone locnet{nullptr}, eraser{nullptr}, filter{nullptr}, mounter{nullptr};
+  /// One forward pass per entry: on this project's CPU a batch of B costs 10-20x a single pass
+  /// (`supple bench nn`), so entries run one at a time there; CUDA takes the whole batch.
   std::vector<ImageStack> run(Backbone& m, const std::vector<std::vector<const ImageStack*>>& rows) {
     torch::NoGradGuard g;
-    return from_tensor(m->forward(to_tensor(rows).to(device)).first);
+    if (device.is_cuda()) return from_tensor(m->forward(to_tensor(rows).to(device)).first);
+    std::vector<ImageStack> out;
+    for (const auto& row : rows) out.push_back(std::move(from_tensor(m->forward(to_tensor({row})).first)[0]));
+    return out;
   }
 };
 
