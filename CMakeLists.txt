@@ -48,7 +48,8 @@ add_library(supple_profile
   src/profile/profile_inverse.cpp
   src/profile/cartesian_profile.cpp
   src/profile/coverage.cpp
-  src/profile/profile_noise.cpp)
+  src/profile/profile_noise.cpp
+  src/profile/image_pooling.cpp)
 target_link_libraries(supple_profile PUBLIC supple_geometry PRIVATE TBB::tbb)
 
 add_library(supple_heatmap src/heatmap/joint_heatmap.cpp)

@@ -2,19 +2,10 @@
 
 #include <chrono>
 
+#include "profile/image_pooling.h"
 #include "profile/spherical_profile.h"
 
 namespace supple {
-
-namespace {
-ImageStack pool2(const ImageStack& im) {
-  ImageStack out(im.channels, im.rows / 2, im.cols / 2);
-  for (int c = 0; c < im.channels; ++c)
-    for (int i = 0; i < out.rows * 2; ++i)
-      for (int j = 0; j < out.cols * 2; ++j) out.at(c, i / 2, j / 2) += 0.25f * im.at(c, i, j);
-  return out;
-}
-}  // namespace
 
 ExtractResult extract_skeleton(const Mesh& mesh, const CategoryLayout& layout, AssemblyNetworks& nets,
                                const AssemblyOptions& options) {
@@ -23,7 +14,7 @@ ExtractResult extract_skeleton(const Mesh& mesh, const CategoryLayout& layout, A
   const auto t0 = clock::now();
   ExtractResult r;
   r.frame = estimate_canonical_frame(mesh);
-  const ImageStack profile = pool2(convert_to_profile(to_canonical(mesh, r.frame)));
+  const ImageStack profile = average_pool(convert_to_profile(to_canonical(mesh, r.frame)), 2);
   const auto t1 = clock::now();
   r.skeleton = assemble_skeleton(profile, layout, nets, options);
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);

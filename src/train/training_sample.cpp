@@ -6,6 +6,7 @@
 #include "core/errors.h"
 #include "core/random.h"
 #include "geometry/canonical_frame.h"
+#include "profile/image_pooling.h"
 #include "profile/profile_noise.h"
 #include "profile/spherical_profile.h"
 #include "synth/mesh_augment.h"
@@ -99,16 +100,6 @@ int module_input_channels(Module m, const CategoryLayout& l) {
   return m == Module::locnet ? 3 : m == Module::eraser ? 6 : m == Module::filter ? 9 : 3 * l.num_branches();
 }
 int module_output_channels(Module m, const CategoryLayout& l) { return m == Module::locnet ? 3 * l.num_branches() : 3; }
-
-ImageStack average_pool(const ImageStack& im, int k) {
-  SUPPLE_CHECK(k >= 1 && im.rows % k == 0 && im.cols % k == 0, "average_pool: size must divide by the factor");
-  if (k == 1) return im;
-  ImageStack out(im.channels, im.rows / k, im.cols / k);
-  for (int c = 0; c < im.channels; ++c)
-    for (int i = 0; i < im.rows; ++i)
-      for (int j = 0; j < im.cols; ++j) out.at(c, i / k, j / k) += im.at(c, i, j) / float(k * k);
-  return out;
-}
 
 ImageStack branch_root_heatmaps(const std::vector<Spherical>& joints, const CategoryLayout& layout,
                                 const HeatmapOptions& o) {

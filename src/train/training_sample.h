@@ -53,7 +53,4 @@ NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLay
 ImageStack branch_root_heatmaps(const std::vector<Spherical>& joints, const CategoryLayout& layout,
                                 const HeatmapOptions& options);
 
-/// Average-pools every channel by an integer factor (rows and cols must divide).
-ImageStack average_pool(const ImageStack& image, int factor);
-
 }  // namespace supple
