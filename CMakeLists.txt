@@ -30,10 +30,11 @@ add_library(supple_io
   src/io/atomic_output.cpp
   src/io/mesh_reader.cpp
   src/io/npy_format.cpp
+  src/io/skinned_export.cpp
   src/io/png_writer.cpp
   src/io/ply_writer.cpp
   src/io/skeleton_json.cpp)
-target_link_libraries(supple_io PUBLIC supple_core PRIVATE supple::assimp supple::stb nlohmann_json::nlohmann_json)
+target_link_libraries(supple_io PUBLIC supple_core PRIVATE supple::assimp supple::stb supple::tinygltf nlohmann_json::nlohmann_json)
 
 add_library(supple_geometry
   src/geometry/canonical_frame.cpp
@@ -73,7 +74,10 @@ add_library(supple_synth
 target_link_libraries(supple_synth PUBLIC supple_category supple_geometry
   PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader OpenVDB::openvdb)
 
-add_library(supple_visual src/visual/colormap.cpp src/visual/profile_picture.cpp src/visual/mesh_render.cpp)
+add_library(supple_skinning src/skinning/skin_weights.cpp)
+target_link_libraries(supple_skinning PUBLIC supple_core PRIVATE TBB::tbb)
+
+add_library(supple_visual src/visual/colormap.cpp src/visual/drawing.cpp src/visual/profile_picture.cpp src/visual/mesh_render.cpp)
 target_link_libraries(supple_visual PUBLIC supple_core)
 
 add_library(supple_train_data src/train/training_sample.cpp)
@@ -93,8 +97,9 @@ add_executable(supple
   apps/supple/convert_command.cpp
   apps/supple/coverage_command.cpp
   apps/supple/bench_command.cpp
-  apps/supple/generate_command.cpp)
-target_link_libraries(supple PRIVATE supple_io supple_geometry supple_profile supple_visual supple_synth
+  apps/supple/generate_command.cpp
+  apps/supple/skin_command.cpp)
+target_link_libraries(supple PRIVATE supple_io supple_geometry supple_profile supple_visual supple_skinning supple_synth
   CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 set_target_properties(supple PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 if(Torch_FOUND)

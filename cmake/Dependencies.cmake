@@ -22,6 +22,10 @@ find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 add_library(supple::stb INTERFACE IMPORTED)
 target_include_directories(supple::stb INTERFACE ${STB_INCLUDE_DIR})
 
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+add_library(supple::tinygltf INTERFACE IMPORTED)
+target_include_directories(supple::tinygltf INTERFACE ${TINYGLTF_INCLUDE_DIR})
+
 find_package(tinyobjloader CONFIG QUIET)
 if(NOT TARGET tinyobjloader::tinyobjloader)
   find_library(TINYOBJLOADER_LIBRARY tinyobjloader_double tinyobjloader REQUIRED)

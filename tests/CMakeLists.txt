@@ -13,6 +13,7 @@ add_executable(supple_tests
   io/skeleton_json_test.cpp
   io/ply_writer_test.cpp
   io/atomic_output_test.cpp
+  io/skinned_export_test.cpp
   profile/spherical_profile_test.cpp
   skeleton/skeleton_assembly_test.cpp
   synth/human_generator_test.cpp
@@ -23,14 +24,17 @@ add_executable(supple_tests
   profile/profile_inverse_test.cpp
   profile/cartesian_profile_test.cpp
   profile/coverage_test.cpp
+  skinning/skin_weights_test.cpp
   visual/profile_picture_test.cpp)
-target_link_libraries(supple_tests PRIVATE supple_io supple_geometry supple_profile supple_visual supple_category supple_synth supple_heatmap supple_metrics supple_skeleton supple_train_data TBB::tbb GTest::gtest_main)
+target_link_libraries(supple_tests PRIVATE supple_io supple_geometry supple_profile supple_visual supple_category supple_synth supple_heatmap supple_metrics supple_skeleton supple_skinning supple_train_data TBB::tbb GTest::gtest_main)
 target_compile_definitions(supple_tests PRIVATE SUPPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SUPPLE_BINARY="$<TARGET_FILE:supple>")
 add_dependencies(supple_tests supple)
 gtest_discover_tests(supple_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:supple> ${PROJECT_SOURCE_DIR})
+add_test(NAME export_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_test.sh $<TARGET_FILE:supple> ${PROJECT_SOURCE_DIR}
+  ${PROJECT_BINARY_DIR}/tools)
 
 if(Torch_FOUND)
   add_executable(supple_nn_tests nn/backbone_test.cpp train/trainer_test.cpp)

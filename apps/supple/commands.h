@@ -9,6 +9,7 @@ void add_convert_command(CLI::App& app);
 void add_coverage_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
+void add_skin_command(CLI::App& app);
 #ifdef SUPPLE_HAVE_TORCH
 void add_train_command(CLI::App& app);
 void add_extract_command(CLI::App& app);

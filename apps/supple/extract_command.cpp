@@ -1,34 +1,46 @@
-// supple extract INPUT --category C -o OUT.json [--rig OUT.txt] [--models DIR]
+// supple extract INPUT --category C -o OUT.json [--glb OUT.glb] [--bvh OUT.bvh] [--rig OUT.txt]
+//                [--png DIR] [--render OUT.png] [--models DIR]
 #include <torch/torch.h>
 
 #include <chrono>
-#include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "commands.h"
 #include "io/atomic_output.h"
 #include "io/mesh_reader.h"
+#include "io/png_writer.h"
+#include "rig_outputs.h"
 #include "nn/torch_networks.h"
 #include "skeleton/extract_pipeline.h"
+#include "visual/profile_picture.h"
 
 namespace supple::cli {
 
 namespace {
 struct ExtractArgs {
-  std::string input, category, output, rig, models = "models";
+  std::string input, category, output, png, models = "models";
+  RigOutputArgs outputs;
 };
 
-std::string rignet_text(const Skeleton& s) {
-  std::ostringstream out;
-  out << std::setprecision(9);
-  for (const Joint& j : s.joints) out << "joints " << j.name << " " << j.pos.x() << " " << j.pos.y() << " " << j.pos.z() << "\n";
-  for (const Joint& j : s.joints)
-    if (j.parent < 0) out << "root " << j.name << "\n";
-  for (const Joint& j : s.joints)
-    if (j.parent >= 0) out << "hier " << s.joints[j.parent].name << " " << j.name << "\n";
-  return out.str();
+/// DIR/profile.png (the networks' input), DIR/heatmaps.png (one row per branch: LocNet's map
+/// of the root and that branch, then their sum), DIR/skeleton.png (the skeleton on the profile).
+void add_pictures(AtomicOutput& out, const std::filesystem::path& dir, const ExtractResult& r) {
+  PictureOptions po;
+  po.scale = 2;
+  out.add(dir / "profile.png", encode_png(render_channels(r.profile, po)));
+  const ImageStack& maps = r.trace.branch_maps;
+  std::vector<RgbImage> rows;
+  ImageStack sum(3, maps.rows, maps.cols);
+  for (int b = 0; b < maps.channels / 3; ++b) {
+    const ImageStack one = channel_group(maps, b);
+    for (std::size_t p = 0; p < sum.data.size(); ++p) sum.data[p] += one.data[p];
+    rows.push_back(render_channels(one, po));
+  }
+  for (float& v : sum.data) v = std::min(v, 1.0f);
+  rows.push_back(render_channels(sum, po));
+  out.add(dir / "heatmaps.png", encode_png(contact_sheet(rows, 1)));
+  out.add(dir / "skeleton.png", encode_png(render_profile_with_skeleton(r.profile, r.canonical, r.trace.branch_of_joint, po)));
 }
 
 void run_extract(const ExtractArgs& a) {
@@ -51,8 +63,10 @@ void run_extract(const ExtractArgs& a) {
                            {"confidence", jt.confidence}});
   j["timing_ms"] = {{"load", load_ms}, {"convert", r.convert_ms}, {"embed", r.embed_ms}};
   AtomicOutput out;
+  const double skin_ms = stage_rig_outputs(out, a.outputs, mesh, s, r.trace.branch_of_joint);
+  if (skin_ms > 0) j["timing_ms"]["skin"] = skin_ms;
+  if (!a.png.empty()) add_pictures(out, a.png, r);
   out.add(a.output, j.dump(2) + "\n");
-  if (!a.rig.empty()) out.add(a.rig, rignet_text(s));
   out.commit();
   std::cout << a.input << ": " << s.joints.size() << " joints -> " << a.output << " (load " << load_ms << " ms, convert "
             << r.convert_ms << " ms, embed " << r.embed_ms << " ms)\n";
@@ -61,11 +75,12 @@ void run_extract(const ExtractArgs& a) {
 
 void add_extract_command(CLI::App& app) {
   auto a = std::make_shared<ExtractArgs>();
-  CLI::App* cmd = app.add_subcommand("extract", "mesh -> animation skeleton (JSON, optional RigNet text)");
+  CLI::App* cmd = app.add_subcommand("extract", "mesh -> animation skeleton (JSON; GLB, BVH, RigNet text, pictures)");
   cmd->add_option("input", a->input, "mesh file")->required();
   cmd->add_option("--category", a->category, "body | hand | quadruped")->required();
   cmd->add_option("-o,--output", a->output, "skeleton JSON")->required();
-  cmd->add_option("--rig", a->rig, "RigNet text file (joints, root, hier lines)");
+  add_rig_output_options(cmd, a->outputs);
+  cmd->add_option("--png", a->png, "directory for pictures: profile.png, heatmaps.png, skeleton.png");
   cmd->add_option("--models", a->models, "model directory (<category>/ and eraser/ below it)");
   cmd->callback([a] { run_extract(*a); });
 }

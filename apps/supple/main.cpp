@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   supple::cli::add_convert_command(app);
   supple::cli::add_coverage_command(app);
   supple::cli::add_generate_command(app);
+  supple::cli::add_skin_command(app);
   supple::cli::add_bench_command(app);
 #ifdef SUPPLE_HAVE_TORCH
   supple::cli::add_train_command(app);

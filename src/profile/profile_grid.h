@@ -35,6 +35,18 @@ inline Vec3 to_cartesian(const Spherical& s) {
   return Vec3(s.rho * st * std::cos(s.phi), s.rho * st * std::sin(s.phi), s.rho * std::cos(s.theta));
 }
 
+/// Continuous position of a point in channel c of a rows x cols grid: {x = column, y = row},
+/// pixel i's centre at i (so a coordinate v of range R lands at v / R * n - 0.5).
+struct PixelPosition {
+  double x = 0, y = 0;
+};
+inline PixelPosition channel_pixel(ProfileChannel c, const Spherical& s, int rows, int cols) {
+  const double rho = s.rho, theta = s.theta / M_PI, phi = s.phi / (2 * M_PI);
+  const double col = c == ProfileChannel::ray ? theta : c == ProfileChannel::longitude ? phi : rho;
+  const double row = c == ProfileChannel::ray ? phi : c == ProfileChannel::longitude ? rho : theta;
+  return {col * cols - 0.5, row * rows - 0.5};
+}
+
 /// Centre of pixel i of n along a coordinate of range [0, extent].
 inline double pixel_center(int i, int n, double extent) { return (i + 0.5) * extent / n; }
 

@@ -14,9 +14,10 @@ ExtractResult extract_skeleton(const Mesh& mesh, const CategoryLayout& layout, A
   const auto t0 = clock::now();
   ExtractResult r;
   r.frame = estimate_canonical_frame(mesh);
-  const ImageStack profile = average_pool(convert_to_profile(to_canonical(mesh, r.frame)), 2);
+  r.profile = average_pool(convert_to_profile(to_canonical(mesh, r.frame)), 2);
   const auto t1 = clock::now();
-  r.skeleton = assemble_skeleton(profile, layout, nets, options);
+  r.canonical = assemble_skeleton(r.profile, layout, nets, options, &r.trace);
+  r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);
   r.convert_ms = ms(t1 - t0);
   r.embed_ms = ms(clock::now() - t1);

@@ -15,7 +15,7 @@ ImageStack channel_group(const ImageStack& s, int g) {
 }
 
 Skeleton assemble_skeleton(const ImageStack& profile, const CategoryLayout& layout, AssemblyNetworks& nets,
-                           const AssemblyOptions& o) {
+                           const AssemblyOptions& o, AssemblyTrace* trace) {
   const int B = layout.num_branches();
   const ImageStack located = nets.locate(profile);
   SUPPLE_CHECK(located.channels == 3 * B, "assemble_skeleton: LocNet output must have 3 B channels");
@@ -95,6 +95,13 @@ Skeleton assemble_skeleton(const ImageStack& profile, const CategoryLayout& layo
     sk.joints[chain[m.branch].front()].parent = cycle ? 0 : m.target;
   }
   sk.category = category_name(layout.category);
+  if (trace) {
+    trace->branch_maps = located;
+    trace->joint_counts = count;
+    trace->branch_of_joint.assign(sk.joints.size(), -1);
+    for (int b = 0; b < B; ++b)
+      for (int j : chain[b]) trace->branch_of_joint[j] = b;
+  }
   return sk;
 }
 

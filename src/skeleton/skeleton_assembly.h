@@ -34,11 +34,18 @@ struct AssemblyOptions {
   int max_joints_per_branch = 12;  ///< cap on J_b (tails may be longer than the layout's)
 };
 
+/// What the assembly saw, for pictures and diagnostics.
+struct AssemblyTrace {
+  ImageStack branch_maps;            ///< the LocNet output, [3 B, Hb, Wb]
+  std::vector<int> joint_counts;     ///< J_b per branch
+  std::vector<int> branch_of_joint;  ///< per output joint: its branch, -1 for the root
+};
+
 /// Joints in canonical Cartesian coordinates, with layout names where a branch's joint count
 /// matches the layout and "<branch>_<k>" otherwise, parents as found, confidence = the parsed
-/// peak value. Joint 0 is the root.
+/// peak value. Joint 0 is the root. `trace` (optional) receives the intermediate results.
 Skeleton assemble_skeleton(const ImageStack& profile, const CategoryLayout& layout, AssemblyNetworks& nets,
-                           const AssemblyOptions& options = {});
+                           const AssemblyOptions& options = {}, AssemblyTrace* trace = nullptr);
 
 /// Channels [3 g, 3 g + 3) of a stacked map.
 ImageStack channel_group(const ImageStack& stacked, int group);

@@ -6,31 +6,9 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "visual/drawing.h"
 
 namespace supple {
-
-namespace {
-
-const std::uint8_t kPalette[8][3] = {{230, 60, 60}, {60, 140, 230}, {60, 190, 90}, {240, 170, 30},
-                                     {170, 80, 220}, {30, 200, 200}, {240, 110, 180}, {140, 140, 40}};
-
-void draw_disc(RgbImage& im, double x, double y, int r, const std::uint8_t* c) {
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) {
-      const int px = int(std::lround(x)) + dx, py = int(std::lround(y)) + dy;
-      if (dx * dx + dy * dy <= r * r && px >= 0 && py >= 0 && px < im.width && py < im.height) im.set(px, py, c[0], c[1], c[2]);
-    }
-}
-
-void draw_line(RgbImage& im, double x0, double y0, double x1, double y1, const std::uint8_t* c) {
-  const int n = int(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))) + 1;
-  for (int k = 0; k <= n; ++k) {
-    const double t = double(k) / n;
-    draw_disc(im, x0 + t * (x1 - x0), y0 + t * (y1 - y0), 0, c);
-  }
-}
-
-}  // namespace
 
 RenderView front_view() { return {}; }
 RenderView side_view() { return {Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitY()).toRotationMatrix()}; }
@@ -81,19 +59,18 @@ RgbImage render_shape(const Mesh& mesh, const Skeleton& skel, const std::vector<
   }
   for (std::size_t j = 0; j < skel.joints.size(); ++j) {
     const Joint& jt = skel.joints[j];
-    const std::uint8_t* col = kPalette[(j < branch.size() && branch[j] >= 0 ? branch[j] : 7) % 8];
+    const Rgb col = branch_color(j < branch.size() ? branch[j] : -1);
     const Vec2 p = to_px(view.rotation * jt.pos);
     if (jt.parent >= 0) {
       const Vec2 q = to_px(view.rotation * skel.joints[jt.parent].pos);
-      draw_line(im, q.x(), q.y(), p.x(), p.y(), col);
+      draw_line(im, q.x(), q.y(), p.x(), p.y(), col, o.size / 256);
     }
   }
-  static const std::uint8_t black[3] = {0, 0, 0};
+  const int dot = std::max(1, o.size / 128);
   for (std::size_t j = 0; j < skel.joints.size(); ++j) {
     const Vec2 p = to_px(view.rotation * skel.joints[j].pos);
-    draw_disc(im, p.x(), p.y(), 2, black);
-    const std::uint8_t* col = kPalette[(j < branch.size() && branch[j] >= 0 ? branch[j] : 7) % 8];
-    draw_disc(im, p.x(), p.y(), 1, col);
+    draw_disc(im, p.x(), p.y(), dot + 1, Rgb{0, 0, 0});
+    draw_disc(im, p.x(), p.y(), dot, branch_color(j < branch.size() ? branch[j] : -1));
   }
   return im;
 }

@@ -87,8 +87,11 @@ if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/ba
   "$supple" train --category hand --module eraser --steps 2 --batch 2 --validate-every 2 --validation-shapes 2 -q \
     -o "$tmp/models/eraser" > /dev/null 2>&1
   "$supple" extract "$root/examples/base_character.obj" --category hand --models "$tmp/models" -o "$tmp/skel.json" \
-    --rig "$tmp/skel.txt" > /dev/null 2>&1
+    --rig "$tmp/skel.txt" --glb "$tmp/skel.glb" --bvh "$tmp/skel.bvh" --png "$tmp/pics" --render "$tmp/render.png" > /dev/null 2>&1
   check "extract exits 0" test $? -eq 0
+  for f in skel.glb skel.bvh pics/profile.png pics/heatmaps.png pics/skeleton.png render.png; do
+    check "extract writes $f" test -s "$tmp/$f"
+  done
   check "extract writes joints" grep -q '"joints"' "$tmp/skel.json"
   check "extract writes timing" grep -q '"embed"' "$tmp/skel.json"
   check "extract writes a RigNet root" grep -q '^root ' "$tmp/skel.txt"

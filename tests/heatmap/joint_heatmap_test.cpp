@@ -26,6 +26,24 @@ TEST(JointHeatmap, RoundTripWithinAQuarterPixel) {
   }
 }
 
+TEST(JointHeatmap, PeaksSitAtTheChannelPixelOfTheGrid) {
+  Random rng(5);
+  HeatmapOptions o;
+  o.rows = 48, o.cols = 40;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Spherical j{rng.uniform(0.05, 0.95), rng.uniform(0.1, M_PI - 0.1), rng.uniform(0.2, 2 * M_PI - 0.2)};
+    const ImageStack h = joint_heatmap({j}, o);
+    for (int c = 0; c < 3; ++c) {
+      int best = 0;
+      for (int p = 1; p < h.rows * h.cols; ++p)
+        if (h.channel(c)[p] > h.channel(c)[best]) best = p;
+      const PixelPosition q = channel_pixel(ProfileChannel(c), j, o.rows, o.cols);
+      EXPECT_LE(std::abs(best % h.cols - q.x), 0.5 + 1e-9) << trial << " " << c;
+      EXPECT_LE(std::abs(best / h.cols - q.y), 0.5 + 1e-9) << trial << " " << c;
+    }
+  }
+}
+
 TEST(JointHeatmap, GaussianValuesWrapInPhiAndPeakAtOne) {
   HeatmapOptions o;
   o.rows = o.cols = 64;

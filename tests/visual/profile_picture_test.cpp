@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "profile/profile_grid.h"
 #include "visual/colormap.h"
+#include "visual/drawing.h"
 
 namespace supple {
 namespace {
@@ -20,6 +24,30 @@ TEST(ProfilePicture, ChannelsSideBySideWithBlackEmptyPixels) {
   EXPECT_EQ(px(5, 0)[0], 255);    // gap: white
   const auto hot = jet_color(1.0);
   EXPECT_EQ(px(5 + 2 + 3, 2)[0], hot[0]);
+}
+
+TEST(ProfilePicture, SkeletonJointsLandOnTheirPixelsInEveryChannel) {
+  ImageStack im(3, 16, 16);
+  // rho 0.55, theta 0.3 pi, phi 1.4 pi: ray (col theta 4.3, row phi 10.7), longitude (col phi
+  // 10.7, row rho 8.3), latitude (col rho 8.3, row theta 4.3)
+  const Spherical s{0.55, 0.3 * M_PI, 1.4 * M_PI};
+  Skeleton sk;
+  sk.joints.push_back({"j", -1, to_cartesian(s), true, 1});
+  PictureOptions o;
+  o.gap = 3;
+  const RgbImage pic = render_profile_with_skeleton(im, sk, {2}, o);
+  const Rgb want = branch_color(2);
+  const double qx[3] = {4.3, 10.7, 8.3}, qy[3] = {10.7, 8.3, 4.3};
+  for (int c = 0; c < 3; ++c) {
+    const PixelPosition q = channel_pixel(ProfileChannel(c), to_spherical(to_cartesian(s)), 16, 16);
+    EXPECT_NEAR(q.x, qx[c], 1e-9) << c;
+    EXPECT_NEAR(q.y, qy[c], 1e-9) << c;
+    const int x = int(std::lround(qx[c])), y = int(std::lround(qy[c]));
+    const std::uint8_t* p = &pic.rgb[(std::size_t(y) * pic.width + c * (16 + 3) + x) * 3];
+    EXPECT_EQ(p[0], want[0]) << c;
+    EXPECT_EQ(p[1], want[1]) << c;
+    EXPECT_EQ(p[2], want[2]) << c;
+  }
 }
 
 TEST(Colormap, JetEndpoints) {
