@@ -25,7 +25,7 @@ namespace supple::cli {
 
 namespace {
 struct EvalArgs {
-  std::string category, data, models = "models", report, csv = "eval.csv";
+  std::string category, data, models = "models", report, csv = "eval.csv", counts = "layout";
   bool json = false;
 };
 
@@ -59,6 +59,8 @@ double median(std::vector<double> v) {
 
 void run_eval(const EvalArgs& a) {
   const Category category = parse_category(a.category);
+  AssemblyOptions assembly;
+  assembly.counts = parse_joint_count_rule(a.counts);
   const CategoryLayout layout = category_layout(category);
   torch::set_num_threads(2);
   nn::TorchAssemblyNetworks nets(std::filesystem::path(a.models) / a.category, std::filesystem::path(a.models) / "eraser", layout);
@@ -77,7 +79,7 @@ void run_eval(const EvalArgs& a) {
       if (!same_category(truth.category, a.category)) continue;
       truth = weighted_joints(truth);
       const Mesh mesh = read_mesh(meshes[k]);
-      const ExtractResult r = extract_skeleton(mesh, layout, nets);
+      const ExtractResult r = extract_skeleton(mesh, layout, nets, assembly);
       // metrics in the canonical unit ball of the input mesh
       const Mesh canonical = to_canonical(mesh, r.frame);
       std::vector<Vec3> p, g;
@@ -143,6 +145,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--category", a->category, "body | hand | quadruped")->required();
   cmd->add_option("--data", a->data, "directory of meshes with <stem>.json or skeleton.json beside them")->required();
   cmd->add_option("--models", a->models, "model directory");
+  cmd->add_option("--joint-counts", a->counts, "joints per branch: layout (the category's) | peaks (LocNet's, adaptive)");
   cmd->add_option("-o,--report", a->report, "markdown report");
   cmd->add_option("--csv", a->csv, "per-mesh CSV");
   cmd->add_flag("--json", a->json, "print the summary as one JSON object");

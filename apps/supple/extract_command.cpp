@@ -19,7 +19,7 @@ namespace supple::cli {
 
 namespace {
 struct ExtractArgs {
-  std::string input, category, output, png, models = "models";
+  std::string input, category, output, png, models = "models", counts = "layout";
   RigOutputArgs outputs;
 };
 
@@ -47,6 +47,8 @@ void run_extract(const ExtractArgs& a) {
   using clock = std::chrono::steady_clock;
   const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
   const Category category = parse_category(a.category);
+  AssemblyOptions assembly;
+  assembly.counts = parse_joint_count_rule(a.counts);
   const CategoryLayout layout = category_layout(category);
   torch::set_num_threads(2);
   nn::TorchAssemblyNetworks nets(std::filesystem::path(a.models) / a.category, std::filesystem::path(a.models) / "eraser", layout);
@@ -54,7 +56,7 @@ void run_extract(const ExtractArgs& a) {
   const auto t0 = clock::now();
   const Mesh mesh = read_mesh(a.input);
   const double load_ms = ms(clock::now() - t0);
-  const ExtractResult r = extract_skeleton(mesh, layout, nets);
+  const ExtractResult r = extract_skeleton(mesh, layout, nets, assembly);
   const Skeleton& s = r.skeleton;
 
   nlohmann::json j = {{"category", a.category}, {"input", a.input}, {"joints", nlohmann::json::array()}};
@@ -81,6 +83,7 @@ void add_extract_command(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "skeleton JSON")->required();
   add_rig_output_options(cmd, a->outputs);
   cmd->add_option("--png", a->png, "directory for pictures: profile.png, heatmaps.png, skeleton.png");
+  cmd->add_option("--joint-counts", a->counts, "joints per branch: layout (the category's) | peaks (LocNet's, adaptive)");
   cmd->add_option("--models", a->models, "model directory (<category>/ and eraser/ below it)");
   cmd->callback([a] { run_extract(*a); });
 }

@@ -14,6 +14,12 @@ ImageStack channel_group(const ImageStack& s, int g) {
   return one;
 }
 
+JointCountRule parse_joint_count_rule(const std::string& name) {
+  if (name == "layout") return JointCountRule::layout;
+  if (name == "peaks") return JointCountRule::peaks;
+  throw InvalidArgument("unknown joint count rule '" + name + "' (expected layout or peaks)");
+}
+
 Skeleton assemble_skeleton(const ImageStack& profile, const CategoryLayout& layout, AssemblyNetworks& nets,
                            const AssemblyOptions& o, AssemblyTrace* trace) {
   const int B = layout.num_branches();
@@ -34,7 +40,10 @@ Skeleton assemble_skeleton(const ImageStack& profile, const CategoryLayout& layo
   // joint counts, then T rounds of erase + filter for all branches at once
   std::vector<int> count(B);
   int T = 0;
-  for (int b = 0; b < B; ++b) T = std::max(T, count[b] = std::clamp(count_peaks(branch_maps[b], o.peaks) - 1, 0, o.max_joints_per_branch));
+  for (int b = 0; b < B; ++b) {
+    const int n = o.counts == JointCountRule::layout ? int(layout.branches[b].joints.size()) : count_peaks(branch_maps[b], o.peaks) - 1;
+    T = std::max(T, count[b] = std::clamp(n, 0, o.max_joints_per_branch));
+  }
   const ImageStack root_map = joint_heatmap({root.position}, HeatmapOptions{H, W, 2.0});
   const ImageStack zero(3, H, W);
   std::vector<ImageStack> previous(B, root_map), remaining = branch_maps;

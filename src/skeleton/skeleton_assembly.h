@@ -29,8 +29,17 @@ class AssemblyNetworks {
   virtual ImageStack mount(int branch, const ImageStack& branch_map_plus_profile, const std::vector<ImageStack>& others) = 0;
 };
 
+/// How J_b, the number of joints of branch b, is chosen.
+enum class JointCountRule {
+  layout,  ///< the category layout's chain length (the generator's shapes all follow it)
+  peaks,   ///< the peaks of LocNet's branch map, minus the root (paper 4.3; adaptive)
+};
+/// "layout" | "peaks"; throws InvalidArgument naming the accepted values.
+JointCountRule parse_joint_count_rule(const std::string& name);
+
 struct AssemblyOptions {
-  PeakOptions peaks;
+  JointCountRule counts = JointCountRule::layout;
+  PeakOptions peaks;               ///< for JointCountRule::peaks
   int max_joints_per_branch = 12;  ///< cap on J_b (tails may be longer than the layout's)
 };
 

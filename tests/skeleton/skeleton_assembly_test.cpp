@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/errors.h"
+
 #include "train/training_sample.h"
 #include "core/random.h"
 
@@ -126,11 +128,21 @@ TEST(SkeletonAssembly, MergedPeaksGiveAdaptiveCountsAndGenericNames) {
   std::vector<Spherical> joints = separated_joints(layout.num_joints(), 4);
   joints[layout.joint("index4")] = joints[layout.joint("index3")];  // two joints on one spot
   OracleNetworks nets(joints, layout);
-  const Skeleton s = assemble_skeleton(ImageStack(3, 128, 128), layout, nets);
+  AssemblyOptions o;
+  o.counts = JointCountRule::peaks;
+  AssemblyTrace trace;
+  const Skeleton s = assemble_skeleton(ImageStack(3, 128, 128), layout, nets, o, &trace);
   EXPECT_EQ(s.joints.size(), 20u);
   int generic = 0;
   for (const Joint& j : s.joints) generic += j.name.rfind("index_", 0) == 0;
   EXPECT_EQ(generic, 3);  // the index finger has 3 joints, not the layout's 4: generic names
+  EXPECT_EQ(trace.joint_counts[1], 3);
+  EXPECT_EQ(trace.branch_of_joint.size(), s.joints.size());
+  EXPECT_EQ(trace.branch_maps.channels, 3 * layout.num_branches());
+  // by the layout rule the chain keeps its 4 joints and their names
+  const Skeleton by_layout = assemble_skeleton(ImageStack(3, 128, 128), layout, nets);
+  EXPECT_EQ(by_layout.joints.size(), 21u);
+  EXPECT_THROW(parse_joint_count_rule("many"), InvalidArgument);
 }
 
 }  // namespace
