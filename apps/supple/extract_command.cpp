@@ -1,12 +1,26 @@
 // supple extract INPUT --category C -o OUT.json [--glb OUT.glb] [--bvh OUT.bvh] [--rig OUT.txt]
 //                [--png DIR] [--render OUT.png] [--models DIR]
+// supple extract INPUT... | DIR | --manifest LIST  --category C -o OUTDIR [--also glb,bvh,rig,render,png]
+//                [--jobs N] [--shard i/n]           (batch: OUTDIR/<name>.json and the extras per input)
 #include <torch/torch.h>
 
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
 #include <chrono>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "core/errors.h"
+#include "mesh_inputs.h"
+#include "progress_bar.h"
 #include "io/atomic_output.h"
 #include "io/mesh_reader.h"
 #include "io/png_writer.h"
@@ -19,8 +33,17 @@ namespace supple::cli {
 
 namespace {
 struct ExtractArgs {
-  std::string input, category, output, png, models = "models", counts = "layout";
+  std::vector<std::string> inputs;
+  std::string manifest, category, output, png, models = "models", counts = "layout", also, shard;
+  int jobs = 1;
+  bool quiet = false;
   RigOutputArgs outputs;
+};
+
+/// Where one input's results go.
+struct JobOutputs {
+  std::filesystem::path json, png;
+  RigOutputArgs rig;
 };
 
 /// DIR/profile.png (the networks' input), DIR/heatmaps.png (one row per branch: LocNet's map
@@ -43,46 +66,158 @@ void add_pictures(AtomicOutput& out, const std::filesystem::path& dir, const Ext
   out.add(dir / "skeleton.png", encode_png(render_profile_with_skeleton(r.profile, r.canonical, r.trace.branch_of_joint, po)));
 }
 
-void run_extract(const ExtractArgs& a) {
+/// Extracts one mesh and commits its outputs atomically; returns the one-line report.
+std::string extract_one(const std::filesystem::path& input, const JobOutputs& o, const CategoryLayout& layout,
+                        AssemblyNetworks& nets, const AssemblyOptions& assembly) {
   using clock = std::chrono::steady_clock;
   const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
-  const Category category = parse_category(a.category);
-  AssemblyOptions assembly;
-  assembly.counts = parse_joint_count_rule(a.counts);
-  const CategoryLayout layout = category_layout(category);
-  torch::set_num_threads(2);
-  nn::TorchAssemblyNetworks nets(std::filesystem::path(a.models) / a.category, std::filesystem::path(a.models) / "eraser", layout);
-
   const auto t0 = clock::now();
-  const Mesh mesh = read_mesh(a.input);
+  const Mesh mesh = read_mesh(input);
   const double load_ms = ms(clock::now() - t0);
   const ExtractResult r = extract_skeleton(mesh, layout, nets, assembly);
   const Skeleton& s = r.skeleton;
 
-  nlohmann::json j = {{"category", a.category}, {"input", a.input}, {"joints", nlohmann::json::array()}};
+  nlohmann::json j = {{"category", category_name(layout.category)}, {"input", input.string()}, {"joints", nlohmann::json::array()}};
   for (const Joint& jt : s.joints)
     j["joints"].push_back({{"name", jt.name}, {"parent", jt.parent}, {"pos", {jt.pos.x(), jt.pos.y(), jt.pos.z()}},
                            {"confidence", jt.confidence}});
   j["timing_ms"] = {{"load", load_ms}, {"convert", r.convert_ms}, {"embed", r.embed_ms}};
   AtomicOutput out;
-  const double skin_ms = stage_rig_outputs(out, a.outputs, mesh, s, r.trace.branch_of_joint);
+  const double skin_ms = stage_rig_outputs(out, o.rig, mesh, s, r.trace.branch_of_joint);
   if (skin_ms > 0) j["timing_ms"]["skin"] = skin_ms;
-  if (!a.png.empty()) add_pictures(out, a.png, r);
-  out.add(a.output, j.dump(2) + "\n");
+  if (!o.png.empty()) add_pictures(out, o.png, r);
+  out.add(o.json, j.dump(2) + "\n");
   out.commit();
-  std::cout << a.input << ": " << s.joints.size() << " joints -> " << a.output << " (load " << load_ms << " ms, convert "
-            << r.convert_ms << " ms, embed " << r.embed_ms << " ms)\n";
+  std::ostringstream line;
+  line << input.string() << ": " << s.joints.size() << " joints -> " << o.json.string() << " (load " << load_ms << " ms, convert "
+       << r.convert_ms << " ms, embed " << r.embed_ms << " ms)";
+  return line.str();
+}
+
+/// Lines of a manifest: one mesh path per line, relative to the manifest's directory; blank
+/// lines and lines starting with # are skipped.
+std::vector<std::string> read_manifest(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), "cannot open the manifest");
+  std::vector<std::string> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    const std::filesystem::path p(line);
+    out.push_back(p.is_absolute() ? line : (path.parent_path() / p).string());
+  }
+  if (out.empty()) throw InputError(path.string(), "the manifest lists no meshes");
+  return out;
+}
+
+/// "i/n" -> the i-th (0-based) of n contiguous slices of `items`.
+template <typename T>
+std::vector<T> shard_slice(const std::vector<T>& items, const std::string& shard) {
+  if (shard.empty()) return items;
+  std::size_t i = 0, n = 0;
+  char slash = 0;
+  std::istringstream in(shard);
+  if (!(in >> i >> slash >> n) || slash != '/' || n == 0 || i >= n || !in.eof())
+    throw InvalidArgument("--shard must be i/n with 0 <= i < n, got '" + shard + "'");
+  const std::size_t lo = items.size() * i / n, hi = items.size() * (i + 1) / n;
+  return std::vector<T>(items.begin() + lo, items.begin() + hi);
+}
+
+void run_batch(const ExtractArgs& a, const CategoryLayout& layout, AssemblyNetworks& nets, const AssemblyOptions& assembly,
+               const std::vector<std::filesystem::path>& files) {
+  std::set<std::string> extras;
+  for (std::stringstream in(a.also); in.good();) {
+    std::string e;
+    std::getline(in, e, ',');
+    if (e.empty()) continue;
+    if (!std::set<std::string>{"glb", "bvh", "rig", "render", "png"}.count(e))
+      throw InvalidArgument("--also takes glb, bvh, rig, render, png; got '" + e + "'");
+    extras.insert(e);
+  }
+  const std::filesystem::path dir(a.output);
+  std::vector<JobOutputs> outs(files.size());
+  std::set<std::string> names;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const std::string name = mesh_display_name(files[k]);
+    if (!names.insert(name).second)
+      throw InvalidArgument("two inputs would both write " + (dir / (name + ".json")).string() + " (" + files[k].string() + ")");
+    JobOutputs& o = outs[k];
+    o.json = dir / (name + ".json");
+    if (extras.count("glb")) o.rig.glb = (dir / (name + ".glb")).string();
+    if (extras.count("bvh")) o.rig.bvh = (dir / (name + ".bvh")).string();
+    if (extras.count("rig")) o.rig.rig = (dir / (name + ".txt")).string();
+    if (extras.count("render")) o.rig.render = (dir / (name + ".png")).string();
+    if (extras.count("png")) o.png = dir / (name + "_pictures");
+  }
+  std::atomic<std::size_t> done{0};
+  std::mutex report;
+  std::vector<std::string> failures;
+  {
+  ProgressBar bar("extract", files.size(), !a.quiet);
+  tbb::task_arena arena(std::max(1, a.jobs));
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t(0), files.size(), std::size_t(1), [&](std::size_t k) {
+      std::string failure;
+      try {
+        extract_one(files[k], outs[k], layout, nets, assembly);
+      } catch (const Error& e) {
+        failure = e.what();
+      }
+      const std::lock_guard<std::mutex> lock(report);
+      if (!failure.empty()) failures.push_back(failure);
+      bar.update(++done, failures.empty() ? "" : std::to_string(failures.size()) + " failed");
+    });
+  });
+  }
+  std::sort(failures.begin(), failures.end());
+  for (const std::string& f : failures) std::cerr << "supple: failed: " << f << "\n";
+  std::cout << files.size() - failures.size() << " of " << files.size() << " meshes extracted into " << dir.string();
+  if (!failures.empty()) std::cout << "; " << failures.size() << " failed";
+  std::cout << "\n";
+  if (!failures.empty()) throw BatchError(std::to_string(failures.size()) + " of " + std::to_string(files.size()) + " inputs failed");
+}
+
+void run_extract(const ExtractArgs& a) {
+  AssemblyOptions assembly;
+  assembly.counts = parse_joint_count_rule(a.counts);
+  const CategoryLayout layout = category_layout(parse_category(a.category));
+  if (a.jobs < 1) throw InvalidArgument("--jobs must be at least 1");
+  std::vector<std::string> inputs = a.inputs;
+  if (!a.manifest.empty())
+    for (const std::string& m : read_manifest(a.manifest)) inputs.push_back(m);
+  if (inputs.empty()) throw InvalidArgument("extract: give an input mesh, a directory or --manifest");
+  const bool batch = inputs.size() > 1 || !a.manifest.empty() || std::filesystem::is_directory(inputs[0]) || !a.shard.empty();
+  if (!batch && (!a.also.empty() || a.jobs > 1))
+    throw InvalidArgument("--also and --jobs are for batches (several inputs, a directory or --manifest)");
+  if (batch && (!a.outputs.glb.empty() || !a.outputs.bvh.empty() || !a.outputs.rig.empty() || !a.outputs.render.empty() || !a.png.empty()))
+    throw InvalidArgument("in a batch, ask for extra outputs with --also glb,bvh,rig,render,png (written beside each JSON)");
+  // --threads (TBB's limit) also bounds the networks' threads
+  const unsigned cores = unsigned(std::max<std::size_t>(1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+  torch::set_num_threads(int(std::max(1u, cores / unsigned(a.jobs))));
+  nn::TorchAssemblyNetworks nets(std::filesystem::path(a.models) / a.category, std::filesystem::path(a.models) / "eraser", layout);
+  if (!batch) {
+    JobOutputs o{a.output, a.png, a.outputs};
+    std::cout << extract_one(inputs[0], o, layout, nets, assembly) << "\n";
+    return;
+  }
+  run_batch(a, layout, nets, assembly, shard_slice(collect_mesh_files(inputs), a.shard));
 }
 }  // namespace
 
 void add_extract_command(CLI::App& app) {
   auto a = std::make_shared<ExtractArgs>();
-  CLI::App* cmd = app.add_subcommand("extract", "mesh -> animation skeleton (JSON; GLB, BVH, RigNet text, pictures)");
-  cmd->add_option("input", a->input, "mesh file")->required();
+  CLI::App* cmd = app.add_subcommand("extract", "mesh -> animation skeleton (JSON; GLB, BVH, RigNet text, pictures); batches too");
+  cmd->add_option("input", a->inputs, "mesh files or directories (several, or a directory: a batch)");
+  cmd->add_option("--manifest", a->manifest, "batch: a text file listing one mesh per line");
   cmd->add_option("--category", a->category, "body | hand | quadruped")->required();
-  cmd->add_option("-o,--output", a->output, "skeleton JSON")->required();
+  cmd->add_option("-o,--output", a->output, "skeleton JSON (one input) or output directory (a batch)")->required();
   add_rig_output_options(cmd, a->outputs);
   cmd->add_option("--png", a->png, "directory for pictures: profile.png, heatmaps.png, skeleton.png");
+  cmd->add_option("--also", a->also, "batch: extra outputs per input, from glb,bvh,rig,render,png");
+  cmd->add_option("--jobs", a->jobs, "batch: meshes extracted at once");
+  cmd->add_option("--shard", a->shard, "batch: only the i-th (0-based) of n contiguous slices of the inputs, as i/n");
+  cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
   cmd->add_option("--joint-counts", a->counts, "joints per branch: layout (the category's) | peaks (LocNet's, adaptive)");
   cmd->add_option("--models", a->models, "model directory (<category>/ and eraser/ below it)");
   cmd->callback([a] { run_extract(*a); });

@@ -35,6 +35,12 @@ class InvalidArgument : public Error {
   using Error::Error;
 };
 
+/// Some inputs of a batch failed (each was reported); the others completed.
+class BatchError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace supple
 
 /// Throws supple::InvalidArgument with file and line when `cond` is false.

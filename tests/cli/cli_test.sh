@@ -95,6 +95,30 @@ if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/ba
   check "extract writes joints" grep -q '"joints"' "$tmp/skel.json"
   check "extract writes timing" grep -q '"embed"' "$tmp/skel.json"
   check "extract writes a RigNet root" grep -q '^root ' "$tmp/skel.txt"
+  # batch: a directory with one broken file; the others complete, the failure is named, exit 1
+  mkdir -p "$tmp/batch"
+  cp "$root/examples/base_character.obj" "$tmp/batch/a.obj"
+  cp "$root/examples/base_character.obj" "$tmp/batch/b.obj"
+  echo "not a mesh" > "$tmp/batch/c.obj"
+  "$supple" extract "$tmp/batch" --category hand --models "$tmp/models" -o "$tmp/batchout" --also bvh,render --jobs 2 -q \
+    > "$tmp/batchlog" 2> "$tmp/batcherr"
+  check "batch with a bad file exits non-zero" test $? -ne 0
+  for f in a.json b.json a.bvh b.png; do check "batch writes $f" test -s "$tmp/batchout/$f"; done
+  check "batch skips the bad file" test ! -e "$tmp/batchout/c.json"
+  check "batch names the bad file" grep -q "c.obj" "$tmp/batcherr"
+  check "batch summary" grep -q "2 of 3 meshes" "$tmp/batchlog"
+  printf 'a.obj\n# a comment\nb.obj\n' > "$tmp/batch/list.txt"
+  "$supple" extract --manifest "$tmp/batch/list.txt" --shard 1/2 --category hand --models "$tmp/models" -o "$tmp/shard" -q > /dev/null 2>&1
+  check "shard exits 0" test $? -eq 0
+  check "shard 1/2 takes the second half" bash -c "test -s '$tmp/shard/b.json' && test ! -e '$tmp/shard/a.json'"
+  "$supple" extract --manifest "$tmp/batch/list.txt" --shard 2/2 --category hand --models "$tmp/models" -o "$tmp/shard" -q 2> "$tmp/stderr"
+  check "bad shard fails" test $? -ne 0
+  check "bad shard explained" grep -q "shard" "$tmp/stderr"
+  # the same input and models give the same skeleton, for any thread count
+  "$supple" --threads 1 extract "$root/examples/base_character.obj" --category hand --models "$tmp/models" -o "$tmp/t1.json" --bvh "$tmp/t1.bvh" > /dev/null
+  "$supple" --threads 2 extract "$root/examples/base_character.obj" --category hand --models "$tmp/models" -o "$tmp/t2.json" --bvh "$tmp/t2.bvh" > /dev/null
+  check "extract deterministic (joints)" bash -c "diff <(grep -v '\"load\"\|\"convert\"\|\"embed\"' '$tmp/t1.json') <(grep -v '\"load\"\|\"convert\"\|\"embed\"' '$tmp/t2.json')"
+  check "extract deterministic (bvh)" cmp -s "$tmp/t1.bvh" "$tmp/t2.bvh"
   # eval: a tiny run on generated hands with ground truth
   "$supple" generate --category hand --count 2 --seed 99 -o "$tmp/evaldata" --makehuman "$root/../shared/makehuman" -q
   "$supple" eval --category hand --data "$tmp/evaldata" --models "$tmp/models" --json --csv "$tmp/eval.csv" > "$tmp/eval.json" 2>/dev/null
