@@ -30,11 +30,12 @@ add_library(supple_io
   src/io/atomic_output.cpp
   src/io/mesh_reader.cpp
   src/io/npy_format.cpp
+  src/io/point_cloud_reader.cpp
   src/io/skinned_export.cpp
   src/io/png_writer.cpp
   src/io/ply_writer.cpp
   src/io/skeleton_json.cpp)
-target_link_libraries(supple_io PUBLIC supple_core PRIVATE supple::assimp supple::stb supple::tinygltf nlohmann_json::nlohmann_json)
+target_link_libraries(supple_io PUBLIC supple_core PRIVATE Open3D::Open3D supple::assimp supple::stb supple::tinygltf nlohmann_json::nlohmann_json)
 
 add_library(supple_geometry
   src/geometry/canonical_frame.cpp
@@ -43,6 +44,10 @@ add_library(supple_geometry
   src/geometry/triangle_distance.cpp)
 target_link_libraries(supple_geometry PUBLIC supple_core)
 
+# Open3D (ball pivoting, k-d trees) stays behind this one library
+add_library(supple_point_surface src/geometry/point_surface.cpp)
+target_link_libraries(supple_point_surface PUBLIC supple_core PRIVATE Open3D::Open3D)
+
 add_library(supple_profile
   src/profile/spherical_profile.cpp
   src/profile/spherical_profile_reference.cpp
@@ -50,7 +55,8 @@ add_library(supple_profile
   src/profile/cartesian_profile.cpp
   src/profile/coverage.cpp
   src/profile/profile_noise.cpp
-  src/profile/image_pooling.cpp)
+  src/profile/image_pooling.cpp
+  src/profile/point_splat.cpp)
 target_link_libraries(supple_profile PUBLIC supple_geometry PRIVATE TBB::tbb)
 
 add_library(supple_heatmap src/heatmap/joint_heatmap.cpp)
@@ -60,7 +66,7 @@ add_library(supple_metrics src/metrics/skeleton_metrics.cpp)
 target_link_libraries(supple_metrics PUBLIC supple_core)
 
 add_library(supple_skeleton src/skeleton/skeleton_assembly.cpp src/skeleton/extract_pipeline.cpp)
-target_link_libraries(supple_skeleton PUBLIC supple_heatmap supple_category supple_profile)
+target_link_libraries(supple_skeleton PUBLIC supple_heatmap supple_category supple_profile PRIVATE supple_point_surface)
 
 add_library(supple_category src/category/category_layout.cpp)
 target_link_libraries(supple_category PUBLIC supple_core)

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libtbb-dev libassimp-dev libstb-dev
-  libcli11-dev nlohmann-json3-dev libgtest-dev libtinyobjloader-dev libtinygltf-dev libopenvdb-dev libboost-iostreams-dev
+  libcli11-dev nlohmann-json3-dev libgtest-dev libtinyobjloader-dev libtinygltf-dev libopenvdb-dev libboost-iostreams-dev libopen3d-dev
   libtorch-dev libopenblas0-openmp
   # test tools: headless Blender imports the exports (Node, below, runs the glTF validator)
   blender python3-numpy

@@ -14,6 +14,9 @@ add_executable(supple_tests
   io/ply_writer_test.cpp
   io/atomic_output_test.cpp
   io/skinned_export_test.cpp
+  io/point_cloud_reader_test.cpp
+  geometry/point_surface_test.cpp
+  profile/point_splat_test.cpp
   profile/spherical_profile_test.cpp
   skeleton/skeleton_assembly_test.cpp
   synth/human_generator_test.cpp
@@ -26,7 +29,7 @@ add_executable(supple_tests
   profile/coverage_test.cpp
   skinning/skin_weights_test.cpp
   visual/profile_picture_test.cpp)
-target_link_libraries(supple_tests PRIVATE supple_io supple_geometry supple_profile supple_visual supple_category supple_synth supple_heatmap supple_metrics supple_skeleton supple_skinning supple_train_data TBB::tbb GTest::gtest_main)
+target_link_libraries(supple_tests PRIVATE supple_io supple_geometry supple_profile supple_visual supple_category supple_synth supple_heatmap supple_metrics supple_skeleton supple_skinning supple_point_surface supple_train_data TBB::tbb GTest::gtest_main)
 target_compile_definitions(supple_tests PRIVATE SUPPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SUPPLE_BINARY="$<TARGET_FILE:supple>")
 add_dependencies(supple_tests supple)

@@ -23,6 +23,7 @@
 #include "progress_bar.h"
 #include "io/atomic_output.h"
 #include "io/mesh_reader.h"
+#include "io/point_cloud_reader.h"
 #include "io/png_writer.h"
 #include "rig_outputs.h"
 #include "nn/torch_networks.h"
@@ -34,7 +35,7 @@ namespace supple::cli {
 namespace {
 struct ExtractArgs {
   std::vector<std::string> inputs;
-  std::string manifest, category, output, png, models = "models", counts = "layout", also, shard;
+  std::string manifest, category, output, png, models = "models", counts = "layout", points = "splat", also, shard;
   int jobs = 1;
   bool quiet = false;
   RigOutputArgs outputs;
@@ -68,13 +69,20 @@ void add_pictures(AtomicOutput& out, const std::filesystem::path& dir, const Ext
 
 /// Extracts one mesh and commits its outputs atomically; returns the one-line report.
 std::string extract_one(const std::filesystem::path& input, const JobOutputs& o, const CategoryLayout& layout,
-                        AssemblyNetworks& nets, const AssemblyOptions& assembly) {
+                        AssemblyNetworks& nets, const AssemblyOptions& assembly, PointMethod point_method) {
   using clock = std::chrono::steady_clock;
   const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
   const auto t0 = clock::now();
-  const Mesh mesh = read_mesh(input);
+  const bool points = is_point_cloud_file(input);
+  Mesh mesh;
+  PointCloud cloud;
+  if (points) cloud = read_point_cloud(input);
+  else mesh = read_mesh(input);
   const double load_ms = ms(clock::now() - t0);
-  const ExtractResult r = extract_skeleton(mesh, layout, nets, assembly);
+  if (points && (!o.rig.glb.empty() || !o.rig.rig.empty() || !o.rig.render.empty()))
+    throw InvalidArgument(input.string() + ": --glb, --rig and --render need a mesh; this input is a point cloud");
+  const ExtractResult r = points ? extract_skeleton(cloud, point_method, layout, nets, assembly)
+                                 : extract_skeleton(mesh, layout, nets, assembly);
   const Skeleton& s = r.skeleton;
 
   nlohmann::json j = {{"category", category_name(layout.category)}, {"input", input.string()}, {"joints", nlohmann::json::array()}};
@@ -125,7 +133,7 @@ std::vector<T> shard_slice(const std::vector<T>& items, const std::string& shard
 }
 
 void run_batch(const ExtractArgs& a, const CategoryLayout& layout, AssemblyNetworks& nets, const AssemblyOptions& assembly,
-               const std::vector<std::filesystem::path>& files) {
+               PointMethod point_method, const std::vector<std::filesystem::path>& files) {
   std::set<std::string> extras;
   for (std::stringstream in(a.also); in.good();) {
     std::string e;
@@ -160,7 +168,7 @@ void run_batch(const ExtractArgs& a, const CategoryLayout& layout, AssemblyNetwo
     tbb::parallel_for(std::size_t(0), files.size(), std::size_t(1), [&](std::size_t k) {
       std::string failure;
       try {
-        extract_one(files[k], outs[k], layout, nets, assembly);
+        extract_one(files[k], outs[k], layout, nets, assembly, point_method);
       } catch (const Error& e) {
         failure = e.what();
       }
@@ -181,6 +189,7 @@ void run_batch(const ExtractArgs& a, const CategoryLayout& layout, AssemblyNetwo
 void run_extract(const ExtractArgs& a) {
   AssemblyOptions assembly;
   assembly.counts = parse_joint_count_rule(a.counts);
+  const PointMethod point_method = parse_point_method(a.points);
   const CategoryLayout layout = category_layout(parse_category(a.category));
   if (a.jobs < 1) throw InvalidArgument("--jobs must be at least 1");
   std::vector<std::string> inputs = a.inputs;
@@ -198,10 +207,10 @@ void run_extract(const ExtractArgs& a) {
   nn::TorchAssemblyNetworks nets(std::filesystem::path(a.models) / a.category, std::filesystem::path(a.models) / "eraser", layout);
   if (!batch) {
     JobOutputs o{a.output, a.png, a.outputs};
-    std::cout << extract_one(inputs[0], o, layout, nets, assembly) << "\n";
+    std::cout << extract_one(inputs[0], o, layout, nets, assembly, point_method) << "\n";
     return;
   }
-  run_batch(a, layout, nets, assembly, shard_slice(collect_mesh_files(inputs), a.shard));
+  run_batch(a, layout, nets, assembly, point_method, shard_slice(collect_mesh_files(inputs), a.shard));
 }
 }  // namespace
 
@@ -218,6 +227,7 @@ void add_extract_command(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "batch: meshes extracted at once");
   cmd->add_option("--shard", a->shard, "batch: only the i-th (0-based) of n contiguous slices of the inputs, as i/n");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
+  cmd->add_option("--points", a->points, "point clouds (.xyz .pts .pcd, .ply without faces): splat | ball-pivoting");
   cmd->add_option("--joint-counts", a->counts, "joints per branch: layout (the category's) | peaks (LocNet's, adaptive)");
   cmd->add_option("--models", a->models, "model directory (<category>/ and eraser/ below it)");
   cmd->callback([a] { run_extract(*a); });

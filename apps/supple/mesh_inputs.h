@@ -11,7 +11,8 @@
 namespace supple::cli {
 
 inline bool is_mesh_file(const std::filesystem::path& p) {
-  static const std::set<std::string> ext = {".obj", ".ply", ".off", ".stl", ".gltf", ".glb"};
+  static const std::set<std::string> ext = {".obj", ".ply", ".off", ".stl", ".gltf", ".glb",
+                                             ".xyz", ".xyzn", ".pts", ".pcd"};
   std::string e = p.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), ::tolower);
   return ext.count(e) > 0;

@@ -18,12 +18,11 @@ Mat3 lambda_matrix() {
   return L;
 }
 
-CanonicalFrame estimate_canonical_frame(const Mesh& mesh, const CanonicalOptions& options) {
-  SUPPLE_CHECK(!mesh.faces.empty(), "estimate_canonical_frame: mesh has no faces");
-  SUPPLE_CHECK(options.samples >= 4, "estimate_canonical_frame: need at least 4 samples");
-  SUPPLE_CHECK(options.epsilon >= 0, "estimate_canonical_frame: epsilon must be >= 0");
-  const std::vector<Vec3> pts = sample_uniform(mesh, options.samples, options.seed);
+namespace {
 
+/// c and A from samples; s is left to the caller.
+CanonicalFrame frame_of_samples(const std::vector<Vec3>& pts, const CanonicalOptions& options) {
+  SUPPLE_CHECK(options.epsilon >= 0, "estimate_canonical_frame: epsilon must be >= 0");
   CanonicalFrame frame;
   frame.epsilon = options.epsilon;
   for (const Vec3& p : pts) frame.center += p;
@@ -45,7 +44,25 @@ CanonicalFrame estimate_canonical_frame(const Mesh& mesh, const CanonicalOptions
     frame.axes = axes;
     if (options.alignment == Alignment::lambda) frame.lambda = lambda_matrix();
   }
+  return frame;
+}
 
+}  // namespace
+
+CanonicalFrame estimate_canonical_frame(const std::vector<Vec3>& points, const CanonicalOptions& options) {
+  SUPPLE_CHECK(points.size() >= 4, "estimate_canonical_frame: need at least 4 points");
+  CanonicalFrame frame = frame_of_samples(points, options);
+  double s2 = 0;
+  for (const Vec3& p : points) s2 = std::max(s2, (p - frame.center).squaredNorm());
+  if (!(s2 > 0)) throw InvalidArgument("estimate_canonical_frame: the points have zero extent");
+  frame.radius = std::sqrt(s2);
+  return frame;
+}
+
+CanonicalFrame estimate_canonical_frame(const Mesh& mesh, const CanonicalOptions& options) {
+  SUPPLE_CHECK(!mesh.faces.empty(), "estimate_canonical_frame: mesh has no faces");
+  SUPPLE_CHECK(options.samples >= 4, "estimate_canonical_frame: need at least 4 samples");
+  CanonicalFrame frame = frame_of_samples(sample_uniform(mesh, options.samples, options.seed), options);
   double s2 = 0;
   for (const Triangle& t : mesh.faces)
     for (int v : t) s2 = std::max(s2, (mesh.vertices[v] - frame.center).squaredNorm());

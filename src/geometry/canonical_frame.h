@@ -44,6 +44,10 @@ Mat3 lambda_matrix();
 /// mesh without faces or with zero area.
 CanonicalFrame estimate_canonical_frame(const Mesh& mesh, const CanonicalOptions& options = {});
 
+/// The same for a point cloud: the points themselves are the samples (c, A) and give s.
+/// Throws InvalidArgument for fewer than 4 points or zero extent.
+CanonicalFrame estimate_canonical_frame(const std::vector<Vec3>& points, const CanonicalOptions& options = {});
+
 /// Maps every vertex into the canonical frame; faces are kept.
 Mesh to_canonical(const Mesh& mesh, const CanonicalFrame& frame);
 

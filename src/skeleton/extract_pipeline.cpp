@@ -1,26 +1,68 @@
 #include "skeleton/extract_pipeline.h"
 
 #include <chrono>
+#include <string>
 
+#include "core/errors.h"
+#include "geometry/point_surface.h"
 #include "profile/image_pooling.h"
+#include "profile/point_splat.h"
 #include "profile/spherical_profile.h"
 
 namespace supple {
 
-ExtractResult extract_skeleton(const Mesh& mesh, const CategoryLayout& layout, AssemblyNetworks& nets,
-                               const AssemblyOptions& options) {
-  using clock = std::chrono::steady_clock;
-  const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
-  const auto t0 = clock::now();
-  ExtractResult r;
-  r.frame = estimate_canonical_frame(mesh);
-  r.profile = average_pool(convert_to_profile(to_canonical(mesh, r.frame)), 2);
-  const auto t1 = clock::now();
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+/// The networks' part, once r.frame and r.profile are set.
+void assemble(ExtractResult& r, const CategoryLayout& layout, AssemblyNetworks& nets, const AssemblyOptions& options) {
+  const auto t1 = Clock::now();
   r.canonical = assemble_skeleton(r.profile, layout, nets, options, &r.trace);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);
-  r.convert_ms = ms(t1 - t0);
-  r.embed_ms = ms(clock::now() - t1);
+  r.embed_ms = ms_since(t1);
+}
+
+}  // namespace
+
+PointMethod parse_point_method(const std::string& name) {
+  if (name == "splat") return PointMethod::splat;
+  if (name == "ball-pivoting") return PointMethod::ball_pivoting;
+  throw InvalidArgument("unknown point method '" + name + "' (expected splat or ball-pivoting)");
+}
+
+ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, const CategoryLayout& layout,
+                               AssemblyNetworks& nets, const AssemblyOptions& options) {
+  if (method == PointMethod::ball_pivoting) {
+    const auto t0 = Clock::now();
+    const Mesh mesh = reconstruct_ball_pivoting(cloud);
+    const double rebuild_ms = ms_since(t0);
+    ExtractResult r = extract_skeleton(mesh, layout, nets, options);
+    r.convert_ms += rebuild_ms;
+    return r;
+  }
+  const auto t0 = Clock::now();
+  ExtractResult r;
+  r.frame = estimate_canonical_frame(cloud.points);
+  std::vector<Vec3> canonical;
+  canonical.reserve(cloud.points.size());
+  for (const Vec3& p : cloud.points) canonical.push_back(r.frame.to_canonical(p));
+  r.profile = average_pool(splat_points(canonical), 2);
+  r.convert_ms = ms_since(t0);
+  assemble(r, layout, nets, options);
+  return r;
+}
+
+ExtractResult extract_skeleton(const Mesh& mesh, const CategoryLayout& layout, AssemblyNetworks& nets,
+                               const AssemblyOptions& options) {
+  const auto t0 = Clock::now();
+  ExtractResult r;
+  r.frame = estimate_canonical_frame(mesh);
+  r.profile = average_pool(convert_to_profile(to_canonical(mesh, r.frame)), 2);
+  r.convert_ms = ms_since(t0);
+  assemble(r, layout, nets, options);
   return r;
 }
 

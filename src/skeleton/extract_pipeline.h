@@ -3,6 +3,7 @@
 // 2 Hb), pool to the heatmap size, assemble with the given networks, map back. Times each stage.
 #include "category/category_layout.h"
 #include "core/mesh.h"
+#include "core/point_cloud.h"
 #include "core/skeleton.h"
 #include "geometry/canonical_frame.h"
 #include "skeleton/skeleton_assembly.h"
@@ -21,5 +22,17 @@ struct ExtractResult {
 
 ExtractResult extract_skeleton(const Mesh& mesh, const CategoryLayout& layout, AssemblyNetworks& nets,
                                const AssemblyOptions& options = {});
+
+/// How a point cloud becomes a SUPPLE image.
+enum class PointMethod {
+  splat,          ///< points straight into the profiles (profile/point_splat.h)
+  ball_pivoting,  ///< a surface first (geometry/point_surface.h), then the exact conversion
+};
+/// "splat" | "ball-pivoting"; throws InvalidArgument naming the accepted values.
+PointMethod parse_point_method(const std::string& name);
+
+/// The same for a point cloud (input coordinates); convert_ms includes the reconstruction.
+ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, const CategoryLayout& layout,
+                               AssemblyNetworks& nets, const AssemblyOptions& options = {});
 
 }  // namespace supple

@@ -48,6 +48,24 @@ TEST(CanonicalFrame, InvariantToRigidMotionAndScale) {
   }
 }
 
+TEST(CanonicalFrame, PointCloudFramesAreInvariantToo) {
+  const std::vector<Vec3> pts = asymmetric_blob().vertices;
+  const CanonicalFrame f0 = estimate_canonical_frame(pts);
+  Random rng(7);
+  const Mat3 R = Eigen::Quaterniond(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
+  std::vector<Vec3> moved;
+  for (const Vec3& p : pts) moved.push_back(3.5 * (R * p) + Vec3(1, -2, 7));
+  const CanonicalFrame f1 = estimate_canonical_frame(moved);
+  double worst = 0, outside = 0;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    worst = std::max(worst, (f0.to_canonical(pts[k]) - f1.to_canonical(moved[k])).norm());
+    outside = std::max(outside, f1.to_canonical(moved[k]).norm() - 1 / 1.1);
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LE(outside, 1e-12);
+  EXPECT_THROW(estimate_canonical_frame(std::vector<Vec3>(3, Vec3::Zero())), InvalidArgument);
+}
+
 TEST(CanonicalFrame, CanonicalMeshFitsInsideTheShrunkBall) {
   const Mesh m = asymmetric_blob();
   for (double eps : {0.0, 0.1, 0.3}) {
