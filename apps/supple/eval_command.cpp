@@ -17,7 +17,7 @@
 #include "io/skeleton_json.h"
 #include "mesh_inputs.h"
 #include "metrics/skeleton_metrics.h"
-#include "nn/torch_networks.h"
+#include "skeleton_method.h"
 #include "progress_bar.h"
 #include "skeleton/extract_pipeline.h"
 
@@ -25,7 +25,8 @@ namespace supple::cli {
 
 namespace {
 struct EvalArgs {
-  std::string category, data, models = "models", report, csv = "eval.csv", counts = "layout";
+  std::string category, data, report, csv = "eval.csv";
+  MethodArgs method;
   bool json = false;
 };
 
@@ -59,11 +60,9 @@ double median(std::vector<double> v) {
 
 void run_eval(const EvalArgs& a) {
   const Category category = parse_category(a.category);
-  AssemblyOptions assembly;
-  assembly.counts = parse_joint_count_rule(a.counts);
   const CategoryLayout layout = category_layout(category);
-  torch::set_num_threads(2);
-  nn::TorchAssemblyNetworks nets(std::filesystem::path(a.models) / a.category, std::filesystem::path(a.models) / "eraser", layout);
+  torch::set_num_threads(1);  // as extract: results independent of thread counts
+  const SkeletonEstimator estimate = load_estimator(a.method, layout);
   std::vector<std::filesystem::path> meshes;
   for (const auto& m : collect_mesh_files({a.data}))
     if (std::filesystem::exists(truth_of(m))) meshes.push_back(m);
@@ -79,7 +78,7 @@ void run_eval(const EvalArgs& a) {
       if (!same_category(truth.category, a.category)) continue;
       truth = weighted_joints(truth);
       const Mesh mesh = read_mesh(meshes[k]);
-      const ExtractResult r = extract_skeleton(mesh, layout, nets, assembly);
+      const ExtractResult r = extract_skeleton(mesh, estimate);
       // metrics in the canonical unit ball of the input mesh
       const Mesh canonical = to_canonical(mesh, r.frame);
       std::vector<Vec3> p, g;
@@ -144,8 +143,7 @@ void add_eval_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "extract and score skeletons on meshes with ground truth (CDJ, CDJ-d, IoU, TED)");
   cmd->add_option("--category", a->category, "body | hand | quadruped")->required();
   cmd->add_option("--data", a->data, "directory of meshes with <stem>.json or skeleton.json beside them")->required();
-  cmd->add_option("--models", a->models, "model directory");
-  cmd->add_option("--joint-counts", a->counts, "joints per branch: layout (the category's) | peaks (LocNet's, adaptive)");
+  add_method_options(cmd, a->method);
   cmd->add_option("-o,--report", a->report, "markdown report");
   cmd->add_option("--csv", a->csv, "per-mesh CSV");
   cmd->add_flag("--json", a->json, "print the summary as one JSON object");

@@ -4,7 +4,6 @@
 //                [--jobs N] [--shard i/n]           (batch: OUTDIR/<name>.json and the extras per input)
 #include <torch/torch.h>
 
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -26,7 +25,7 @@
 #include "io/point_cloud_reader.h"
 #include "io/png_writer.h"
 #include "rig_outputs.h"
-#include "nn/torch_networks.h"
+#include "skeleton_method.h"
 #include "skeleton/extract_pipeline.h"
 #include "visual/profile_picture.h"
 
@@ -35,7 +34,8 @@ namespace supple::cli {
 namespace {
 struct ExtractArgs {
   std::vector<std::string> inputs;
-  std::string manifest, category, output, png, models = "models", counts = "layout", points = "splat", also, shard;
+  std::string manifest, category, output, png, points = "splat", also, shard;
+  MethodArgs method;
   int jobs = 1;
   bool quiet = false;
   RigOutputArgs outputs;
@@ -69,7 +69,7 @@ void add_pictures(AtomicOutput& out, const std::filesystem::path& dir, const Ext
 
 /// Extracts one mesh and commits its outputs atomically; returns the one-line report.
 std::string extract_one(const std::filesystem::path& input, const JobOutputs& o, const CategoryLayout& layout,
-                        AssemblyNetworks& nets, const AssemblyOptions& assembly, PointMethod point_method) {
+                        const SkeletonEstimator& estimate, PointMethod point_method) {
   using clock = std::chrono::steady_clock;
   const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
   const auto t0 = clock::now();
@@ -81,8 +81,7 @@ std::string extract_one(const std::filesystem::path& input, const JobOutputs& o,
   const double load_ms = ms(clock::now() - t0);
   if (points && (!o.rig.glb.empty() || !o.rig.rig.empty() || !o.rig.render.empty()))
     throw InvalidArgument(input.string() + ": --glb, --rig and --render need a mesh; this input is a point cloud");
-  const ExtractResult r = points ? extract_skeleton(cloud, point_method, layout, nets, assembly)
-                                 : extract_skeleton(mesh, layout, nets, assembly);
+  const ExtractResult r = points ? extract_skeleton(cloud, point_method, estimate) : extract_skeleton(mesh, estimate);
   const Skeleton& s = r.skeleton;
 
   nlohmann::json j = {{"category", category_name(layout.category)}, {"input", input.string()}, {"joints", nlohmann::json::array()}};
@@ -132,8 +131,8 @@ std::vector<T> shard_slice(const std::vector<T>& items, const std::string& shard
   return std::vector<T>(items.begin() + lo, items.begin() + hi);
 }
 
-void run_batch(const ExtractArgs& a, const CategoryLayout& layout, AssemblyNetworks& nets, const AssemblyOptions& assembly,
-               PointMethod point_method, const std::vector<std::filesystem::path>& files) {
+void run_batch(const ExtractArgs& a, const CategoryLayout& layout, const SkeletonEstimator& estimate, PointMethod point_method,
+               const std::vector<std::filesystem::path>& files) {
   std::set<std::string> extras;
   for (std::stringstream in(a.also); in.good();) {
     std::string e;
@@ -168,7 +167,7 @@ void run_batch(const ExtractArgs& a, const CategoryLayout& layout, AssemblyNetwo
     tbb::parallel_for(std::size_t(0), files.size(), std::size_t(1), [&](std::size_t k) {
       std::string failure;
       try {
-        extract_one(files[k], outs[k], layout, nets, assembly, point_method);
+        extract_one(files[k], outs[k], layout, estimate, point_method);
       } catch (const Error& e) {
         failure = e.what();
       }
@@ -187,8 +186,6 @@ void run_batch(const ExtractArgs& a, const CategoryLayout& layout, AssemblyNetwo
 }
 
 void run_extract(const ExtractArgs& a) {
-  AssemblyOptions assembly;
-  assembly.counts = parse_joint_count_rule(a.counts);
   const PointMethod point_method = parse_point_method(a.points);
   const CategoryLayout layout = category_layout(parse_category(a.category));
   if (a.jobs < 1) throw InvalidArgument("--jobs must be at least 1");
@@ -201,16 +198,16 @@ void run_extract(const ExtractArgs& a) {
     throw InvalidArgument("--also and --jobs are for batches (several inputs, a directory or --manifest)");
   if (batch && (!a.outputs.glb.empty() || !a.outputs.bvh.empty() || !a.outputs.rig.empty() || !a.outputs.render.empty() || !a.png.empty()))
     throw InvalidArgument("in a batch, ask for extra outputs with --also glb,bvh,rig,render,png (written beside each JSON)");
-  // --threads (TBB's limit) also bounds the networks' threads
-  const unsigned cores = unsigned(std::max<std::size_t>(1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
-  torch::set_num_threads(int(std::max(1u, cores / unsigned(a.jobs))));
-  nn::TorchAssemblyNetworks nets(std::filesystem::path(a.models) / a.category, std::filesystem::path(a.models) / "eraser", layout);
+  // the networks run single-threaded: a convolution's result depends on how its sums are split
+  // across threads, and the skeleton must not depend on --threads or --jobs
+  torch::set_num_threads(1);
+  const SkeletonEstimator estimate = load_estimator(a.method, layout);
   if (!batch) {
     JobOutputs o{a.output, a.png, a.outputs};
-    std::cout << extract_one(inputs[0], o, layout, nets, assembly, point_method) << "\n";
+    std::cout << extract_one(inputs[0], o, layout, estimate, point_method) << "\n";
     return;
   }
-  run_batch(a, layout, nets, assembly, point_method, shard_slice(collect_mesh_files(inputs), a.shard));
+  run_batch(a, layout, estimate, point_method, shard_slice(collect_mesh_files(inputs), a.shard));
 }
 }  // namespace
 
@@ -228,8 +225,7 @@ void add_extract_command(CLI::App& app) {
   cmd->add_option("--shard", a->shard, "batch: only the i-th (0-based) of n contiguous slices of the inputs, as i/n");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
   cmd->add_option("--points", a->points, "point clouds (.xyz .pts .pcd, .ply without faces): splat | ball-pivoting");
-  cmd->add_option("--joint-counts", a->counts, "joints per branch: layout (the category's) | peaks (LocNet's, adaptive)");
-  cmd->add_option("--models", a->models, "model directory (<category>/ and eraser/ below it)");
+  add_method_options(cmd, a->method);
   cmd->callback([a] { run_extract(*a); });
 }
 

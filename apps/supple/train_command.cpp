@@ -11,7 +11,8 @@ void add_train_command(CLI::App& app) {
   auto category = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("train", "train a SUPPLE module on generated shapes (CPU, or CUDA when present)");
   cmd->add_option("--category", *category, "body | hand | quadruped")->required();
-  cmd->add_option("--module", o->module, "locnet | eraser | filter | mounter");
+  cmd->add_option("--module", o->module, "locnet | eraser | filter | mounter | joints");
+  cmd->add_option("--init", o->init, "start a fresh run from this model's matching parameters (e.g. a LocNet)");
   cmd->add_option("--steps", o->steps, "total optimisation steps")->check(CLI::PositiveNumber);
   cmd->add_option("--batch", o->batch, "batch size")->check(CLI::Range(1, 1024));
   cmd->add_option("--lr", o->learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
@@ -22,6 +23,7 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")->check(CLI::PositiveNumber);
   cmd->add_option("--validation-shapes", o->validation_shapes, "size of the fixed validation set")->check(CLI::Range(1, 10000));
   cmd->add_option("--makehuman", o->makehuman, "MakeHuman data directory");
+  cmd->add_option("--net-threads", o->net_threads, "threads of the network passes (the data thread comes on top)")->check(CLI::Range(1, 256));
   cmd->add_flag("--resume", o->resume, "continue from the checkpoint in the output directory");
   cmd->add_flag("-q,--quiet", [o](std::int64_t) { o->progress = false; }, "no progress bar");
   cmd->add_option("-o,--output", o->output, "model directory")->required();

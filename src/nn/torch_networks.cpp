@@ -58,11 +58,8 @@ std::vector<ImageStack> from_tensor(const torch::Tensor& t) {
   return out;
 }
 
-}  // namespace
-
-struct TorchAssemblyNetworks::Impl {
+struct ModuleRunner {
   torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
-  Backbone locnet{nullptr}, eraser{nullptr}, filter{nullptr}, mounter{nullptr};
   /// One forward pass per entry: on this project's CPU a batch of B costs 10-20x a single pass
   /// (`supple bench nn`), so entries run one at a time there; CUDA takes the whole batch.
   std::vector<ImageStack> run(Backbone& m, const std::vector<std::vector<const ImageStack*>>& rows) {
@@ -72,6 +69,12 @@ struct TorchAssemblyNetworks::Impl {
     for (const auto& row : rows) out.push_back(std::move(from_tensor(m->forward(to_tensor({row})).first)[0]));
     return out;
   }
+};
+
+}  // namespace
+
+struct TorchAssemblyNetworks::Impl : ModuleRunner {
+  Backbone locnet{nullptr}, eraser{nullptr}, filter{nullptr}, mounter{nullptr};
 };
 
 TorchAssemblyNetworks::TorchAssemblyNetworks(const std::filesystem::path& dir, const std::filesystem::path& eraser_dir,
@@ -107,5 +110,23 @@ ImageStack TorchAssemblyNetworks::mount(int, const ImageStack& own, const std::v
   for (const ImageStack& o : others) row.push_back(&o);
   return impl_->run(impl_->mounter, {row})[0];
 }
+
+}  // namespace supple::nn
+
+namespace supple::nn {
+
+struct TorchJointNetwork::Impl : ModuleRunner {
+  Backbone joints{nullptr};
+};
+
+TorchJointNetwork::TorchJointNetwork(const std::filesystem::path& dir, const CategoryLayout& layout)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->joints = load_module(dir, "joints", 3, 3 * layout.num_joints());
+  impl_->joints->to(impl_->device);
+}
+
+TorchJointNetwork::~TorchJointNetwork() = default;
+
+ImageStack TorchJointNetwork::joint_maps(const ImageStack& profile) { return impl_->run(impl_->joints, {{&profile}})[0]; }
 
 }  // namespace supple::nn

@@ -1,7 +1,7 @@
 #pragma once
-// The trained modules behind the AssemblyNetworks interface: loads <module>.pt with its
-// <module>.json (architecture) from model directories written by `supple train`, and runs them
-// on the CPU (or CUDA when present) in inference mode.
+// The trained modules: the recurrent set behind the AssemblyNetworks interface, and the one-pass
+// joints module. Loads <module>.pt with its <module>.json (architecture) from model directories
+// written by `supple train`, and runs them on the CPU (or CUDA when present) in inference mode.
 #include <filesystem>
 #include <memory>
 
@@ -23,6 +23,19 @@ class TorchAssemblyNetworks : public AssemblyNetworks {
   std::vector<ImageStack> filter(const std::vector<ImageStack>& previous, const std::vector<ImageStack>& remaining,
                                  const ImageStack& profile) override;
   ImageStack mount(int branch, const ImageStack& branch_map_plus_profile, const std::vector<ImageStack>& others) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The one-pass joints module: profile [3, Hb, Wb] -> one heatmap per layout joint [3 J, Hb, Wb].
+class TorchJointNetwork {
+ public:
+  /// category_dir holds joints.pt and joints.json. Throws InputError naming a missing or unfit file.
+  TorchJointNetwork(const std::filesystem::path& category_dir, const CategoryLayout& layout);
+  ~TorchJointNetwork();
+  ImageStack joint_maps(const ImageStack& profile);
 
  private:
   struct Impl;

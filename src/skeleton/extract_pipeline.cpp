@@ -17,9 +17,9 @@ using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 /// The networks' part, once r.frame and r.profile are set.
-void assemble(ExtractResult& r, const CategoryLayout& layout, AssemblyNetworks& nets, const AssemblyOptions& options) {
+void assemble(ExtractResult& r, const SkeletonEstimator& estimate) {
   const auto t1 = Clock::now();
-  r.canonical = assemble_skeleton(r.profile, layout, nets, options, &r.trace);
+  r.canonical = estimate(r.profile, &r.trace);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);
   r.embed_ms = ms_since(t1);
@@ -33,13 +33,12 @@ PointMethod parse_point_method(const std::string& name) {
   throw InvalidArgument("unknown point method '" + name + "' (expected splat or ball-pivoting)");
 }
 
-ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, const CategoryLayout& layout,
-                               AssemblyNetworks& nets, const AssemblyOptions& options) {
+ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, const SkeletonEstimator& estimate) {
   if (method == PointMethod::ball_pivoting) {
     const auto t0 = Clock::now();
     const Mesh mesh = reconstruct_ball_pivoting(cloud);
     const double rebuild_ms = ms_since(t0);
-    ExtractResult r = extract_skeleton(mesh, layout, nets, options);
+    ExtractResult r = extract_skeleton(mesh, estimate);
     r.convert_ms += rebuild_ms;
     return r;
   }
@@ -51,18 +50,17 @@ ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, cons
   for (const Vec3& p : cloud.points) canonical.push_back(r.frame.to_canonical(p));
   r.profile = average_pool(splat_points(canonical), 2);
   r.convert_ms = ms_since(t0);
-  assemble(r, layout, nets, options);
+  assemble(r, estimate);
   return r;
 }
 
-ExtractResult extract_skeleton(const Mesh& mesh, const CategoryLayout& layout, AssemblyNetworks& nets,
-                               const AssemblyOptions& options) {
+ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estimate) {
   const auto t0 = Clock::now();
   ExtractResult r;
   r.frame = estimate_canonical_frame(mesh);
   r.profile = average_pool(convert_to_profile(to_canonical(mesh, r.frame)), 2);
   r.convert_ms = ms_since(t0);
-  assemble(r, layout, nets, options);
+  assemble(r, estimate);
   return r;
 }
 

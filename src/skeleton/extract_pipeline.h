@@ -1,6 +1,9 @@
 #pragma once
-// Mesh -> skeleton in the mesh's own coordinates: canonicalize, convert to P_rsc (Ha = Wa =
-// 2 Hb), pool to the heatmap size, assemble with the given networks, map back. Times each stage.
+// Mesh or point cloud -> skeleton in the input's own coordinates: canonicalize, convert to P_rsc
+// (Ha = Wa = 2 Hb), pool to the heatmap size, estimate the skeleton, map back. Times each stage.
+#include <functional>
+#include <string>
+
 #include "category/category_layout.h"
 #include "core/mesh.h"
 #include "core/point_cloud.h"
@@ -20,8 +23,12 @@ struct ExtractResult {
   double embed_ms = 0;      ///< networks and assembly
 };
 
-ExtractResult extract_skeleton(const Mesh& mesh, const CategoryLayout& layout, AssemblyNetworks& nets,
-                               const AssemblyOptions& options = {});
+/// Any method that turns the pooled profile [3, Hb, Wb] into a canonical skeleton and fills the
+/// trace: the recurrent assembly (skeleton/skeleton_assembly.h) or the one-pass joint maps
+/// (skeleton/joint_map_skeleton.h).
+using SkeletonEstimator = std::function<Skeleton(const ImageStack& profile, AssemblyTrace* trace)>;
+
+ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estimate);
 
 /// How a point cloud becomes a SUPPLE image.
 enum class PointMethod {
@@ -32,7 +39,6 @@ enum class PointMethod {
 PointMethod parse_point_method(const std::string& name);
 
 /// The same for a point cloud (input coordinates); convert_ms includes the reconstruction.
-ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, const CategoryLayout& layout,
-                               AssemblyNetworks& nets, const AssemblyOptions& options = {});
+ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, const SkeletonEstimator& estimate);
 
 }  // namespace supple

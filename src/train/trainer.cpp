@@ -97,8 +97,9 @@ struct Validation {
 };
 
 /// Validation loss; the error (canonical units x 100) of the joint the output encodes (locnet:
-/// the root, parsed from the summed branch maps; filter, mounter: the single joint); and, for
-/// locnet, the share of branches whose peak count minus one gives their joint count.
+/// the root, parsed from the summed branch maps; filter, mounter: the single joint; joints: the
+/// mean over all joints); and, for locnet, the share of branches whose peak count minus one
+/// gives their joint count.
 Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& device) {
   torch::NoGradGuard guard;
   model->eval();
@@ -112,6 +113,17 @@ Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& 
     for (std::size_t i = 0; i < chunk.size(); ++i) {
       const NetSample& s = chunk[i];
       const int groups = int(out.size(1)) / 3;
+      if (!s.joints.empty()) {  // joints module: the mean error over every joint
+        double e = 0;
+        for (int g = 0; g < groups; ++g) {
+          ImageStack one(3, hb, wb);
+          std::memcpy(one.data.data(), out[long(i)].data_ptr<float>() + std::size_t(3 * g) * hb * wb, one.data.size() * 4);
+          e += (to_cartesian(parse_joint(one).position) - to_cartesian(s.joints[g])).norm();
+        }
+        v.joint_error += 100 * e / groups;
+        ++located;
+        continue;
+      }
       ImageStack sum(3, hb, wb);
       for (int g = 0; g < groups; ++g) {
         ImageStack one(3, hb, wb);
@@ -135,13 +147,39 @@ Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& 
   return v;
 }
 
+/// Copies every parameter and buffer of a saved Backbone whose name and shape match (the
+/// architecture is read from the .json beside it); the rest keeps its fresh initialisation.
+void warm_start(nn::Backbone& model, const std::filesystem::path& from) {
+  std::ifstream in(std::filesystem::path(from).replace_extension(".json"));
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("widths")) throw InputError(from.string(), "no model description (.json) beside it");
+  nn::BackboneOptions bo;
+  bo.in_channels = j.value("in_channels", 3);
+  bo.out_channels = j.value("out_channels", 3);
+  bo.widths = j["widths"].get<std::vector<int>>();
+  nn::Backbone source(bo);
+  try {
+    torch::load(source, from.string());
+  } catch (const c10::Error& e) {
+    throw InputError(from.string(), "cannot load model: " + std::string(e.what()).substr(0, 200));
+  }
+  torch::NoGradGuard guard;
+  const auto src = source->named_parameters(true);
+  int copied = 0;
+  for (auto& p : model->named_parameters(true)) {
+    const torch::Tensor* q = src.find(p.key());
+    if (q && q->sizes() == p.value().sizes()) p.value().copy_(*q), ++copied;
+  }
+  if (copied == 0) throw InputError(from.string(), "no parameter fits the model being trained");
+}
+
 }  // namespace
 
 TrainSummary train(const TrainOptions& o) {
   const Module module = parse_module(o.module);
   SUPPLE_CHECK(o.steps > 0 && o.batch > 0 && o.learning_rate > 0, "train: steps, batch and learning rate must be positive");
   torch::manual_seed(o.seed);
-  torch::set_num_threads(1);  // one training thread; the data thread takes the other core
+  torch::set_num_threads(std::max(1, o.net_threads));  // the data thread takes another core
   const torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
   const CategoryLayout layout = category_layout(o.category);
   // the eraser is universal: random points in the unit ball, no shapes
@@ -159,7 +197,10 @@ TrainSummary train(const TrainOptions& o) {
   torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(o.learning_rate));
   std::int64_t step = 0;
   double wall = 0;
-  if (o.resume && std::filesystem::exists(weights)) {
+  const bool resuming = o.resume && std::filesystem::exists(weights);
+  std::string init_from = resuming ? "" : o.init.string();
+  if (!resuming && !o.init.empty()) warm_start(model, o.init);
+  if (resuming) {
     try {
       torch::load(model, weights.string());
       torch::load(optimizer, opt_path.string());
@@ -171,6 +212,7 @@ TrainSummary train(const TrainOptions& o) {
     if (st.is_discarded() || !st.contains("step")) throw InputError(state_path.string(), "missing or invalid training state");
     step = st["step"].get<std::int64_t>();
     wall = st.value("wall_seconds", 0.0);
+    init_from = st.value("init", std::string());
   }
   model->to(device);
   nn::to_channels_last(*model);
@@ -192,6 +234,7 @@ TrainSummary train(const TrainOptions& o) {
                          {"batch", o.batch}, {"learning_rate", o.learning_rate}, {"foreground_weight", o.foreground_weight}, {"seed", o.seed},
                          {"widths", bo.widths}, {"in_channels", bo.in_channels}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
                          {"heatmap_size", so.heatmap.rows}, {"profile_size", so.profile_size}, {"sigma", so.heatmap.sigma}};
+    if (!init_from.empty()) st["init"] = init_from;
     std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";
     std::filesystem::rename(state_path.string() + ".tmp", state_path);
   };
@@ -204,8 +247,11 @@ TrainSummary train(const TrainOptions& o) {
   auto t_last = t0;
   while (step < o.steps) {
     const Batch b = queue.pop();
-    const torch::Tensor x = inputs_of(b).to(device), y = targets_of(b).to(device);
+    const torch::Tensor x = inputs_of(b).to(device);
     const auto [out, aux] = model->forward(x);
+    // the targets in the outputs' memory format (channels last): mixed formats make every
+    // element-wise op of the loss take a slow strided path
+    const torch::Tensor y = targets_of(b).to(device).contiguous(out.suggest_memory_format());
     const torch::Tensor y2 = torch::avg_pool2d(y, 2);
     const torch::Tensor loss = heatmap_loss(out, y, o.foreground_weight);
     const torch::Tensor aux_loss = heatmap_loss(aux, y2, o.foreground_weight);

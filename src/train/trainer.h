@@ -14,7 +14,7 @@ namespace supple {
 
 struct TrainOptions {
   Category category = Category::body;
-  std::string module = "locnet";     ///< locnet | eraser | filter | mounter
+  std::string module = "locnet";     ///< locnet | eraser | filter | mounter | joints
   std::int64_t steps = 1000;           ///< total steps (a resumed run continues up to this)
   int batch = 8;
   double learning_rate = 5e-4;
@@ -24,7 +24,9 @@ struct TrainOptions {
   int validation_shapes = 32;
   int validate_every = 500;
   int checkpoint_every = 200;
+  int net_threads = 1;                 ///< threads of the network's passes (the data thread comes on top)
   bool resume = false;
+  std::filesystem::path init;          ///< a fresh run starts from this model's matching parameters (warm start)
   bool progress = true;
   std::filesystem::path output;        ///< directory: <module>.pt, <module>.opt.pt, <module>.json, <module>_log.csv
   std::filesystem::path makehuman = "../shared/makehuman";

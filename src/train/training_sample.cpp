@@ -90,16 +90,20 @@ Module parse_module(const std::string& n) {
   if (n == "eraser") return Module::eraser;
   if (n == "filter") return Module::filter;
   if (n == "mounter") return Module::mounter;
-  throw InvalidArgument("unknown module '" + n + "' (expected locnet, eraser, filter or mounter)");
+  if (n == "joints") return Module::joints;
+  throw InvalidArgument("unknown module '" + n + "' (expected locnet, eraser, filter, mounter or joints)");
 }
 const char* module_name(Module m) {
-  return m == Module::locnet ? "locnet" : m == Module::eraser ? "eraser" : m == Module::filter ? "filter" : "mounter";
+  return m == Module::locnet ? "locnet" : m == Module::eraser ? "eraser" : m == Module::filter ? "filter"
+         : m == Module::mounter ? "mounter" : "joints";
 }
 
 int module_input_channels(Module m, const CategoryLayout& l) {
-  return m == Module::locnet ? 3 : m == Module::eraser ? 6 : m == Module::filter ? 9 : 3 * l.num_branches();
+  return m == Module::locnet || m == Module::joints ? 3 : m == Module::eraser ? 6 : m == Module::filter ? 9 : 3 * l.num_branches();
 }
-int module_output_channels(Module m, const CategoryLayout& l) { return m == Module::locnet ? 3 * l.num_branches() : 3; }
+int module_output_channels(Module m, const CategoryLayout& l) {
+  return m == Module::locnet ? 3 * l.num_branches() : m == Module::joints ? 3 * l.num_joints() : 3;
+}
 
 ImageStack branch_root_heatmaps(const std::vector<Spherical>& joints, const CategoryLayout& layout,
                                 const HeatmapOptions& o) {
@@ -135,6 +139,12 @@ NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLay
   SUPPLE_CHECK(source != nullptr, "make_net_sample: this module needs a shape source");
   const CanonicalShape c = canonical_shape(*source, seed, o, rng);
   const auto& J = c.joints;
+  if (m == Module::joints) {
+    put(s.input, 0, c.profile);
+    for (int j = 0; j < layout.num_joints(); ++j) put(s.target, 3 * j, joint_heatmap({J[j]}, o.heatmap));
+    s.joints = J;
+    return s;
+  }
   if (m == Module::locnet) {
     put(s.input, 0, c.profile);
     s.target = branch_root_heatmaps(J, layout, o.heatmap);

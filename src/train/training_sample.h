@@ -5,6 +5,8 @@
 //             on random points in the unit ball (universal, no shape needed)
 //   filter  : H(previous) (3) + H(remaining in branch) (3) + P_rsc (3) -> H(next joint) (3)
 //   mounter : H(root + branch b) + P_rsc (3) + the other branches' maps (3 (B - 1)) -> H(junction of b) (3)
+//   joints  : P_rsc (3) -> H(j) for every joint j of the layout, in layout order (3 J); the
+//             one-pass variant (paper's P_rsc-e2e, the preliminary version), no recurrence
 // Shapes come from the generator, lightly augmented, canonicalized under a random perturbation of
 // the canonical frame. Heatmap inputs of filter and mounter are perturbed (joints jittered,
 // amplitudes scaled) so the modules cope with predicted maps (teacher forcing). Inputs are at
@@ -20,7 +22,7 @@
 
 namespace supple {
 
-enum class Module { locnet, eraser, filter, mounter };
+enum class Module { locnet, eraser, filter, mounter, joints };
 Module parse_module(const std::string& name);  ///< throws InvalidArgument naming the accepted values
 const char* module_name(Module m);
 
@@ -43,6 +45,7 @@ struct NetSample {
   Spherical joint;
   bool has_joint = false;
   std::vector<int> branch_joint_counts;  ///< locnet: joints per branch (for peak-count checks)
+  std::vector<Spherical> joints;         ///< joints module: every joint, layout order
 };
 
 /// Sample `seed` for module m of a category. Deterministic by seed. The eraser ignores source.

@@ -80,7 +80,7 @@ fi
 
 # extract: end to end with (barely) trained models; clear errors without them
 if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/base.obj" ]; then
-  for m in locnet filter mounter; do
+  for m in locnet filter mounter joints; do
     "$supple" train --category hand --module $m --steps 2 --batch 2 --validate-every 2 --validation-shapes 2 -q \
       --makehuman "$root/../shared/makehuman" -o "$tmp/models/hand" > /dev/null 2>&1
   done
@@ -125,10 +125,19 @@ if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/ba
   check "eval exits 0" test $? -eq 0
   check "eval summary" grep -q '"cdj_mean"' "$tmp/eval.json"
   check "eval per-mesh csv" test "$(wc -l < "$tmp/eval.csv")" -eq 3
+  # the recurrent branch assembly runs too
+  "$supple" extract "$root/examples/base_character.obj" --category hand --method branches --models "$tmp/models" -o "$tmp/branches.json" > /dev/null 2>&1
+  check "extract --method branches exits 0" test $? -eq 0
+  check "extract --method branches writes joints" grep -q '"joints"' "$tmp/branches.json"
+  "$supple" extract "$root/examples/base_character.obj" --category hand --method guess --models "$tmp/models" -o "$tmp/none.json" 2> "$tmp/stderr"
+  check "unknown method fails" test $? -ne 0
+  check "unknown method explained" grep -q "joints or branches" "$tmp/stderr"
   "$supple" extract "$root/examples/base_character.obj" --category body --models "$tmp/models" -o "$tmp/none.json" 2> "$tmp/stderr"
   check "missing model fails" test $? -ne 0
-  check "missing model named" grep -q "locnet.pt" "$tmp/stderr"
+  check "missing model named" grep -q "joints.pt" "$tmp/stderr"
   check "missing model writes nothing" test ! -e "$tmp/none.json"
+  "$supple" extract "$root/examples/base_character.obj" --category body --method branches --models "$tmp/models" -o "$tmp/none.json" 2> "$tmp/stderr"
+  check "missing branch model named" grep -q "locnet.pt" "$tmp/stderr"
 fi
 
 echo "$passed passed, $failed failed"

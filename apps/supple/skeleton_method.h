@@ -1,0 +1,46 @@
+#pragma once
+// The choice of inference method shared by `extract` and `eval`: --method joints (one pass:
+// models/<category>/joints.pt) or branches (recurrent: locnet, filter, mounter and the eraser),
+// --joint-counts for the recurrent one, --models for the directory.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "core/errors.h"
+#include "nn/torch_networks.h"
+#include "skeleton/extract_pipeline.h"
+#include "skeleton/joint_map_skeleton.h"
+
+namespace supple::cli {
+
+struct MethodArgs {
+  std::string method = "joints", counts = "layout", models = "models";
+};
+
+inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
+  cmd->add_option("--method", a.method, "joints (one pass, per-joint maps) | branches (recurrent branch assembly)");
+  cmd->add_option("--joint-counts", a.counts, "branches: joints per branch from the layout | LocNet's peaks");
+  cmd->add_option("--models", a.models, "model directory (<category>/ and eraser/ below it)");
+}
+
+/// Loads the chosen networks (InputError for a missing model file) and returns the estimator
+/// that owns them.
+inline SkeletonEstimator load_estimator(const MethodArgs& a, const CategoryLayout& layout) {
+  const std::filesystem::path dir = std::filesystem::path(a.models) / category_name(layout.category);
+  if (a.method == "joints") {
+    auto net = std::make_shared<nn::TorchJointNetwork>(dir, layout);
+    return [net, layout](const ImageStack& profile, AssemblyTrace* trace) {
+      return skeleton_from_joint_maps(net->joint_maps(profile), layout, trace);
+    };
+  }
+  if (a.method != "branches") throw InvalidArgument("unknown method '" + a.method + "' (expected joints or branches)");
+  AssemblyOptions options;
+  options.counts = parse_joint_count_rule(a.counts);
+  auto nets = std::make_shared<nn::TorchAssemblyNetworks>(dir, std::filesystem::path(a.models) / "eraser", layout);
+  return [nets, layout, options](const ImageStack& profile, AssemblyTrace* trace) {
+    return assemble_skeleton(profile, layout, *nets, options, trace);
+  };
+}
+
+}  // namespace supple::cli
