@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <fstream>
 #include <iomanip>
@@ -14,6 +15,7 @@
 #include "geometry/triangle_distance.h"
 #include "io/atomic_output.h"
 #include "io/mesh_reader.h"
+#include "io/point_cloud_reader.h"
 #include "io/skeleton_json.h"
 #include "mesh_inputs.h"
 #include "metrics/skeleton_metrics.h"
@@ -25,7 +27,7 @@ namespace supple::cli {
 
 namespace {
 struct EvalArgs {
-  std::string category, data, report, csv = "eval.csv";
+  std::string category, data, report, csv = "eval.csv", points = "splat";
   MethodArgs method;
   bool json = false;
 };
@@ -63,6 +65,7 @@ void run_eval(const EvalArgs& a) {
   const CategoryLayout layout = category_layout(category);
   torch::set_num_threads(1);  // as extract: results independent of thread counts
   const SkeletonEstimator estimate = load_estimator(a.method, layout);
+  const PointMethod point_method = parse_point_method(a.points);
   std::vector<std::filesystem::path> meshes;
   for (const auto& m : collect_mesh_files({a.data}))
     if (std::filesystem::exists(truth_of(m))) meshes.push_back(m);
@@ -77,20 +80,31 @@ void run_eval(const EvalArgs& a) {
       Skeleton truth = read_skeleton_json(truth_of(meshes[k]));
       if (!same_category(truth.category, a.category)) continue;
       truth = weighted_joints(truth);
-      const Mesh mesh = read_mesh(meshes[k]);
-      const ExtractResult r = extract_skeleton(mesh, estimate);
-      // metrics in the canonical unit ball of the input mesh
+      // metrics in the canonical unit ball of the input; IoU thresholds: each true joint's
+      // distance to the surface (to the nearest point, for point clouds)
+      const bool points = is_point_cloud_file(meshes[k]);
+      Mesh mesh;
+      PointCloud cloud;
+      if (points) cloud = read_point_cloud(meshes[k]);
+      else mesh = read_mesh(meshes[k]);
+      const ExtractResult r = points ? extract_skeleton(cloud, point_method, estimate) : extract_skeleton(mesh, estimate);
       const Mesh canonical = to_canonical(mesh, r.frame);
       std::vector<Vec3> p, g;
       std::vector<double> thr;
       for (const Joint& j : r.skeleton.joints) p.push_back(r.frame.to_canonical(j.pos));
       for (const Joint& j : truth.joints) {
         g.push_back(r.frame.to_canonical(j.pos));
-        thr.push_back(distance_to_mesh_brute_force(g.back(), canonical));
+        if (!points) {
+          thr.push_back(distance_to_mesh_brute_force(g.back(), canonical));
+          continue;
+        }
+        double d = std::numeric_limits<double>::infinity();
+        for (const Vec3& q : cloud.points) d = std::min(d, (r.frame.to_canonical(q) - g.back()).norm());
+        thr.push_back(d);
       }
       Row row;
       row.name = mesh_display_name(meshes[k]);
-      row.vertices = mesh.num_vertices();
+      row.vertices = points ? cloud.points.size() : mesh.num_vertices();
       row.predicted = int(p.size());
       row.truth = int(g.size());
       row.cdj = chamfer_joint_distance(p, g);
@@ -144,6 +158,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--category", a->category, "body | hand | quadruped")->required();
   cmd->add_option("--data", a->data, "directory of meshes with <stem>.json or skeleton.json beside them")->required();
   add_method_options(cmd, a->method);
+  cmd->add_option("--points", a->points, "point clouds (.xyz .pts .pcd, .ply without faces): splat | ball-pivoting");
   cmd->add_option("-o,--report", a->report, "markdown report");
   cmd->add_option("--csv", a->csv, "per-mesh CSV");
   cmd->add_flag("--json", a->json, "print the summary as one JSON object");

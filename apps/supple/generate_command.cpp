@@ -11,6 +11,7 @@
 #include "io/skeleton_json.h"
 #include "progress_bar.h"
 #include "synth/shape_source.h"
+#include "geometry/surface_sampling.h"
 #include "synth/mesh_augment.h"
 #include "visual/mesh_render.h"
 
@@ -19,7 +20,7 @@ namespace supple::cli {
 namespace {
 struct GenerateArgs {
   std::string category = "body", out_dir, sheet, makehuman = "../shared/makehuman", augment;
-  std::size_t count = 10;
+  std::size_t count = 10, points = 0;
   std::uint64_t seed = 1;
   double pose_strength = 1.0;
   bool quiet = false;
@@ -44,7 +45,9 @@ void run_generate(const GenerateArgs& a) {
     std::ostringstream id;
     id << a.category << "_" << std::setw(6) << std::setfill('0') << i;
     AtomicOutput out;
-    out.add(dir / (id.str() + ".ply"), encode_ply_mesh(shape.mesh));
+    // as a point cloud: area-uniform samples of the (augmented) surface, like a scanner's
+    out.add(dir / (id.str() + ".ply"), a.points ? encode_ply_points(sample_uniform(shape.mesh, a.points, s ^ 0x706f696e7473ull))
+                                                : encode_ply_mesh(shape.mesh));
     out.add(dir / (id.str() + ".json"), encode_skeleton_json(shape.skeleton));
     out.commit();
     if (!a.sheet.empty() && thumbs.size() < 24) {
@@ -72,6 +75,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--augment", args->augment,
                   "surface augmentations, e.g. subdivide=1,decimate=0.01,normal_offset=0.002,delete_vertices=0.05,"
                   "holes=0.1,extra_components=3,partial_scan,rigid");
+  cmd->add_option("--points", args->points, "write each shape as a point cloud of this many surface samples (PLY, no faces)");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar");
   cmd->callback([args] { run_generate(*args); });
 }
