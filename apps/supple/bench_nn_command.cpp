@@ -1,5 +1,6 @@
 // supple bench nn: forward time of each module (random weights and inputs, same architecture as
-// the trained ones) at batch 1 and at batch B, and the estimated embed time of a whole skeleton.
+// the trained ones) at batch 1 and at batch B, and the estimated embed time of a whole skeleton
+// for each method (joints: one pass; branches: the recurrent assembly).
 #include <torch/torch.h>
 
 #include <chrono>
@@ -24,10 +25,10 @@ double forward_ms(nn::Backbone& m, int batch, int in, int repeat) {
 }  // namespace
 
 void add_bench_nn_command(CLI::App& app) {
-  auto threads = std::make_shared<int>(2);
+  auto threads = std::make_shared<int>(1);
   CLI::App* bench = app.get_subcommand("bench");
-  CLI::App* cmd = bench->add_subcommand("nn", "forward time of the four modules at 128 x 128");
-  cmd->add_option("--torch-threads", *threads, "LibTorch threads")->check(CLI::Range(1, 64));
+  CLI::App* cmd = bench->add_subcommand("nn", "forward time of the modules at 128 x 128");
+  cmd->add_option("--torch-threads", *threads, "LibTorch threads (extract uses 1)")->check(CLI::Range(1, 64));
   cmd->callback([threads] {
     torch::set_num_threads(*threads);
     std::cout << std::left << std::setw(11) << "category" << std::setw(9) << "module" << std::right << std::setw(12)
@@ -41,9 +42,9 @@ void add_bench_nn_command(CLI::App& app) {
         const char* name;
         int in, out;
       };
-      double t[4][2];
-      const M mods[4] = {{"locnet", 3, 3 * B}, {"eraser", 6, 3}, {"filter", 9, 3}, {"mounter", 3 * B, 3}};
-      for (int k = 0; k < 4; ++k) {
+      double t[5][2];
+      const M mods[5] = {{"locnet", 3, 3 * B}, {"eraser", 6, 3}, {"filter", 9, 3}, {"mounter", 3 * B, 3}, {"joints", 3, 3 * l.num_joints()}};
+      for (int k = 0; k < 5; ++k) {
         nn::BackboneOptions o;
         o.in_channels = mods[k].in;
         o.out_channels = mods[k].out;
@@ -59,9 +60,9 @@ void add_bench_nn_command(CLI::App& app) {
       // one branch at a time as extract runs on the CPU
       const double batched = t[0][0] + T * (t[1][1] + t[2][1]) + B * t[3][0];
       const double single = t[0][0] + T * B * (t[1][0] + t[2][0]) + B * t[3][0];
-      std::cout << std::left << std::setw(11) << category_name(c) << "embed estimate (T = " << T << ", B = " << B
-                << "): batched " << std::fixed << std::setprecision(0) << batched << " ms, one at a time " << single
-                << " ms\n";
+      std::cout << std::left << std::setw(11) << category_name(c) << "embed estimate: joints " << std::fixed
+                << std::setprecision(0) << t[4][0] << " ms; branches (T = " << T << ", B = " << B << ") batched " << batched
+                << " ms, one at a time " << single << " ms\n";
     }
   });
 }

@@ -32,6 +32,11 @@ struct CategoryLayout {
   int joint(const std::string& name) const;
 };
 
+/// Per joint, its mirror image's index (left_* <-> right_*, *_left_* <-> *_right_*), itself for
+/// joints on the midline. A canonical frame cannot tell a nearly symmetric shape's left from its
+/// right, so training may compare against the mirrored labelling too.
+std::vector<int> mirror_joints(const CategoryLayout& layout);
+
 /// The layout of a category (built once per call; cheap).
 CategoryLayout category_layout(Category category);
 

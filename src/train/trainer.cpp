@@ -92,15 +92,35 @@ torch::Tensor heatmap_loss(const torch::Tensor& out, const torch::Tensor& y, dou
   return w > 0 ? ((1 + w * y) * se).mean() : se.mean();
 }
 
+/// The same per sample: [N].
+torch::Tensor per_sample_loss(const torch::Tensor& out, const torch::Tensor& y, double w) {
+  const torch::Tensor se = (out - y).pow(2);
+  return (w > 0 ? (1 + w * y) * se : se).mean({1, 2, 3});
+}
+
+/// Output channels of the mirrored labelling (joints module: each joint's 3 channels move to its
+/// mirror joint's); undefined when the layout has no mirror joints or the module is another.
+torch::Tensor mirror_channels(Module m, const CategoryLayout& layout) {
+  if (m != Module::joints) return {};
+  const std::vector<int> mj = mirror_joints(layout);
+  std::vector<std::int64_t> ch;
+  bool any = false;
+  for (int j = 0; j < layout.num_joints(); ++j) {
+    any |= mj[j] != j;
+    for (int c = 0; c < 3; ++c) ch.push_back(3 * mj[j] + c);
+  }
+  return any ? torch::tensor(ch, torch::kLong) : torch::Tensor();
+}
+
 struct Validation {
   double loss = 0, joint_error = 0, count_accuracy = 0;
 };
 
 /// Validation loss; the error (canonical units x 100) of the joint the output encodes (locnet:
 /// the root, parsed from the summed branch maps; filter, mounter: the single joint; joints: the
-/// mean over all joints); and, for locnet, the share of branches whose peak count minus one
+/// mean over all joints, under its labelling or the mirrored one); and, for locnet, the share of branches whose peak count minus one
 /// gives their joint count.
-Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& device) {
+Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& device, const std::vector<int>& mirror) {
   torch::NoGradGuard guard;
   model->eval();
   Validation v;
@@ -113,14 +133,16 @@ Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& 
     for (std::size_t i = 0; i < chunk.size(); ++i) {
       const NetSample& s = chunk[i];
       const int groups = int(out.size(1)) / 3;
-      if (!s.joints.empty()) {  // joints module: the mean error over every joint
-        double e = 0;
+      if (!s.joints.empty()) {  // joints module: the mean error over every joint, either labelling
+        double e = 0, em = 0;
         for (int g = 0; g < groups; ++g) {
           ImageStack one(3, hb, wb);
           std::memcpy(one.data.data(), out[long(i)].data_ptr<float>() + std::size_t(3 * g) * hb * wb, one.data.size() * 4);
-          e += (to_cartesian(parse_joint(one).position) - to_cartesian(s.joints[g])).norm();
+          const Vec3 p = to_cartesian(parse_joint(one).position);
+          e += (p - to_cartesian(s.joints[g])).norm();
+          em += (p - to_cartesian(s.joints[mirror[g]])).norm();
         }
-        v.joint_error += 100 * e / groups;
+        v.joint_error += 100 * std::min(e, em) / groups;
         ++located;
         continue;
       }
@@ -182,6 +204,8 @@ TrainSummary train(const TrainOptions& o) {
   torch::set_num_threads(std::max(1, o.net_threads));  // the data thread takes another core
   const torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
   const CategoryLayout layout = category_layout(o.category);
+  torch::Tensor mirror = mirror_channels(module, layout);
+  if (mirror.defined()) mirror = mirror.to(device);
   // the eraser is universal: random points in the unit ball, no shapes
   std::unique_ptr<ShapeSource> source;
   if (module != Module::eraser) source = std::make_unique<ShapeSource>(o.category, o.makehuman, 1.0);
@@ -251,9 +275,20 @@ TrainSummary train(const TrainOptions& o) {
     const auto [out, aux] = model->forward(x);
     // the targets in the outputs' memory format (channels last): mixed formats make every
     // element-wise op of the loss take a slow strided path
-    const torch::Tensor y = targets_of(b).to(device).contiguous(out.suggest_memory_format());
+    torch::Tensor y = targets_of(b).to(device).contiguous(out.suggest_memory_format());
+    torch::Tensor loss;
+    if (mirror.defined()) {
+      // left and right are a matter of labelling: each sample is compared with whichever of its
+      // labelling and the mirrored one fits the output better
+      const torch::Tensor ym = y.index_select(1, mirror).contiguous(out.suggest_memory_format());
+      const torch::Tensor a = per_sample_loss(out, y, o.foreground_weight), m = per_sample_loss(out, ym, o.foreground_weight);
+      const torch::Tensor pick = (m < a).detach();
+      loss = torch::where(pick, m, a).mean();
+      y = torch::where(pick.view({-1, 1, 1, 1}), ym, y).contiguous(out.suggest_memory_format());
+    } else {
+      loss = heatmap_loss(out, y, o.foreground_weight);
+    }
     const torch::Tensor y2 = torch::avg_pool2d(y, 2);
-    const torch::Tensor loss = heatmap_loss(out, y, o.foreground_weight);
     const torch::Tensor aux_loss = heatmap_loss(aux, y2, o.foreground_weight);
     optimizer.zero_grad();
     (loss + 0.5 * aux_loss).backward();
@@ -276,7 +311,7 @@ TrainSummary train(const TrainOptions& o) {
     const bool do_val = step % o.validate_every == 0 || step == o.steps;
     Validation v;
     if (do_val) {
-      v = validate(model, val, device);
+      v = validate(model, val, device, mirror_joints(layout));
       summary.val_loss = v.loss, summary.val_joint_error = v.joint_error, summary.val_count_accuracy = v.count_accuracy;
       if (o.progress)
         std::fprintf(stderr, "\n  step %lld: val loss %.3e, joint error %.2f, joint counts %.1f%% right\n", (long long)step,

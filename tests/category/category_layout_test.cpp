@@ -52,5 +52,19 @@ TEST(CategoryLayout, ParsesNames) {
   EXPECT_STREQ(category_name(parse_category("hand")), "hand");
 }
 
+TEST(CategoryLayout, MirrorJointsSwapLeftAndRight) {
+  const CategoryLayout body = category_layout(Category::body);
+  const std::vector<int> m = mirror_joints(body);
+  EXPECT_EQ(m[body.joint("left_hip")], body.joint("right_hip"));
+  EXPECT_EQ(m[body.joint("right_hand")], body.joint("left_hand"));
+  EXPECT_EQ(m[body.joint("pelvis")], body.joint("pelvis"));
+  for (int j = 0; j < body.num_joints(); ++j) EXPECT_EQ(m[m[j]], j);  // an involution
+  const CategoryLayout q = category_layout(Category::quadruped);
+  EXPECT_EQ(mirror_joints(q)[q.joint("hind_left_paw")], q.joint("hind_right_paw"));
+  const CategoryLayout h = category_layout(Category::hand);
+  const std::vector<int> mh = mirror_joints(h);
+  for (int j = 0; j < h.num_joints(); ++j) EXPECT_EQ(mh[j], j);  // a hand has no mirror joints
+}
+
 }  // namespace
 }  // namespace supple
