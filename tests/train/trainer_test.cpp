@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "core/errors.h"
 #include "train/training_sample.h"
 
@@ -54,6 +57,21 @@ TEST(TrainingSample, AssemblyModulesHaveTheirChannelsAndTargets) {
   EXPECT_THROW(parse_module("dragon"), InvalidArgument);
 }
 
+TEST(TrainingSample, JointsTargetsHoldOneJointPerGroupInLayoutOrder) {
+  const ShapeSource source(Category::body, kMakeHuman, 1.0);
+  const CategoryLayout layout = category_layout(Category::body);
+  const NetSample s = make_net_sample(Module::joints, &source, layout, 5);
+  EXPECT_EQ(s.input.channels, 3);
+  ASSERT_EQ(s.target.channels, 3 * layout.num_joints());
+  ASSERT_EQ(int(s.joints.size()), layout.num_joints());
+  for (int j = 0; j < layout.num_joints(); ++j) {
+    const ImageStack g = group(s.target, j);
+    EXPECT_EQ(count_peaks(g), 1) << layout.joint_names[j];
+    const Vec3 p = to_cartesian(parse_joint(g).position), want = to_cartesian(s.joints[j]);
+    EXPECT_LT((p - want).norm(), 1.0 / 128) << layout.joint_names[j];
+  }
+}
+
 TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   if (!std::filesystem::exists(kMakeHuman / "base.obj")) GTEST_SKIP() << "MakeHuman data not present";
   TrainOptions o;
@@ -75,6 +93,20 @@ TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   o.steps = 45;
   o.resume = true;
   EXPECT_EQ(train(o).steps, 45);
+  // a joints module warm-started from that LocNet: the backbone's layers are copied
+  TrainOptions j = o;
+  j.module = "joints";
+  j.steps = 4;
+  j.resume = false;
+  j.validate_every = 4;
+  j.init = o.output / "locnet.pt";
+  EXPECT_EQ(train(j).steps, 4);
+  std::ifstream state(o.output / "joints.json");
+  const std::string text((std::istreambuf_iterator<char>(state)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"init\""), std::string::npos);
+  j.init = o.output / "missing.pt";
+  std::filesystem::remove(o.output / "joints.pt");
+  EXPECT_THROW(train(j), InputError);
   std::filesystem::remove_all(o.output);
   o.module = "dragonnet";
   EXPECT_THROW(train(o), InvalidArgument);
