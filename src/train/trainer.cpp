@@ -44,6 +44,18 @@ torch::Tensor targets_of(const Batch& b) {
   return stack_images(p);
 }
 
+/// The targets with each 3-channel group g moved from group mirror[g] (the mirrored labelling).
+torch::Tensor mirrored_targets_of(const Batch& b, const std::vector<int>& mirror) {
+  const int H = b[0].target.rows, W = b[0].target.cols, G = b[0].target.channels / 3;
+  torch::Tensor t = torch::empty({long(b.size()), 3L * G, H, W});
+  const std::size_t plane = std::size_t(3) * H * W;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    float* dst = t[long(i)].data_ptr<float>();
+    for (int g = 0; g < G; ++g) std::memcpy(dst + g * plane, b[i].target.data.data() + mirror[g] * plane, plane * sizeof(float));
+  }
+  return t;
+}
+
 /// Bounded producer-consumer queue of batches made by one background thread.
 class BatchQueue {
  public:
@@ -98,18 +110,14 @@ torch::Tensor per_sample_loss(const torch::Tensor& out, const torch::Tensor& y, 
   return (w > 0 ? (1 + w * y) * se : se).mean({1, 2, 3});
 }
 
-/// Output channels of the mirrored labelling (joints module: each joint's 3 channels move to its
-/// mirror joint's); undefined when the layout has no mirror joints or the module is another.
-torch::Tensor mirror_channels(Module m, const CategoryLayout& layout) {
+/// Joint groups of the mirrored labelling (joints module: each joint takes its mirror joint's
+/// maps); empty when the layout has no mirror joints or the module is another.
+std::vector<int> mirror_groups(Module m, const CategoryLayout& layout) {
   if (m != Module::joints) return {};
   const std::vector<int> mj = mirror_joints(layout);
-  std::vector<std::int64_t> ch;
-  bool any = false;
-  for (int j = 0; j < layout.num_joints(); ++j) {
-    any |= mj[j] != j;
-    for (int c = 0; c < 3; ++c) ch.push_back(3 * mj[j] + c);
-  }
-  return any ? torch::tensor(ch, torch::kLong) : torch::Tensor();
+  for (int j = 0; j < layout.num_joints(); ++j)
+    if (mj[j] != j) return mj;
+  return {};
 }
 
 struct Validation {
@@ -204,8 +212,7 @@ TrainSummary train(const TrainOptions& o) {
   torch::set_num_threads(std::max(1, o.net_threads));  // the data thread takes another core
   const torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
   const CategoryLayout layout = category_layout(o.category);
-  torch::Tensor mirror = mirror_channels(module, layout);
-  if (mirror.defined()) mirror = mirror.to(device);
+  const std::vector<int> mirror = mirror_groups(module, layout);
   // the eraser is universal: random points in the unit ball, no shapes
   std::unique_ptr<ShapeSource> source;
   if (module != Module::eraser) source = std::make_unique<ShapeSource>(o.category, o.makehuman, 1.0);
@@ -227,7 +234,9 @@ TrainSummary train(const TrainOptions& o) {
   if (resuming) {
     try {
       torch::load(model, weights.string());
-      torch::load(optimizer, opt_path.string());
+      // shipped models may come without their Adam state (to keep models/ small): Adam restarts
+      if (std::filesystem::exists(opt_path)) torch::load(optimizer, opt_path.string());
+      else std::fprintf(stderr, "%s: no optimizer state; Adam starts afresh\n", opt_path.string().c_str());
     } catch (const c10::Error& e) {
       throw InputError(weights.string(), "cannot resume from this checkpoint: " + std::string(e.what()).substr(0, 200));
     }
@@ -276,18 +285,16 @@ TrainSummary train(const TrainOptions& o) {
     // the targets in the outputs' memory format (channels last): mixed formats make every
     // element-wise op of the loss take a slow strided path
     torch::Tensor y = targets_of(b).to(device).contiguous(out.suggest_memory_format());
-    torch::Tensor loss;
-    if (mirror.defined()) {
+    if (!mirror.empty()) {
       // left and right are a matter of labelling: each sample is compared with whichever of its
-      // labelling and the mirrored one fits the output better
-      const torch::Tensor ym = y.index_select(1, mirror).contiguous(out.suggest_memory_format());
-      const torch::Tensor a = per_sample_loss(out, y, o.foreground_weight), m = per_sample_loss(out, ym, o.foreground_weight);
-      const torch::Tensor pick = (m < a).detach();
-      loss = torch::where(pick, m, a).mean();
-      y = torch::where(pick.view({-1, 1, 1, 1}), ym, y).contiguous(out.suggest_memory_format());
-    } else {
-      loss = heatmap_loss(out, y, o.foreground_weight);
+      // labelling and the mirrored one fits the output better (decided at half resolution)
+      torch::NoGradGuard choose;
+      const torch::Tensor ym = mirrored_targets_of(b, mirror).to(device).contiguous(out.suggest_memory_format());
+      const torch::Tensor a = per_sample_loss(aux, torch::avg_pool2d(y, 2), o.foreground_weight);
+      const torch::Tensor m = per_sample_loss(aux, torch::avg_pool2d(ym, 2), o.foreground_weight);
+      y = torch::where((m < a).view({-1, 1, 1, 1}), ym, y).contiguous(out.suggest_memory_format());
     }
+    const torch::Tensor loss = heatmap_loss(out, y, o.foreground_weight);
     const torch::Tensor y2 = torch::avg_pool2d(y, 2);
     const torch::Tensor aux_loss = heatmap_loss(aux, y2, o.foreground_weight);
     optimizer.zero_grad();

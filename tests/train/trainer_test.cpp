@@ -93,6 +93,9 @@ TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   o.steps = 45;
   o.resume = true;
   EXPECT_EQ(train(o).steps, 45);
+  std::filesystem::remove(o.output / "locnet.opt.pt");  // as shipped: weights without Adam state
+  o.steps = 48;
+  EXPECT_EQ(train(o).steps, 48);
   // a joints module warm-started from that LocNet: the backbone's layers are copied
   TrainOptions j = o;
   j.module = "joints";
