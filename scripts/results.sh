@@ -99,10 +99,10 @@ SUITES
   "$supple" coverage "$shared/realdata" | tail -n 6
   echo '```'
   echo
-  echo "## 5. Network forward time (\`supple bench nn\`)"
+  echo "## 5. Network forward time (\`supple bench nn\`, one LibTorch thread as in extract)"
   echo
   echo '```'
-  "$supple" bench nn 2>&1 | tail -n 12
+  "$supple" bench nn
   echo '```'
   echo
   echo "## Per-mesh results on the real shapes"
