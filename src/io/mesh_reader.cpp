@@ -1,6 +1,10 @@
 #include "io/mesh_reader.h"
 
 #include <assimp/DefaultLogger.hpp>
+#include <open3d/geometry/TriangleMesh.h>
+#include <open3d/io/TriangleMeshIO.h>
+#include <open3d/utility/Logging.h>
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -159,6 +163,33 @@ void check_off_indices(const std::filesystem::path& path, const std::string& fil
 
 }  // namespace
 
+namespace {
+
+/// A PLY mesh read by Open3D, checked like assimp's results; nothing when Open3D cannot read it
+/// or finds no triangles.
+std::optional<Mesh> read_ply_with_open3d(const std::filesystem::path& path, const std::string& file, const MeshReadLimits& limits) {
+  open3d::utility::SetVerbosityLevel(open3d::utility::VerbosityLevel::Error);
+  open3d::geometry::TriangleMesh tm;
+  open3d::io::ReadTriangleMeshOptions options;
+  if (!open3d::io::ReadTriangleMesh(path.string(), tm, options) || tm.triangles_.empty()) return std::nullopt;
+  if (tm.vertices_.size() > limits.max_vertices) throw InputError(file, "more vertices than the limit of " + std::to_string(limits.max_vertices));
+  if (tm.triangles_.size() > limits.max_faces) throw InputError(file, "more faces than the limit of " + std::to_string(limits.max_faces));
+  Mesh m;
+  m.vertices.reserve(tm.vertices_.size());
+  for (const Eigen::Vector3d& v : tm.vertices_) {
+    if (!v.allFinite()) throw InputError(file, "non-finite vertex coordinate");
+    m.vertices.push_back(v);
+  }
+  for (const Eigen::Vector3i& t : tm.triangles_) {
+    for (int k = 0; k < 3; ++k)
+      if (t[k] < 0 || std::size_t(t[k]) >= m.vertices.size()) throw InputError(file, "face index out of range");
+    m.faces.push_back({t[0], t[1], t[2]});
+  }
+  return m;
+}
+
+}  // namespace
+
 MeshAsset read_mesh_asset(const std::filesystem::path& path, const MeshReadLimits& limits) {
   const std::string file = path.string();
   std::error_code ec;
@@ -181,6 +212,10 @@ MeshAsset read_mesh_asset(const std::filesystem::path& path, const MeshReadLimit
   if (!scene || !scene->mRootNode) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "unknown error";
+    // assimp's binary PLY reader misreads some valid files (tests/data/
+    // valid_binary_ply_assimp_misreads.ply); Open3D's (rply) gets a second say
+    if (ext == ".ply")
+      if (auto mesh = read_ply_with_open3d(path, file, limits)) return MeshAsset{std::move(*mesh), std::nullopt};
     throw InputError(file, "cannot parse mesh: " + why);
   }
   return SceneReader(*scene, file, limits).read();

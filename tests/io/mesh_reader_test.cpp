@@ -46,7 +46,9 @@ void expect_input_error(const std::filesystem::path& p, const std::string& fragm
     ADD_FAILURE() << "no error for " << p;
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
-    if (!fragment.empty()) EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    if (!fragment.empty()) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
   }
 }
 
@@ -116,6 +118,15 @@ std::string skinned_gltf() {
    {"bufferView":2,"componentType":5121,"count":3,"type":"VEC4"},
    {"bufferView":3,"componentType":5126,"count":3,"type":"VEC4"},
    {"bufferView":4,"componentType":5126,"count":2,"type":"MAT4"}]})";
+}
+
+TEST(MeshReader, ValidBinaryPlyThatAssimpMisreadsStillLoads) {
+  // a generated, decimated body: 617 vertices, 1256 triangles, every index in range; assimp 5.2
+  // rejects it ("mFaces[4]::mIndices[0] is out of range"), Open3D's reader takes over
+  const Mesh m = read_mesh(std::filesystem::path(SUPPLE_SOURCE_DIR) / "tests/data/valid_binary_ply_assimp_misreads.ply");
+  EXPECT_EQ(m.num_vertices(), 617u);
+  EXPECT_EQ(m.num_faces(), 1256u);
+  EXPECT_EQ(m.faces[4], (Triangle{3, 7, 8}));
 }
 
 TEST(MeshReader, GltfSkinGivesBindPoseJoints) {
