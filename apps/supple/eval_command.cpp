@@ -14,8 +14,6 @@
 #include "commands.h"
 #include "geometry/triangle_distance.h"
 #include "io/atomic_output.h"
-#include "io/mesh_reader.h"
-#include "io/point_cloud_reader.h"
 #include "io/skeleton_json.h"
 #include "mesh_inputs.h"
 #include "metrics/skeleton_metrics.h"
@@ -27,7 +25,7 @@ namespace supple::cli {
 
 namespace {
 struct EvalArgs {
-  std::string category, data, report, csv = "eval.csv", points = "splat";
+  std::string category, data, report, csv = "eval.csv";
   MethodArgs method;
   bool json = false;
 };
@@ -65,7 +63,7 @@ void run_eval(const EvalArgs& a) {
   const CategoryLayout layout = category_layout(category);
   torch::set_num_threads(1);  // as extract: results independent of thread counts
   const SkeletonEstimator estimate = load_estimator(a.method, layout);
-  const PointMethod point_method = parse_point_method(a.points);
+  parse_point_method(a.method.points);  // a bad --points fails before any mesh is read
   std::vector<std::filesystem::path> meshes;
   for (const auto& m : collect_mesh_files({a.data}))
     if (std::filesystem::exists(truth_of(m))) meshes.push_back(m);
@@ -82,12 +80,11 @@ void run_eval(const EvalArgs& a) {
       truth = weighted_joints(truth);
       // metrics in the canonical unit ball of the input; IoU thresholds: each true joint's
       // distance to the surface (to the nearest point, for point clouds)
-      const bool points = is_point_cloud_file(meshes[k]);
-      Mesh mesh;
-      PointCloud cloud;
-      if (points) cloud = read_point_cloud(meshes[k]);
-      else mesh = read_mesh(meshes[k]);
-      const ExtractResult r = points ? extract_skeleton(cloud, point_method, estimate) : extract_skeleton(mesh, estimate);
+      const ShapeInput in = read_shape_input(meshes[k]);
+      const bool points = in.points;
+      const Mesh& mesh = in.mesh;
+      const PointCloud& cloud = in.cloud;
+      const ExtractResult r = extract_skeleton(in, a.method, estimate);
       const Mesh canonical = to_canonical(mesh, r.frame);
       std::vector<Vec3> p, g;
       std::vector<double> thr;
@@ -158,7 +155,6 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--category", a->category, "body | hand | quadruped")->required();
   cmd->add_option("--data", a->data, "directory of meshes with <stem>.json or skeleton.json beside them")->required();
   add_method_options(cmd, a->method);
-  cmd->add_option("--points", a->points, "point clouds (.xyz .pts .pcd, .ply without faces): splat | ball-pivoting");
   cmd->add_option("-o,--report", a->report, "markdown report");
   cmd->add_option("--csv", a->csv, "per-mesh CSV");
   cmd->add_flag("--json", a->json, "print the summary as one JSON object");

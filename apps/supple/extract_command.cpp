@@ -21,8 +21,6 @@
 #include "mesh_inputs.h"
 #include "progress_bar.h"
 #include "io/atomic_output.h"
-#include "io/mesh_reader.h"
-#include "io/point_cloud_reader.h"
 #include "io/png_writer.h"
 #include "rig_outputs.h"
 #include "skeleton_method.h"
@@ -34,7 +32,7 @@ namespace supple::cli {
 namespace {
 struct ExtractArgs {
   std::vector<std::string> inputs;
-  std::string manifest, category, output, png, points = "splat", also, shard;
+  std::string manifest, category, output, png, also, shard;
   MethodArgs method;
   int jobs = 1;
   bool quiet = false;
@@ -69,19 +67,16 @@ void add_pictures(AtomicOutput& out, const std::filesystem::path& dir, const Ext
 
 /// Extracts one mesh and commits its outputs atomically; returns the one-line report.
 std::string extract_one(const std::filesystem::path& input, const JobOutputs& o, const CategoryLayout& layout,
-                        const SkeletonEstimator& estimate, PointMethod point_method) {
+                        const SkeletonEstimator& estimate, const MethodArgs& method) {
   using clock = std::chrono::steady_clock;
   const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
   const auto t0 = clock::now();
-  const bool points = is_point_cloud_file(input);
-  Mesh mesh;
-  PointCloud cloud;
-  if (points) cloud = read_point_cloud(input);
-  else mesh = read_mesh(input);
+  const ShapeInput in = read_shape_input(input);
+  const Mesh& mesh = in.mesh;
   const double load_ms = ms(clock::now() - t0);
-  if (points && (!o.rig.glb.empty() || !o.rig.rig.empty() || !o.rig.render.empty()))
+  if (in.points && (!o.rig.glb.empty() || !o.rig.rig.empty() || !o.rig.render.empty()))
     throw InvalidArgument(input.string() + ": --glb, --rig and --render need a mesh; this input is a point cloud");
-  const ExtractResult r = points ? extract_skeleton(cloud, point_method, estimate) : extract_skeleton(mesh, estimate);
+  const ExtractResult r = extract_skeleton(in, method, estimate);
   const Skeleton& s = r.skeleton;
 
   nlohmann::json j = {{"category", category_name(layout.category)}, {"input", input.string()}, {"joints", nlohmann::json::array()}};
@@ -131,7 +126,7 @@ std::vector<T> shard_slice(const std::vector<T>& items, const std::string& shard
   return std::vector<T>(items.begin() + lo, items.begin() + hi);
 }
 
-void run_batch(const ExtractArgs& a, const CategoryLayout& layout, const SkeletonEstimator& estimate, PointMethod point_method,
+void run_batch(const ExtractArgs& a, const CategoryLayout& layout, const SkeletonEstimator& estimate,
                const std::vector<std::filesystem::path>& files) {
   std::set<std::string> extras;
   for (std::stringstream in(a.also); in.good();) {
@@ -167,7 +162,7 @@ void run_batch(const ExtractArgs& a, const CategoryLayout& layout, const Skeleto
     tbb::parallel_for(std::size_t(0), files.size(), std::size_t(1), [&](std::size_t k) {
       std::string failure;
       try {
-        extract_one(files[k], outs[k], layout, estimate, point_method);
+        extract_one(files[k], outs[k], layout, estimate, a.method);
       } catch (const Error& e) {
         failure = e.what();
       }
@@ -186,7 +181,7 @@ void run_batch(const ExtractArgs& a, const CategoryLayout& layout, const Skeleto
 }
 
 void run_extract(const ExtractArgs& a) {
-  const PointMethod point_method = parse_point_method(a.points);
+  parse_point_method(a.method.points);  // a bad --points fails before any model is loaded
   const CategoryLayout layout = category_layout(parse_category(a.category));
   if (a.jobs < 1) throw InvalidArgument("--jobs must be at least 1");
   std::vector<std::string> inputs = a.inputs;
@@ -204,10 +199,10 @@ void run_extract(const ExtractArgs& a) {
   const SkeletonEstimator estimate = load_estimator(a.method, layout);
   if (!batch) {
     JobOutputs o{a.output, a.png, a.outputs};
-    std::cout << extract_one(inputs[0], o, layout, estimate, point_method) << "\n";
+    std::cout << extract_one(inputs[0], o, layout, estimate, a.method) << "\n";
     return;
   }
-  run_batch(a, layout, estimate, point_method, shard_slice(collect_mesh_files(inputs), a.shard));
+  run_batch(a, layout, estimate, shard_slice(collect_mesh_files(inputs), a.shard));
 }
 }  // namespace
 
@@ -224,7 +219,6 @@ void add_extract_command(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "batch: meshes extracted at once");
   cmd->add_option("--shard", a->shard, "batch: only the i-th (0-based) of n contiguous slices of the inputs, as i/n");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
-  cmd->add_option("--points", a->points, "point clouds (.xyz .pts .pcd, .ply without faces): splat | ball-pivoting");
   add_method_options(cmd, a->method);
   cmd->callback([a] { run_extract(*a); });
 }

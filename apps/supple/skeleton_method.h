@@ -1,13 +1,16 @@
 #pragma once
 // The choice of inference method shared by `extract` and `eval`: --method joints (one pass:
 // models/<category>/joints.pt) or branches (recurrent: locnet, filter, mounter and the eraser),
-// --joint-counts for the recurrent one, --models for the directory.
+// --joint-counts for the recurrent one, --points for point clouds, --models for the directory;
+// and the one way both read an input that may be a mesh or a point cloud.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <memory>
 #include <string>
 
 #include "core/errors.h"
+#include "io/mesh_reader.h"
+#include "io/point_cloud_reader.h"
 #include "nn/torch_networks.h"
 #include "skeleton/extract_pipeline.h"
 #include "skeleton/joint_map_skeleton.h"
@@ -15,13 +18,34 @@
 namespace supple::cli {
 
 struct MethodArgs {
-  std::string method = "joints", counts = "layout", models = "models";
+  std::string method = "joints", counts = "layout", points = "splat", models = "models";
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
   cmd->add_option("--method", a.method, "joints (one pass, per-joint maps) | branches (recurrent branch assembly)");
   cmd->add_option("--joint-counts", a.counts, "branches: joints per branch from the layout | LocNet's peaks");
+  cmd->add_option("--points", a.points, "point clouds (.xyz .pts .pcd, .ply without faces): splat | ball-pivoting");
   cmd->add_option("--models", a.models, "model directory (<category>/ and eraser/ below it)");
+}
+
+/// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).
+struct ShapeInput {
+  bool points = false;
+  Mesh mesh;
+  PointCloud cloud;
+};
+
+inline ShapeInput read_shape_input(const std::filesystem::path& path) {
+  ShapeInput in;
+  in.points = is_point_cloud_file(path);
+  if (in.points) in.cloud = read_point_cloud(path);
+  else in.mesh = read_mesh(path);
+  return in;
+}
+
+/// The skeleton of either kind of input; point clouds by the method of --points.
+inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a, const SkeletonEstimator& estimate) {
+  return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), estimate) : extract_skeleton(in.mesh, estimate);
 }
 
 /// Loads the chosen networks (InputError for a missing model file) and returns the estimator

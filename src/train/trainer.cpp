@@ -98,17 +98,14 @@ class BatchQueue {
   std::thread worker_;
 };
 
-/// Mean of (1 + w y) (out - y)^2: plain MSE for w = 0.
-torch::Tensor heatmap_loss(const torch::Tensor& out, const torch::Tensor& y, double w) {
-  const torch::Tensor se = (out - y).pow(2);
-  return w > 0 ? ((1 + w * y) * se).mean() : se.mean();
-}
-
-/// The same per sample: [N].
+/// Mean of (1 + w y) (out - y)^2 per sample, [N]: plain MSE for w = 0.
 torch::Tensor per_sample_loss(const torch::Tensor& out, const torch::Tensor& y, double w) {
   const torch::Tensor se = (out - y).pow(2);
   return (w > 0 ? (1 + w * y) * se : se).mean({1, 2, 3});
 }
+
+/// The same over the batch (every sample has as many elements).
+torch::Tensor heatmap_loss(const torch::Tensor& out, const torch::Tensor& y, double w) { return per_sample_loss(out, y, w).mean(); }
 
 /// Joint groups of the mirrored labelling (joints module: each joint takes its mirror joint's
 /// maps); empty when the layout has no mirror joints or the module is another.

@@ -4,14 +4,7 @@
 set -u
 supple=$1
 root=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-check() {  # check NAME COMMAND...
-  local name=$1; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name"; fi
-}
+source "$(dirname "$0")/check.sh"
 
 # convert writes the four outputs
 "$supple" convert "$root/examples/base_character.obj" -o "$tmp/out" --size 64 > "$tmp/log" 2>&1
@@ -140,5 +133,4 @@ if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/ba
   check "missing branch model named" grep -q "locnet.pt" "$tmp/stderr"
 fi
 
-echo "$passed passed, $failed failed"
-test $failed -eq 0
+finish

@@ -7,14 +7,7 @@ set -u
 supple=$1
 root=$2
 tools=$3  # directory holding node_modules/gltf-validator
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-check() {  # check NAME COMMAND...
-  local name=$1; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name"; fi
-}
+source "$(dirname "$0")/check.sh"
 here="$root/tests/tools"
 mesh="$root/examples/base_character.obj"
 skel="$root/examples/base_character.skeleton.json"
@@ -46,5 +39,4 @@ check "bad skeleton named" grep -q "bad.json" "$tmp/stderr"
 check "bad skeleton: one line" test "$(wc -l < "$tmp/stderr")" -eq 1
 check "bad skeleton writes nothing" test ! -e "$tmp/bad.glb"
 
-echo "$passed passed, $failed failed"
-test $failed -eq 0
+finish
