@@ -10,12 +10,22 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SUPPLE_BUILD_TESTS "Build the unit tests" ON)
+option(SUPPLE_WITH_TORCH "Build the networks, training and extraction (needs LibTorch)" ON)
+option(SUPPLE_FUZZ "Build the libFuzzer harnesses of the input parsers (needs clang)" OFF)
+set(SUPPLE_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (scripts/sanitize.sh)")
 
 include(cmake/Dependencies.cmake)
 # FindOpenVDB changes the default library type; supple builds one self-contained binary.
 set(BUILD_SHARED_LIBS OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(SUPPLE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(SUPPLE_SANITIZE)
+  add_compile_options(-fsanitize=${SUPPLE_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SUPPLE_SANITIZE})
+endif()
 option(SUPPLE_NATIVE "Optimize for this machine's CPU (-march=native)" ON)
 if(SUPPLE_NATIVE)
   add_compile_options(-march=native)
@@ -28,7 +38,9 @@ target_link_libraries(supple_core INTERFACE Eigen3::Eigen)
 
 add_library(supple_io
   src/io/atomic_output.cpp
+  src/io/declared_counts.cpp
   src/io/mesh_reader.cpp
+  src/io/model_description.cpp
   src/io/npy_format.cpp
   src/io/point_cloud_reader.cpp
   src/io/skinned_export.cpp
@@ -90,10 +102,12 @@ add_library(supple_train_data src/train/training_sample.cpp)
 target_link_libraries(supple_train_data PUBLIC supple_synth supple_heatmap supple_profile)
 
 # LibTorch is optional: geometry, profiles, the generator and their tests build without it.
-find_package(Torch QUIET)
+if(SUPPLE_WITH_TORCH)
+  find_package(Torch QUIET)
+endif()
 if(Torch_FOUND)
   add_library(supple_nn src/nn/backbone.cpp src/nn/torch_networks.cpp)
-  target_link_libraries(supple_nn PUBLIC ${TORCH_LIBRARIES} supple_core supple_skeleton PRIVATE nlohmann_json::nlohmann_json)
+  target_link_libraries(supple_nn PUBLIC ${TORCH_LIBRARIES} supple_core supple_skeleton supple_io PRIVATE nlohmann_json::nlohmann_json)
   add_library(supple_train src/train/trainer.cpp)
   target_link_libraries(supple_train PUBLIC supple_nn supple_train_data PRIVATE nlohmann_json::nlohmann_json)
 endif()
@@ -113,6 +127,10 @@ if(Torch_FOUND)
     apps/supple/eval_command.cpp apps/supple/bench_nn_command.cpp)
   target_link_libraries(supple PRIVATE supple_train supple_metrics)
   target_compile_definitions(supple PRIVATE SUPPLE_HAVE_TORCH)
+endif()
+
+if(SUPPLE_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(SUPPLE_BUILD_TESTS)

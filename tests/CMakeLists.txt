@@ -15,6 +15,8 @@ add_executable(supple_tests
   io/atomic_output_test.cpp
   io/skinned_export_test.cpp
   io/point_cloud_reader_test.cpp
+  io/declared_counts_test.cpp
+  io/model_description_test.cpp
   geometry/point_surface_test.cpp
   profile/point_splat_test.cpp
   profile/spherical_profile_test.cpp
@@ -36,11 +38,13 @@ target_compile_definitions(supple_tests PRIVATE SUPPLE_SOURCE_DIR="${PROJECT_SOU
 add_dependencies(supple_tests supple)
 gtest_discover_tests(supple_tests DISCOVERY_TIMEOUT 60)
 
-add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:supple> ${PROJECT_SOURCE_DIR})
-add_test(NAME export_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_test.sh $<TARGET_FILE:supple> ${PROJECT_SOURCE_DIR}
-  ${PROJECT_BINARY_DIR}/tools)
-
+# the networks, and the CLI tests (they train, extract and evaluate), need the LibTorch build
 if(Torch_FOUND)
+  add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:supple> ${PROJECT_SOURCE_DIR})
+  add_test(NAME export_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_test.sh $<TARGET_FILE:supple> ${PROJECT_SOURCE_DIR}
+    ${PROJECT_BINARY_DIR}/tools)
+  add_test(NAME accuracy_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/accuracy_test.sh $<TARGET_FILE:supple> ${PROJECT_SOURCE_DIR})
+
   add_executable(supple_nn_tests nn/backbone_test.cpp train/trainer_test.cpp)
   target_link_libraries(supple_nn_tests PRIVATE supple_train GTest::gtest_main)
   target_compile_definitions(supple_nn_tests PRIVATE SUPPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

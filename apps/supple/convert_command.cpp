@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "input_limits.h"
 #include "frame_json.h"
 #include "geometry/canonical_frame.h"
 #include "io/atomic_output.h"
@@ -21,12 +22,13 @@ struct ConvertArgs {
   std::string input, out_dir;
   int size = 256;
   bool no_align = false;
+  InputLimits limits;
 };
 
 void run_convert(const ConvertArgs& a) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  const Mesh mesh = read_mesh(a.input);
+  const Mesh mesh = read_mesh(a.input, a.limits.mesh());
   const auto t1 = clock::now();
   CanonicalOptions co;
   co.alignment = a.no_align ? Alignment::none : Alignment::lambda;
@@ -64,6 +66,7 @@ void add_convert_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->out_dir, "output directory")->required();
   cmd->add_option("--size", args->size, "image size Ha = Wa")->check(CLI::Range(8, 4096));
   cmd->add_flag("--no-align", args->no_align, "only centre and scale (no principal axes, no Lambda)");
+  add_input_limit_options(cmd, args->limits);
   cmd->callback([args] { run_convert(*args); });
 }
 

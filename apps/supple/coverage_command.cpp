@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "input_limits.h"
 #include "geometry/canonical_frame.h"
 #include "io/mesh_reader.h"
 #include "mesh_inputs.h"
@@ -21,6 +22,7 @@ struct CoverageArgs {
   int size = 256;
   double radius = 1e-3;
   bool json = false;
+  InputLimits limits;
 };
 
 using Row = std::array<double, 4>;  // 3 channels + total, in percent
@@ -67,7 +69,7 @@ void run_coverage(const CoverageArgs& a) {
     std::cout << std::left << std::setw(34) << "mesh" << std::setw(14) << "projection" << std::right << std::setw(9)
               << "ch0 %" << std::setw(9) << "ch1 %" << std::setw(9) << "ch2 %" << std::setw(9) << "total %" << "\n";
   for (const auto& f : files) {
-    const auto rows = measure(read_mesh(f), a.size, a.radius);
+    const auto rows = measure(read_mesh(f, a.limits.mesh()), a.size, a.radius);
     for (int p = 0; p < 3; ++p) {
       for (int k = 0; k < 4; ++k) sum[p][k] += rows[p][k] / files.size();
       if (a.json) {
@@ -100,6 +102,7 @@ void add_coverage_command(CLI::App& app) {
   cmd->add_option("--radius", args->radius, "a sample is covered by a point within this distance (canonical units)")
       ->check(CLI::Range(1e-6, 1.0));
   cmd->add_flag("--json", args->json, "one JSON object per mesh and projection");
+  add_input_limit_options(cmd, args->limits);
   cmd->callback([args] { run_coverage(*args); });
 }
 

@@ -28,6 +28,7 @@ struct EvalArgs {
   std::string category, data, report, csv = "eval.csv";
   MethodArgs method;
   bool json = false;
+  InputLimits limits;
 };
 
 struct Row {
@@ -80,7 +81,7 @@ void run_eval(const EvalArgs& a) {
       truth = weighted_joints(truth);
       // metrics in the canonical unit ball of the input; IoU thresholds: each true joint's
       // distance to the surface (to the nearest point, for point clouds)
-      const ShapeInput in = read_shape_input(meshes[k]);
+      const ShapeInput in = read_shape_input(meshes[k], a.limits);
       const bool points = in.points;
       const Mesh& mesh = in.mesh;
       const PointCloud& cloud = in.cloud;
@@ -158,6 +159,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("-o,--report", a->report, "markdown report");
   cmd->add_option("--csv", a->csv, "per-mesh CSV");
   cmd->add_flag("--json", a->json, "print the summary as one JSON object");
+  add_input_limit_options(cmd, a->limits);
   cmd->callback([a] { run_eval(*a); });
 }
 

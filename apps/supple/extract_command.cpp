@@ -37,12 +37,14 @@ struct ExtractArgs {
   int jobs = 1;
   bool quiet = false;
   RigOutputArgs outputs;
+  InputLimits limits;
 };
 
 /// Where one input's results go.
 struct JobOutputs {
   std::filesystem::path json, png;
   RigOutputArgs rig;
+  InputLimits limits;
 };
 
 /// DIR/profile.png (the networks' input), DIR/heatmaps.png (one row per branch: LocNet's map
@@ -71,7 +73,7 @@ std::string extract_one(const std::filesystem::path& input, const JobOutputs& o,
   using clock = std::chrono::steady_clock;
   const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
   const auto t0 = clock::now();
-  const ShapeInput in = read_shape_input(input);
+  const ShapeInput in = read_shape_input(input, o.limits);
   const Mesh& mesh = in.mesh;
   const double load_ms = ms(clock::now() - t0);
   if (in.points && (!o.rig.glb.empty() || !o.rig.rig.empty() || !o.rig.render.empty()))
@@ -145,6 +147,7 @@ void run_batch(const ExtractArgs& a, const CategoryLayout& layout, const Skeleto
     if (!names.insert(name).second)
       throw InvalidArgument("two inputs would both write " + (dir / (name + ".json")).string() + " (" + files[k].string() + ")");
     JobOutputs& o = outs[k];
+    o.limits = a.limits;
     o.json = dir / (name + ".json");
     if (extras.count("glb")) o.rig.glb = (dir / (name + ".glb")).string();
     if (extras.count("bvh")) o.rig.bvh = (dir / (name + ".bvh")).string();
@@ -198,7 +201,7 @@ void run_extract(const ExtractArgs& a) {
   torch::set_num_threads(1);
   const SkeletonEstimator estimate = load_estimator(a.method, layout);
   if (!batch) {
-    JobOutputs o{a.output, a.png, a.outputs};
+    JobOutputs o{a.output, a.png, a.outputs, a.limits};
     std::cout << extract_one(inputs[0], o, layout, estimate, a.method) << "\n";
     return;
   }
@@ -220,6 +223,7 @@ void add_extract_command(CLI::App& app) {
   cmd->add_option("--shard", a->shard, "batch: only the i-th (0-based) of n contiguous slices of the inputs, as i/n");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
   add_method_options(cmd, a->method);
+  add_input_limit_options(cmd, a->limits);
   cmd->callback([a] { run_extract(*a); });
 }
 

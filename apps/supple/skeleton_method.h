@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "io/mesh_reader.h"
+#include "input_limits.h"
 #include "io/point_cloud_reader.h"
 #include "nn/torch_networks.h"
 #include "skeleton/extract_pipeline.h"
@@ -35,11 +36,11 @@ struct ShapeInput {
   PointCloud cloud;
 };
 
-inline ShapeInput read_shape_input(const std::filesystem::path& path) {
+inline ShapeInput read_shape_input(const std::filesystem::path& path, const InputLimits& limits) {
   ShapeInput in;
   in.points = is_point_cloud_file(path);
-  if (in.points) in.cloud = read_point_cloud(path);
-  else in.mesh = read_mesh(path);
+  if (in.points) in.cloud = read_point_cloud(path, limits.points());
+  else in.mesh = read_mesh(path, limits.mesh());
   return in;
 }
 

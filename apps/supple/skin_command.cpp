@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "core/errors.h"
+#include "input_limits.h"
 #include "io/mesh_reader.h"
 #include "io/skeleton_json.h"
 #include "rig_outputs.h"
@@ -14,6 +15,7 @@ namespace {
 struct SkinArgs {
   std::string input, skeleton;
   RigOutputArgs outputs;
+  InputLimits limits;
 };
 
 /// Colour groups for a picture: the root's child subtree each joint belongs to (-1: the root).
@@ -35,7 +37,7 @@ void run_skin(const SkinArgs& a) {
   const RigOutputArgs& o = a.outputs;
   if (o.glb.empty() && o.bvh.empty() && o.rig.empty() && o.render.empty())
     throw InvalidArgument("skin: name at least one output (--glb, --bvh, --rig, --render)");
-  const Mesh mesh = read_mesh(a.input);
+  const Mesh mesh = read_mesh(a.input, a.limits.mesh());
   const Skeleton s = read_skeleton_json(a.skeleton);
   AtomicOutput out;
   const double skin_ms = stage_rig_outputs(out, o, mesh, s, subtree_of_root_child(s));
@@ -52,6 +54,7 @@ void add_skin_command(CLI::App& app) {
   cmd->add_option("input", a->input, "mesh file")->required();
   cmd->add_option("--skeleton", a->skeleton, "skeleton JSON (joints: name, parent, pos in the mesh's coordinates)")->required();
   add_rig_output_options(cmd, a->outputs);
+  add_input_limit_options(cmd, a->limits);
   cmd->callback([a] { run_skin(*a); });
 }
 

@@ -1,4 +1,6 @@
-// supple train --category C --module locnet|eraser|filter|mounter [--steps N] [--resume] -o models/C
+// supple train --category C --module locnet|eraser|filter|mounter|joints [--steps N] [--resume] -o models/C
+#include <malloc.h>
+
 #include <iostream>
 
 #include "commands.h"
@@ -29,6 +31,12 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "model directory")->required();
   cmd->callback([o, category] {
     o->category = parse_category(*category);
+    // Keep freed tensor memory in the heap. By default glibc maps every block over 32 MiB
+    // afresh, and the kernel zero-fills its pages again on every step (one batch of quadruped
+    // targets is 52 MB): steps of the quadruped joints module ran 3.5x slower that way.
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_TOP_PAD, 64 << 20);
     const TrainSummary s = train(*o);
     std::cout << "trained " << o->module << " to step " << s.steps << ": loss " << s.first_loss << " -> " << s.last_loss
               << ", validation loss " << s.val_loss << ", joint error " << s.val_joint_error << ", joint counts "

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "io/declared_counts.h"
 
 namespace supple {
 
@@ -119,7 +120,8 @@ class SceneReader {
 
 /// assimp's OFF importer clamps out-of-range face indices to the last vertex; this checks them
 /// first so that such a file is rejected instead of silently corrupted (ASCII OFF only).
-void check_off_indices(const std::filesystem::path& path, const std::string& file) {
+void check_off_indices(const std::filesystem::path& path, const std::string& file, std::uintmax_t size,
+                       const MeshReadLimits& limits) {
   std::ifstream in(path);
   std::string line;
   std::vector<std::string> tokens;  // header tokens until the counts are known
@@ -144,6 +146,13 @@ void check_off_indices(const std::filesystem::path& path, const std::string& fil
     if (!(counts >> nv >> nf)) throw InputError(file, "OFF header lacks vertex and face counts");
   }
   if (nv < 0 || nf < 0) throw InputError(file, "OFF header has negative counts");
+  if (std::uintmax_t(nv) > limits.max_vertices || std::uintmax_t(nf) > limits.max_faces)
+    throw InputError(file, "OFF header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                               " faces, over the limits of " + std::to_string(limits.max_vertices) + " and " +
+                               std::to_string(limits.max_faces));
+  if (std::uintmax_t(nv) + std::uintmax_t(nf) > size / 2)
+    throw InputError(file, "truncated: OFF header declares " + std::to_string(nv) + " vertices and " +
+                               std::to_string(nf) + " faces, more than the file can hold");
   for (long v = 0; v < nv; ++v)
     if (!next_line(line)) throw InputError(file, "truncated: expected " + std::to_string(nv) + " vertices");
   for (long f = 0; f < nf; ++f) {
@@ -204,7 +213,8 @@ MeshAsset read_mesh_asset(const std::filesystem::path& path, const MeshReadLimit
 
   std::string ext = path.extension().string();
   for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-  if (ext == ".off") check_off_indices(path, file);
+  if (ext == ".off") check_off_indices(path, file, size, limits);
+  check_declared_counts(path, {limits.max_vertices, limits.max_faces});
 
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "core/errors.h"
+#include "io/declared_counts.h"
 
 namespace supple {
 
@@ -20,18 +21,14 @@ std::string lower_extension(const std::filesystem::path& p) {
   return e;
 }
 
-/// Whether a PLY header declares a face element with a non-zero count.
+/// Whether a PLY header declares a face element with a non-zero count (false when the header
+/// is malformed: the mesh reader then reports it).
 bool ply_has_faces(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  for (int n = 0; n < 200 && std::getline(in, line); ++n) {
-    if (line.rfind("end_header", 0) == 0) break;
-    if (line.rfind("element face", 0) == 0) {
-      const auto pos = line.find_last_of(' ');
-      return pos != std::string::npos && std::atoll(line.c_str() + pos + 1) > 0;
-    }
+  try {
+    return read_ply_header(path).count("face") > 0;
+  } catch (const InputError&) {
+    return false;
   }
-  return false;
 }
 
 }  // namespace
@@ -50,6 +47,7 @@ PointCloud read_point_cloud(const std::filesystem::path& path, const PointReadLi
   if (ec) throw InputError(name, "cannot read the file size");
   if (bytes == 0) throw InputError(name, "file is empty");
   if (bytes > limits.max_file_bytes) throw InputError(name, "file is larger than the limit of " + std::to_string(limits.max_file_bytes) + " bytes");
+  check_declared_counts(path, {limits.max_points, ~std::uint64_t(0)});
   // Open3D reports parse problems on its own log; the reason reaches the user through the error below
   open3d::utility::SetVerbosityLevel(open3d::utility::VerbosityLevel::Error);
   open3d::geometry::PointCloud cloud;

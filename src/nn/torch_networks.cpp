@@ -1,9 +1,9 @@
 #include "nn/torch_networks.h"
 
 #include <fstream>
-#include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "io/model_description.h"
 #include "nn/backbone.h"
 
 namespace supple::nn {
@@ -13,16 +13,14 @@ namespace {
 Backbone load_module(const std::filesystem::path& dir, const std::string& name, int in, int out) {
   const auto weights = dir / (name + ".pt"), arch = dir / (name + ".json");
   if (!std::filesystem::exists(weights)) throw InputError(weights.string(), "model file not found (train it with `supple train`)");
-  std::ifstream in_json(arch);
-  const nlohmann::json j = nlohmann::json::parse(in_json, nullptr, false);
-  if (j.is_discarded() || !j.contains("widths")) throw InputError(arch.string(), "missing or invalid model description");
-  BackboneOptions o;
-  o.in_channels = j.value("in_channels", in);
-  o.out_channels = j.value("out_channels", out);
-  o.widths = j["widths"].get<std::vector<int>>();
-  if (o.in_channels != in || o.out_channels != out)
-    throw InputError(arch.string(), "model has " + std::to_string(o.in_channels) + " -> " + std::to_string(o.out_channels) +
+  const ModelDescription d = read_model_description(arch);
+  if (d.in_channels != in || d.out_channels != out)
+    throw InputError(arch.string(), "model has " + std::to_string(d.in_channels) + " -> " + std::to_string(d.out_channels) +
                                         " channels, expected " + std::to_string(in) + " -> " + std::to_string(out));
+  BackboneOptions o;
+  o.in_channels = d.in_channels;
+  o.out_channels = d.out_channels;
+  o.widths = d.widths;
   Backbone m(o);
   try {
     torch::load(m, weights.string());

@@ -15,6 +15,7 @@
 
 #include "core/errors.h"
 #include "heatmap/joint_heatmap.h"
+#include "io/model_description.h"
 #include "nn/backbone.h"
 #include "train/training_sample.h"
 
@@ -177,13 +178,11 @@ Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& 
 /// Copies every parameter and buffer of a saved Backbone whose name and shape match (the
 /// architecture is read from the .json beside it); the rest keeps its fresh initialisation.
 void warm_start(nn::Backbone& model, const std::filesystem::path& from) {
-  std::ifstream in(std::filesystem::path(from).replace_extension(".json"));
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.contains("widths")) throw InputError(from.string(), "no model description (.json) beside it");
+  const ModelDescription d = read_model_description(std::filesystem::path(from).replace_extension(".json"));
   nn::BackboneOptions bo;
-  bo.in_channels = j.value("in_channels", 3);
-  bo.out_channels = j.value("out_channels", 3);
-  bo.widths = j["widths"].get<std::vector<int>>();
+  bo.in_channels = d.in_channels;
+  bo.out_channels = d.out_channels;
+  bo.widths = d.widths;
   nn::Backbone source(bo);
   try {
     torch::load(source, from.string());
@@ -237,12 +236,12 @@ TrainSummary train(const TrainOptions& o) {
     } catch (const c10::Error& e) {
       throw InputError(weights.string(), "cannot resume from this checkpoint: " + std::string(e.what()).substr(0, 200));
     }
+    step = read_model_description(state_path).step;
     std::ifstream in(state_path);
     const nlohmann::json st = nlohmann::json::parse(in, nullptr, false);
-    if (st.is_discarded() || !st.contains("step")) throw InputError(state_path.string(), "missing or invalid training state");
-    step = st["step"].get<std::int64_t>();
-    wall = st.value("wall_seconds", 0.0);
-    init_from = st.value("init", std::string());
+    if (!st.contains("step")) throw InputError(state_path.string(), "training state lacks \"step\"");
+    if (st.contains("wall_seconds") && st["wall_seconds"].is_number()) wall = st["wall_seconds"].get<double>();
+    if (st.contains("init") && st["init"].is_string()) init_from = st["init"].get<std::string>();
   }
   model->to(device);
   nn::to_channels_last(*model);

@@ -22,9 +22,10 @@ check "no temporaries" bash -c "! ls '$tmp/out' | grep -q tmp"
 for f in profile.npy points.ply transform.json; do check "deterministic $f" cmp -s "$tmp/one/$f" "$tmp/two/$f"; done
 
 # bad input: non-zero exit, one line naming the file and the problem, nothing written
-bad() {  # bad NAME FILE EXPECTED-FRAGMENT
+bad() {  # bad NAME FILE EXPECTED-FRAGMENT [CONVERT-OPTIONS...]
   local name=$1 file=$2 fragment=$3
-  "$supple" convert "$file" -o "$tmp/bad_$name" > "$tmp/stdout" 2> "$tmp/stderr"
+  shift 3
+  "$supple" convert "$file" -o "$tmp/bad_$name" "$@" > "$tmp/stdout" 2> "$tmp/stderr"
   local rc=$?
   check "$name: non-zero exit" test $rc -ne 0
   check "$name: one line" test "$(wc -l < "$tmp/stderr")" -eq 1
@@ -43,6 +44,9 @@ bad nan "$tmp/nan.obj" "non-finite"
 bad range "$tmp/range.obj" "parse"
 bad nofaces "$tmp/nofaces.obj" "no faces"
 bad garbage "$tmp/garbage.stl" "$tmp/garbage.stl"
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 30000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n0123456789' > "$tmp/declared.ply"
+bad declared "$tmp/declared.ply" "truncated"
+bad limit "$root/examples/base_character.obj" "more than 100 vertices" --max-vertices 100
 
 # an unwritable output directory
 "$supple" convert "$root/examples/base_character.obj" -o /proc/supple-cannot-write --size 16 > /dev/null 2> "$tmp/stderr"

@@ -1,0 +1,44 @@
+#pragma once
+// Element counts that a file's header declares, checked against the file's size and the reader's
+// limits before any parser allocates for them, so a hostile header fails with a clear error
+// instead of exhausting memory. Formats: PLY (every element), binary STL (facet count), ASCII
+// OFF (vertex and face counts), glTF / GLB (buffers, buffer views, accessors), PCD (points).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace supple {
+
+/// What a PLY header declares.
+struct PlyHeader {
+  enum class Format { ascii, binary_little_endian, binary_big_endian };
+  struct Element {
+    std::string name;
+    std::uint64_t count = 0;
+    std::uint64_t min_record_bytes = 0;  ///< fewest bytes one record can take (lists empty)
+  };
+  Format format = Format::ascii;
+  std::vector<Element> elements;
+  std::uint64_t header_bytes = 0;  ///< bytes up to and including the end_header line
+
+  /// Count of the named element, 0 when absent.
+  std::uint64_t count(const std::string& name) const;
+};
+
+/// Parses a PLY header. Throws InputError naming the file for: no "ply" magic, an unknown
+/// format, a malformed element or property line, a header without end_header in its first
+/// 64 KiB.
+PlyHeader read_ply_header(const std::filesystem::path& path);
+
+struct DeclaredLimits {
+  std::uint64_t max_vertices = 50'000'000;  ///< vertices, or points of a point cloud
+  std::uint64_t max_faces = 100'000'000;
+};
+
+/// Checks the counts the header of `path` declares (format from its extension; other formats
+/// pass): each must fit in the bytes the file has and stay within the limits. Throws InputError
+/// naming the file and the count that does not fit.
+void check_declared_counts(const std::filesystem::path& path, const DeclaredLimits& limits);
+
+}  // namespace supple

@@ -1,0 +1,54 @@
+#include "io/model_description.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace supple {
+
+namespace {
+
+int bounded_int(const nlohmann::json& j, const char* key, int fallback, int lo, int hi, const std::string& name) {
+  if (!j.contains(key)) return fallback;
+  const nlohmann::json& v = j[key];
+  if (!v.is_number_integer() || v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi)
+    throw InputError(name, std::string("\"") + key + "\" must be an integer in [" + std::to_string(lo) + ", " +
+                               std::to_string(hi) + "]");
+  return v.get<int>();
+}
+
+}  // namespace
+
+ModelDescription parse_model_description(const std::string& text, const std::string& name) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded()) throw InputError(name, "invalid JSON in the model description");
+  if (!j.is_object() || !j.contains("widths")) throw InputError(name, "model description lacks \"widths\"");
+  ModelDescription d;
+  d.in_channels = bounded_int(j, "in_channels", d.in_channels, 1, kMaxModelChannels, name);
+  d.out_channels = bounded_int(j, "out_channels", d.out_channels, 1, kMaxModelChannels, name);
+  const nlohmann::json& w = j["widths"];
+  if (!w.is_array() || w.size() != 6) throw InputError(name, "\"widths\" must list 6 layer widths");
+  for (const nlohmann::json& e : w) {
+    if (!e.is_number_integer() || e.get<std::int64_t>() < 1 || e.get<std::int64_t>() > kMaxModelWidth)
+      throw InputError(name, "\"widths\" entries must be integers in [1, " + std::to_string(kMaxModelWidth) + "]");
+    d.widths.push_back(e.get<int>());
+  }
+  if (j.contains("step")) {
+    if (!j["step"].is_number_integer() || j["step"].get<std::int64_t>() < 0)
+      throw InputError(name, "\"step\" must be a non-negative integer");
+    d.step = j["step"].get<std::int64_t>();
+  }
+  return d;
+}
+
+ModelDescription read_model_description(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "model description not found (train it with `supple train`)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_model_description(text.str(), path.string());
+}
+
+}  // namespace supple

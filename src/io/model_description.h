@@ -1,0 +1,31 @@
+#pragma once
+// The architecture record `<module>.json` that `supple train` writes beside each model's weights
+// (`<module>.pt`): channel counts and the backbone's widths (stem, then 5 encoder levels).
+// Read before any tensor is built, so a corrupt record fails here with a clear error instead of
+// allocating from unchecked numbers.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace supple {
+
+struct ModelDescription {
+  int in_channels = 3;
+  int out_channels = 3;
+  std::vector<int> widths;  ///< 6 entries, each in [1, kMaxModelWidth]
+  std::int64_t step = 0;    ///< optimisation steps trained (0 when absent)
+};
+
+constexpr int kMaxModelWidth = 1024;     ///< widest layer a model file may ask for
+constexpr int kMaxModelChannels = 4096;  ///< most input or output channels
+
+/// Throws InputError naming the file for: a missing file, invalid JSON, missing or mistyped
+/// fields, widths that are not 6 integers in [1, kMaxModelWidth], channels outside
+/// [1, kMaxModelChannels], a negative step.
+ModelDescription read_model_description(const std::filesystem::path& path);
+
+/// The same from JSON text; `name` is used in error messages.
+ModelDescription parse_model_description(const std::string& text, const std::string& name);
+
+}  // namespace supple

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# End-to-end accuracy of the shipped models: generate held-out shapes (run seed 4242, disjoint
+# from the training run seed 1 and the validation seed 0x56414c) with holes and a random rigid
+# transform, extract with the default method, and require the mean CDJ (% of the bounding
+# radius) to stay under a per-category bound, with no failure.
+# Usage: accuracy_test.sh SUPPLE_BINARY SOURCE_DIR
+supple=$1
+root=$2
+source "$(dirname "$0")/check.sh"
+
+# category, shapes, CDJ bound. The bounds sit ~20 % above what the shipped models measured on
+# these sets (see models/README.md), so a broken model, loader or coordinate mapping fails.
+while read -r category count bound; do
+  data="$tmp/$category"
+  "$supple" generate --category "$category" --count "$count" --seed 4242 -o "$data" \
+    --augment holes=0.05,rigid --makehuman "$root/../shared/makehuman" -q
+  "$supple" eval --category "$category" --data "$data" --models "$root/models" --json \
+    > "$tmp/$category.json" 2> "$tmp/$category.err"
+  check "$category eval exits 0" test $? -eq 0
+  summary=$(tail -n 1 "$tmp/$category.json")
+  echo "$category: $summary"
+  check "$category no failures" python3 -c 'import json,sys; sys.exit(json.loads(sys.argv[1])["failures"] != 0)' "$summary"
+  check "$category mean CDJ <= $bound" python3 -c 'import json,sys; sys.exit(not json.loads(sys.argv[1])["cdj_mean"] <= float(sys.argv[2]))' "$summary" "$bound"
+done <<'EOF'
+body 16 13.0
+EOF
+finish
