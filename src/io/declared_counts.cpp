@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -51,6 +53,8 @@ void check_count(const std::string& file, const char* what, std::uint64_t count,
                                std::to_string(limit));
 }
 
+void check_ply_faces(const std::filesystem::path& path, const PlyHeader& h);
+
 void check_ply(const std::filesystem::path& path, const DeclaredLimits& limits) {
   const std::string file = path.string();
   const PlyHeader h = read_ply_header(path);
@@ -62,6 +66,86 @@ void check_ply(const std::filesystem::path& path, const DeclaredLimits& limits) 
   if (need > body)
     throw InputError(file, "truncated: the header declares at least " + std::to_string(std::uint64_t(std::min<u128>(need, ~0ull))) +
                                " bytes of elements, the file has " + std::to_string(body));
+  if (h.count("face") > 0) check_ply_faces(path, h);
+}
+
+/// Successive values of a PLY body, ASCII or binary.
+class PlyValues {
+ public:
+  PlyValues(const std::filesystem::path& path, const PlyHeader& h) : in_(path, std::ios::binary), format_(h.format) {
+    in_.seekg(std::streamoff(h.header_bytes));
+  }
+  /// The next value of a scalar type; false at the end of the data or on a malformed value.
+  bool next(const std::string& type, double& v) {
+    if (format_ == PlyHeader::Format::ascii) {
+      std::string token;
+      if (!(in_ >> token)) return false;
+      char* end = nullptr;
+      v = std::strtod(token.c_str(), &end);
+      return end && *end == '\0';
+    }
+    unsigned char b[8];
+    const std::size_t n = ply_scalar_bytes(type);
+    if (!in_.read(reinterpret_cast<char*>(b), std::streamsize(n))) return false;
+    if (format_ == PlyHeader::Format::binary_big_endian) std::reverse(b, b + n);
+    auto as = [&](auto x) {
+      std::memcpy(&x, b, sizeof x);
+      return double(x);
+    };
+    if (type == "char" || type == "int8") v = as(std::int8_t());
+    else if (type == "uchar" || type == "uint8") v = as(std::uint8_t());
+    else if (type == "short" || type == "int16") v = as(std::int16_t());
+    else if (type == "ushort" || type == "uint16") v = as(std::uint16_t());
+    else if (type == "int" || type == "int32") v = as(std::int32_t());
+    else if (type == "uint" || type == "uint32") v = as(std::uint32_t());
+    else if (type == "float" || type == "float32") v = as(float());
+    else v = as(double());
+    return true;
+  }
+  /// Skips `bytes` bytes of a binary body.
+  void skip(std::uint64_t bytes) { in_.seekg(std::streamoff(bytes), std::ios::cur); }
+  bool binary() const { return format_ != PlyHeader::Format::ascii; }
+
+ private:
+  std::ifstream in_;
+  PlyHeader::Format format_;
+};
+
+/// Every face lists at least 3 vertices, each an index below the vertex count. Elements after
+/// the faces are not read.
+void check_ply_faces(const std::filesystem::path& path, const PlyHeader& h) {
+  const std::string file = path.string();
+  const std::uint64_t vertices = h.count("vertex");
+  PlyValues values(path, h);
+  for (const PlyHeader::Element& e : h.elements) {
+    const bool faces = e.name == "face";
+    const bool fixed = std::all_of(e.properties.begin(), e.properties.end(), [](const PlyHeader::Property& p) { return p.count_type.empty(); });
+    if (!faces && fixed && values.binary()) {  // records of a fixed size: no need to read them
+      values.skip(e.count * e.min_record_bytes);
+      continue;
+    }
+    for (std::uint64_t r = 0; r < e.count; ++r)
+      for (const PlyHeader::Property& p : e.properties) {
+        double v = 0;
+        if (p.count_type.empty()) {
+          if (!values.next(p.type, v)) throw InputError(file, "truncated or malformed PLY " + e.name + " " + std::to_string(r));
+          continue;
+        }
+        if (!values.next(p.count_type, v) || !(v >= 0) || v != std::floor(v) || v > 1e6)
+          throw InputError(file, "malformed list length in PLY " + e.name + " " + std::to_string(r));
+        const bool indices = faces && (p.name == "vertex_indices" || p.name == "vertex_index");
+        if (indices && v < 3)
+          throw InputError(file, "PLY face " + std::to_string(r) + " lists " + std::to_string(int(v)) + " vertices; a face needs 3 or more");
+        for (std::uint64_t k = 0, n = std::uint64_t(v); k < n; ++k) {
+          double idx = 0;
+          if (!values.next(p.type, idx)) throw InputError(file, "truncated or malformed PLY " + e.name + " " + std::to_string(r));
+          if (indices && !(idx >= 0 && double(idx) < double(vertices)))
+            throw InputError(file, "PLY face " + std::to_string(r) + " refers to vertex " + std::to_string(std::int64_t(idx)) +
+                                       " of " + std::to_string(vertices));
+        }
+      }
+    if (faces) return;
+  }
 }
 
 void check_stl(const std::filesystem::path& path, const DeclaredLimits& limits) {
@@ -286,15 +370,18 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
       words >> type;
       const bool ascii = h.format == PlyHeader::Format::ascii;
       std::uint64_t bytes = 0;
+      PlyHeader::Property prop;
       if (type == "list") {
-        std::string count_type, item_type;
-        words >> count_type >> item_type;
-        bytes = ply_scalar_bytes(count_type);
-        if (bytes == 0 || ply_scalar_bytes(item_type) == 0) throw InputError(file, "unknown PLY list type in \"" + line.substr(0, 80) + "\"");
+        words >> prop.count_type >> prop.type;
+        bytes = ply_scalar_bytes(prop.count_type);
+        if (bytes == 0 || ply_scalar_bytes(prop.type) == 0) throw InputError(file, "unknown PLY list type in \"" + line.substr(0, 80) + "\"");
       } else {
+        prop.type = type;
         bytes = ply_scalar_bytes(type);
         if (bytes == 0) throw InputError(file, "unknown PLY property type \"" + type.substr(0, 40) + "\"");
       }
+      words >> prop.name;
+      h.elements.back().properties.push_back(prop);
       h.elements.back().min_record_bytes += ascii ? 2 : bytes;  // ASCII: a digit and a separator
     } else if (key == "end_header") {
       if (!format) throw InputError(file, "PLY header lacks a format line");
@@ -305,7 +392,14 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
 }
 
 void check_declared_counts(const std::filesystem::path& path, const DeclaredLimits& limits) {
-  const std::string ext = lower_extension(path);
+  std::string ext = lower_extension(path);
+  if (ext != ".ply" && ext != ".stl" && ext != ".pcd" && ext != ".gltf" && ext != ".glb") {
+    // assimp recognises formats by their content too: the magic words decide here as well
+    char magic[4] = {};
+    std::ifstream(path, std::ios::binary).read(magic, 4);
+    if (std::memcmp(magic, "ply", 3) == 0 && (magic[3] == '\n' || magic[3] == '\r')) ext = ".ply";
+    else if (std::memcmp(magic, "glTF", 4) == 0) ext = ".glb";
+  }
   if (ext == ".ply") check_ply(path, limits);
   else if (ext == ".stl") check_stl(path, limits);
   else if (ext == ".pcd") check_pcd(path, limits);

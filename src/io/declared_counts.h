@@ -1,8 +1,10 @@
 #pragma once
 // Element counts that a file's header declares, checked against the file's size and the reader's
 // limits before any parser allocates for them, so a hostile header fails with a clear error
-// instead of exhausting memory. Formats: PLY (every element), binary STL (facet count), ASCII
-// OFF (vertex and face counts), glTF / GLB (buffers, buffer views, accessors), PCD (points).
+// instead of exhausting memory. Formats: PLY (every element; and every face lists 3 or more
+// vertices, all in range: assimp aborts and Open3D crashes on shorter faces), binary STL (facet
+// count), glTF / GLB (buffers, buffer views, accessors), PCD (points). (ASCII OFF counts are
+// checked by the mesh reader, which reads that header anyway.)
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -13,10 +15,15 @@ namespace supple {
 /// What a PLY header declares.
 struct PlyHeader {
   enum class Format { ascii, binary_little_endian, binary_big_endian };
+  struct Property {
+    std::string name, type;  ///< type: of the scalar, or of a list's items
+    std::string count_type;  ///< a list's length type; empty for a scalar
+  };
   struct Element {
     std::string name;
     std::uint64_t count = 0;
     std::uint64_t min_record_bytes = 0;  ///< fewest bytes one record can take (lists empty)
+    std::vector<Property> properties;
   };
   Format format = Format::ascii;
   std::vector<Element> elements;
@@ -36,8 +43,8 @@ struct DeclaredLimits {
   std::uint64_t max_faces = 100'000'000;
 };
 
-/// Checks the counts the header of `path` declares (format from its extension; other formats
-/// pass): each must fit in the bytes the file has and stay within the limits. Throws InputError
+/// Checks the counts the header of `path` declares (format from its extension, or from the
+/// "ply" and "glTF" magic words when the extension is another; other formats pass): each must fit in the bytes the file has and stay within the limits. Throws InputError
 /// naming the file and the count that does not fit.
 void check_declared_counts(const std::filesystem::path& path, const DeclaredLimits& limits);
 

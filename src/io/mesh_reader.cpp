@@ -1,6 +1,5 @@
 #include "io/mesh_reader.h"
 
-#include <assimp/DefaultLogger.hpp>
 #include <open3d/geometry/TriangleMesh.h>
 #include <open3d/io/TriangleMeshIO.h>
 #include <open3d/utility/Logging.h>
@@ -137,7 +136,10 @@ void check_off_indices(const std::filesystem::path& path, const std::string& fil
   std::istringstream head(line);
   std::string magic;
   head >> magic;
-  if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0) return;
+  // OFF, COFF, NOFF, CNOFF, STOFF, 4OFF...: anything else (assimp reads "OFF44 ..." as counts
+  // run together with the keyword, and allocates for them) is not an OFF header
+  if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0)
+    throw InputError(file, "not an OFF file: the first word is not OFF");
   if (line.find("BINARY") != std::string::npos) return;
   long nv = -1, nf = -1;
   if (!(head >> nv >> nf)) {

@@ -206,3 +206,47 @@ TEST(DeclaredCounts, PcdPoints) {
 
 }  // namespace
 }  // namespace supple
+
+namespace supple {
+namespace {
+
+// Found by fuzz/ (fuzz_off): assimp read "OFF444444 0" as the keyword followed by counts and
+// tried to allocate 7 GB; the reader now refuses a first word that is not an OFF keyword.
+TEST(DeclaredCounts, OffKeywordRunningIntoCountsIsRejected) {
+  const std::filesystem::path p = std::filesystem::path(SUPPLE_SOURCE_DIR) / "tests/data/off_keyword_runs_into_counts.off";
+  try {
+    read_mesh(p);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not an OFF file"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace supple
+
+namespace supple {
+namespace {
+
+// Found by fuzz/ (fuzz_ply): an ASCII PLY whose faces list 1 and 2 vertices made assimp abort
+// the process (and Open3D's reader crash); such faces are refused before either reads the file.
+TEST(DeclaredCounts, PlyFacesNeedThreeVerticesInRange) {
+  test::TempDir dir;
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  EXPECT_NO_THROW(check_declared_counts(dir.write("ok.ply", head + "3 0 2 1\n3 0 1 3\n3 0 3 2\n4 1 2 3 0\n"), {}));
+  expect_rejected(dir.write("short.ply", head + "1 0\n2 1 3\n3 0 3 2\n3 1 2 3\n"), "a face needs 3 or more");
+  expect_rejected(dir.write("range.ply", head + "3 0 2 1\n3 0 1 9\n3 0 3 2\n3 1 2 3\n"), "refers to vertex 9 of 4");
+  expect_rejected(dir.write("cut.ply", head + "3 0 2 1\n3 0 1"), "truncated or malformed");
+  std::string bin = small_binary_ply();
+  bin[bin.size() - 13] = 2;  // the face's list length
+  const auto p = dir.write("short_binary.ply", bin);
+  expect_rejected(p, "a face needs 3 or more");
+  EXPECT_THROW(read_mesh(p), InputError);
+  // the same file without its extension: assimp would still recognise it by its content
+  const auto bare = dir.write("short_binary", bin);
+  expect_rejected(bare, "a face needs 3 or more");
+}
+
+}  // namespace
+}  // namespace supple
