@@ -28,6 +28,7 @@ for h in "${harnesses[@]}"; do
   cp -n fuzz/corpus/"$h"/* "$work"/ 2>/dev/null
   start=$(date +%s)
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    LSAN_OPTIONS=suppressions=fuzz/lsan.supp \
     "$out/fuzz_$h" -runs="$runs" -max_total_time="$seconds" -max_len=16384 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$out/findings/$h-" "$work" > "$out/$h.log" 2>&1
   rc=$?

@@ -211,6 +211,22 @@ void check_pcd(const std::filesystem::path& path, const DeclaredLimits& limits) 
   if (need > body) throw InputError(file, "truncated: PCD declares " + std::to_string(points) + " points");
 }
 
+/// PTS: the first line is the point count, which the reader reserves room for.
+void check_pts(const std::filesystem::path& path, const DeclaredLimits& limits) {
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  std::string token;
+  if (!(in >> token)) return;
+  if (token[0] == '-' || token[0] == '+') throw InputError(file, "PTS point count \"" + token.substr(0, 20) + "\" is not a count");
+  const std::size_t digits = std::min(token.find_first_not_of("0123456789"), token.size());
+  if (digits == 0) return;  // no count: the parser reports it
+  if (digits > 18) throw InputError(file, "PTS declares more points than the limit of " + std::to_string(limits.max_vertices));
+  const std::uint64_t points = std::stoull(token.substr(0, digits));
+  check_count(file, "points", points, limits.max_vertices);
+  if (u128(points) * 6 > file_bytes(path))  // a point takes at least "x y z\n"
+    throw InputError(file, "truncated: PTS declares " + std::to_string(points) + " points, more than the file can hold");
+}
+
 std::uint64_t json_count(const nlohmann::json& j, const char* key, const std::string& file, const std::string& where) {
   if (!j.contains(key)) return 0;
   const nlohmann::json& v = j[key];
@@ -393,7 +409,7 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
 
 void check_declared_counts(const std::filesystem::path& path, const DeclaredLimits& limits) {
   std::string ext = lower_extension(path);
-  if (ext != ".ply" && ext != ".stl" && ext != ".pcd" && ext != ".gltf" && ext != ".glb") {
+  if (ext != ".ply" && ext != ".stl" && ext != ".pcd" && ext != ".pts" && ext != ".gltf" && ext != ".glb") {
     // assimp recognises formats by their content too: the magic words decide here as well
     char magic[4] = {};
     std::ifstream(path, std::ios::binary).read(magic, 4);
@@ -403,6 +419,7 @@ void check_declared_counts(const std::filesystem::path& path, const DeclaredLimi
   if (ext == ".ply") check_ply(path, limits);
   else if (ext == ".stl") check_stl(path, limits);
   else if (ext == ".pcd") check_pcd(path, limits);
+  else if (ext == ".pts") check_pts(path, limits);
   else if (ext == ".gltf" || ext == ".glb") check_gltf(path, limits, ext == ".glb");
 }
 

@@ -3,7 +3,7 @@
 // limits before any parser allocates for them, so a hostile header fails with a clear error
 // instead of exhausting memory. Formats: PLY (every element; and every face lists 3 or more
 // vertices, all in range: assimp aborts and Open3D crashes on shorter faces), binary STL (facet
-// count), glTF / GLB (buffers, buffer views, accessors), PCD (points). (ASCII OFF counts are
+// count), glTF / GLB (buffers, buffer views, accessors), PCD and PTS (points). (ASCII OFF counts are
 // checked by the mesh reader, which reads that header anyway.)
 #include <cstdint>
 #include <filesystem>

@@ -250,3 +250,20 @@ TEST(DeclaredCounts, PlyFacesNeedThreeVerticesInRange) {
 
 }  // namespace
 }  // namespace supple
+
+namespace supple {
+namespace {
+
+// Found by fuzz/ (fuzz_pts): a first line of "0555502555025" made Open3D reserve room for 5.5e11
+// points; a PTS count must fit the limits and the file.
+TEST(DeclaredCounts, PtsPointCount) {
+  test::TempDir dir;
+  EXPECT_NO_THROW(check_declared_counts(dir.write("ok.pts", "2\n0 0 0 1 2 3 4\n1 1 1 1 2 3 4\n"), {}));
+  expect_rejected(dir.write("huge.pts", "0555502555025\n5020 5 21"), "more than the limit");
+  expect_rejected(dir.write("cut.pts", " 1502550\n5020 5 0 "), "truncated");
+  expect_rejected(dir.write("neg.pts", "-3\n0 0 0\n"), "is not a count");
+  EXPECT_THROW(read_point_cloud(dir.path() / "huge.pts"), InputError);
+}
+
+}  // namespace
+}  // namespace supple
