@@ -116,6 +116,11 @@ class PlyValues {
 void check_ply_faces(const std::filesystem::path& path, const PlyHeader& h) {
   const std::string file = path.string();
   const std::uint64_t vertices = h.count("vertex");
+  for (const PlyHeader::Element& e : h.elements)
+    if (e.name == "face" && std::none_of(e.properties.begin(), e.properties.end(), [](const PlyHeader::Property& p) {
+          return !p.count_type.empty() && (p.name == "vertex_indices" || p.name == "vertex_index");
+        }))
+      throw InputError(file, "PLY faces have no vertex_indices list");
   PlyValues values(path, h);
   for (const PlyHeader::Element& e : h.elements) {
     const bool faces = e.name == "face";
@@ -379,6 +384,8 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
       std::string count;
       if (!(words >> e.name >> count) || !parse_count(count, e.count))
         throw InputError(file, "malformed PLY element line \"" + line.substr(0, 80) + "\"");
+      for (const PlyHeader::Element& other : h.elements)
+        if (other.name == e.name) throw InputError(file, "PLY header declares the element \"" + e.name.substr(0, 40) + "\" twice");
       h.elements.push_back(e);
     } else if (key == "property") {
       if (h.elements.empty()) throw InputError(file, "PLY property before any element");
@@ -402,6 +409,8 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
     } else if (key == "end_header") {
       if (!format) throw InputError(file, "PLY header lacks a format line");
       return h;
+    } else if (key != "comment" && key != "obj_info" && !key.empty()) {
+      throw InputError(file, "unknown PLY header line \"" + line.substr(0, 80) + "\"");
     }
   }
   throw InputError(file, "PLY header has no end_header in its first 64 KiB");

@@ -76,6 +76,9 @@ TEST(PlyHeader, MalformedHeadersAreRejected) {
       {"ply\nformat ebcdic 1.0\nend_header\n", "unknown PLY format"},
       {"ply\nelement vertex 1\nend_header\n", "lacks a format"},
       {"ply\nformat ascii 1.0\nelement vertex 1\n", "no end_header"},
+      // found by fuzz/ (fuzz_ply): assimp aborted on headers like these
+      {"ply\nformat ascii 1.0\nelement vertex 1\npvofyoty float z\nend_header\n", "unknown PLY header line"},
+      {"ply\nformat ascii 1.0\nelement face 1\nelement face 1\nend_header\n", "twice"},
   };
   for (const auto& [text, why] : cases) {
     const auto p = dir.write("bad.ply", text);
@@ -238,6 +241,9 @@ TEST(DeclaredCounts, PlyFacesNeedThreeVerticesInRange) {
   expect_rejected(dir.write("short.ply", head + "1 0\n2 1 3\n3 0 3 2\n3 1 2 3\n"), "a face needs 3 or more");
   expect_rejected(dir.write("range.ply", head + "3 0 2 1\n3 0 1 9\n3 0 3 2\n3 1 2 3\n"), "refers to vertex 9 of 4");
   expect_rejected(dir.write("cut.ply", head + "3 0 2 1\n3 0 1"), "truncated or malformed");
+  std::string other = head;
+  other.replace(other.find("vertex_indices"), 14, "at");
+  expect_rejected(dir.write("noindices.ply", other + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"), "no vertex_indices list");
   std::string bin = small_binary_ply();
   bin[bin.size() - 13] = 2;  // the face's list length
   const auto p = dir.write("short_binary.ply", bin);
