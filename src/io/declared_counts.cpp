@@ -60,7 +60,7 @@ void check_ply(const std::filesystem::path& path, const DeclaredLimits& limits) 
   const PlyHeader h = read_ply_header(path);
   check_count(file, "vertices", h.count("vertex"), limits.max_vertices);
   check_count(file, "faces", h.count("face"), limits.max_faces);
-  const std::uint64_t body = file_bytes(path) - std::min(file_bytes(path), h.header_bytes);
+  const std::uint64_t size = file_bytes(path), body = size - std::min(size, h.header_bytes);
   u128 need = 0;
   for (const PlyHeader::Element& e : h.elements) need += u128(e.count) * e.min_record_bytes;
   if (need > body)
@@ -160,19 +160,16 @@ void check_stl(const std::filesystem::path& path, const DeclaredLimits& limits) 
   in.read(head, sizeof head);
   if (in.gcount() < 84) return;  // too short for binary STL; the parser judges it as ASCII
   std::string start(head, 80);
-  const auto first = start.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && start.compare(first, 5, "solid") == 0) {
-    // ASCII, unless the facet count matches the size exactly (binary files may start with "solid")
-    std::uint32_t n = 0;
-    std::memcpy(&n, head + 80, 4);
-    if (u128(n) * 50 + 84 != file_bytes(path)) return;
-  }
   std::uint32_t n = 0;
   std::memcpy(&n, head + 80, 4);
+  const std::uint64_t size = file_bytes(path);
+  const auto first = start.find_first_not_of(" \t\r\n");
+  // ASCII, unless the facet count matches the size exactly (binary files may start with "solid")
+  if (first != std::string::npos && start.compare(first, 5, "solid") == 0 && u128(n) * 50 + 84 != size) return;
   check_count(file, "facets", n, limits.max_faces);
-  if (u128(n) * 50 + 84 > file_bytes(path))
+  if (u128(n) * 50 + 84 > size)
     throw InputError(file, "truncated: binary STL declares " + std::to_string(n) + " facets, the file holds " +
-                               std::to_string((file_bytes(path) - 84) / 50));
+                               std::to_string((size - 84) / 50));
 }
 
 void check_pcd(const std::filesystem::path& path, const DeclaredLimits& limits) {
@@ -211,7 +208,7 @@ void check_pcd(const std::filesystem::path& path, const DeclaredLimits& limits) 
     record += sizes[k] * (k < counts.size() ? counts[k] : 1);
     fields += k < counts.size() ? counts[k] : 1;
   }
-  const std::uint64_t body = file_bytes(path) - std::min(file_bytes(path), header);
+  const std::uint64_t size = file_bytes(path), body = size - std::min(size, header);
   const u128 need = data == "binary" ? u128(points) * record : data == "ascii" ? u128(points) * 2 * fields : 0;
   if (need > body) throw InputError(file, "truncated: PCD declares " + std::to_string(points) + " points");
 }
