@@ -134,6 +134,7 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   const Vec3 wrist = joints[model_.bones()[model_.bone("wrist.L")].head];
   const double mode = rng.uniform();
   const double k = options_.pose_strength;
+  const double fan = rng.uniform(0, 7);  // open hands: degrees per finger away from the middle one
   for (int f = 1; f <= 5; ++f) {
     // curl axis: normal of the plane through the wrist, the knuckle and the fingertip, signed so
     // that positive angles move the tip toward the palm (the side the rest pose curls to)
@@ -142,8 +143,10 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
     const Vec3 knuckle = joints[model_.bones()[b1].head], tip = joints[model_.bones()[b3].tail];
     const Vec3 line = (knuckle - wrist).normalized();
     Vec3 palm = (tip - wrist) - line * line.dot(tip - wrist);
-    const double fist = mode < 0.25 ? 1.0 : 0.0, open = mode >= 0.25 && mode < 0.45 ? 1.0 : 0.0;
-    const bool pinch = mode >= 0.45 && mode < 0.6 && f <= 2;
+    // pose mix: fists 20 %, open hands 35 % (flat or fanned, the usual bind pose of rigged hand
+    // assets and scans), pinches 15 %, and any curl per joint for the rest
+    const bool fist = mode < 0.2, open = mode >= 0.2 && mode < 0.55;
+    const bool pinch = mode >= 0.55 && mode < 0.7 && f <= 2;
     for (int s = 1; s <= 3; ++s) {
       const int b = model_.bone("finger" + std::to_string(f) + "-" + std::to_string(s) + ".L");
       const MakeHumanBone& bone = model_.bones()[b];
@@ -153,9 +156,9 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
       const Vec3 spread = axis.cross(dir).normalized();
       double curl = rng.uniform(-10, 90);
       if (fist) curl = rng.uniform(60, 100);
-      if (open) curl = rng.uniform(-10, 15);
+      if (open) curl = rng.uniform(-15, 10);
       if (pinch) curl = rng.uniform(30, 60);
-      const double abduct = s == 1 ? rng.uniform(-15, 15) : 0.0;
+      const double abduct = s == 1 ? rng.uniform(-15, 15) * (open ? 0.3 : 1.0) + (open ? fan * (3 - f) : 0.0) : 0.0;
       rot[b] = (Eigen::AngleAxisd(k * abduct * kDeg, spread) * Eigen::AngleAxisd(k * curl * kDeg, axis)).toRotationMatrix();
     }
   }

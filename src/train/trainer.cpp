@@ -233,6 +233,9 @@ TrainSummary train(const TrainOptions& o) {
       // shipped models may come without their Adam state (to keep models/ small): Adam restarts
       if (std::filesystem::exists(opt_path)) torch::load(optimizer, opt_path.string());
       else std::fprintf(stderr, "%s: no optimizer state; Adam starts afresh\n", opt_path.string().c_str());
+      // the saved Adam state carries its own learning rate; --lr of this run replaces it
+      for (auto& group : optimizer.param_groups())
+        static_cast<torch::optim::AdamOptions&>(group.options()).lr(o.learning_rate);
     } catch (const c10::Error& e) {
       throw InputError(weights.string(), "cannot resume from this checkpoint: " + std::string(e.what()).substr(0, 200));
     }

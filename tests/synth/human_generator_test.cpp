@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <Eigen/Geometry>
 
 #include "../test_geometry.h"
@@ -71,12 +73,40 @@ TEST(HumanGenerator, BodiesHaveSmplJointsInsideAndAreDeterministic) {
 TEST(HumanGenerator, HandsHave21JointsNearTheSurface) {
   REQUIRE_MAKEHUMAN();
   const HumanGenerator gen(model());
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     const GeneratedShape s = gen.hand(seed);
     ASSERT_EQ(s.skeleton.joints.size(), 21u);
     EXPECT_GT(s.mesh.num_vertices(), 1000u);
-    for (const Joint& jt : s.skeleton.joints) EXPECT_LT(test::distance_to_mesh(s.mesh, jt.pos), 0.015) << jt.name;
+    // metres: inner joints lie within a wrist's radius of the (open) surface, fingertips on it
+    for (std::size_t j = 0; j < s.skeleton.joints.size(); ++j) {
+      const Joint& jt = s.skeleton.joints[j];
+      EXPECT_LT(test::distance_to_mesh(s.mesh, jt.pos), j > 0 && j % 4 == 0 ? 0.006 : 0.02) << jt.name << " seed " << seed;
+    }
   }
+}
+
+// Rigged hand assets and scans usually come in a flat bind pose, so the pose mix keeps a share of
+// open hands whose fingers fan out from the middle one: their fingertips are further apart than
+// their knuckles (ratio about 1.7; 1.3 if the fan turned the fingers toward each other).
+TEST(HumanGenerator, HandPoseMixHasOpenFannedHands) {
+  REQUIRE_MAKEHUMAN();
+  const HumanGenerator gen(model());
+  const auto straightness = [](const std::vector<Joint>& j, int k) {  // k: a finger's first joint
+    double len = 0;
+    for (int i = 0; i < 3; ++i) len += (j[k + i + 1].pos - j[k + i].pos).norm();
+    return (j[k + 3].pos - j[k].pos).norm() / len;
+  };
+  std::vector<double> gap;
+  const int n = 120;
+  for (std::uint64_t seed = 1; seed <= std::uint64_t(n); ++seed) {
+    const std::vector<Joint> j = gen.hand(seed).skeleton.joints;  // wrist, then 4 per finger from the thumb
+    if (straightness(j, 5) > 0.97 && straightness(j, 17) > 0.97)  // index and little finger straight
+      gap.push_back((j[8].pos - j[20].pos).norm() / (j[5].pos - j[17].pos).norm());
+  }
+  EXPECT_GE(gap.size(), std::size_t(n / 4));
+  ASSERT_FALSE(gap.empty());
+  std::nth_element(gap.begin(), gap.begin() + gap.size() / 2, gap.end());
+  EXPECT_GT(gap[gap.size() / 2], 1.5);
 }
 
 }  // namespace
