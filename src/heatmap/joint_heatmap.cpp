@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/errors.h"
 
@@ -95,6 +96,81 @@ ImageStack joint_heatmap(const std::vector<Spherical>& joints, const HeatmapOpti
   return h;
 }
 
+namespace {
+
+/// Heatmap value of channel c at the pixel nearest to the point s (0 outside the image).
+double value_at(const ImageStack& h, int c, const Spherical& s) {
+  const auto pixel = [](double x, int axis, int n) {
+    int i = int(std::lround(to_pixel(x, axis, n)));
+    if (axis == 2) return (i % n + n) % n;
+    return std::clamp(i, 0, n - 1);
+  };
+  const int r = pixel(coord(s, kAxes[c].row_coord), kAxes[c].row_coord, h.rows);
+  const int q = pixel(coord(s, kAxes[c].col_coord), kAxes[c].col_coord, h.cols);
+  return h.channel(c)[std::size_t(r) * h.cols + q];
+}
+
+double score_of(const ImageStack& h, const Spherical& s) {
+  return value_at(h, 0, s) + value_at(h, 1, s) + value_at(h, 2, s);
+}
+
+void set_coord(Spherical& s, int axis, double x) { (axis == 0 ? s.rho : axis == 1 ? s.theta : s.phi) = x; }
+
+/// Local maxima (3 x 3, wrap-aware) of channel c of at least `floor`, strongest first, at most k.
+std::vector<ChannelPeak> local_peaks(const ImageStack& h, int c, double floor, std::size_t k) {
+  const bool wrap_r = kAxes[c].row_coord == 2, wrap_c = kAxes[c].col_coord == 2;
+  const float* d = h.channel(c);
+  auto at = [&](int rr, int cc) -> double {
+    if (wrap_r) rr = (rr % h.rows + h.rows) % h.rows;
+    if (wrap_c) cc = (cc % h.cols + h.cols) % h.cols;
+    if (rr < 0 || rr >= h.rows || cc < 0 || cc >= h.cols) return 0.0;
+    return d[std::size_t(rr) * h.cols + cc];
+  };
+  std::vector<ChannelPeak> peaks;
+  for (int i = 0; i < h.rows; ++i)
+    for (int j = 0; j < h.cols; ++j) {
+      const double v = d[std::size_t(i) * h.cols + j];
+      if (v < floor) continue;
+      bool is_max = true;
+      for (int di = -1; di <= 1 && is_max; ++di)
+        for (int dj = -1; dj <= 1; ++dj)
+          if ((di || dj) && at(i + di, j + dj) > v) { is_max = false; break; }
+      if (!is_max) continue;
+      ChannelPeak p;
+      p.value = v;
+      p.row = i + ((wrap_r || (i > 0 && i + 1 < h.rows)) ? refine(at(i - 1, j), v, at(i + 1, j)) : 0.0);
+      p.col = j + ((wrap_c || (j > 0 && j + 1 < h.cols)) ? refine(at(i, j - 1), v, at(i, j + 1)) : 0.0);
+      peaks.push_back(p);
+    }
+  std::stable_sort(peaks.begin(), peaks.end(), [](const ChannelPeak& a, const ChannelPeak& b) { return a.value > b.value; });
+  if (peaks.size() > k) peaks.resize(k);
+  return peaks;
+}
+
+/// The point through a peak of channel c whose third coordinate maximises the sum of the two
+/// other channels there.
+Spherical complete_peak(const ImageStack& h, int c, const ChannelPeak& peak) {
+  const int rc = kAxes[c].row_coord, cc = kAxes[c].col_coord, t = 3 - rc - cc;
+  Spherical s;
+  set_coord(s, rc, from_pixel(peak.row, rc, h.rows));
+  set_coord(s, cc, from_pixel(peak.col, cc, h.cols));
+  const int others[2] = {(c + 1) % 3, (c + 2) % 3};
+  const int n = kAxes[others[0]].row_coord == t ? h.rows : h.cols;
+  std::vector<double> sum(n);
+  for (int i = 0; i < n; ++i) {
+    set_coord(s, t, from_pixel(i, t, n));
+    sum[i] = value_at(h, others[0], s) + value_at(h, others[1], s);
+  }
+  const int best = int(std::max_element(sum.begin(), sum.end()) - sum.begin());
+  const bool wrap = t == 2;
+  const auto at = [&](int i) { return wrap ? sum[(i % n + n) % n] : (i < 0 || i >= n ? 0.0 : sum[i]); };
+  const double off = (wrap || (best > 0 && best + 1 < n)) ? refine(at(best - 1), sum[best], at(best + 1)) : 0.0;
+  set_coord(s, t, from_pixel(best + off, t, n));
+  return s;
+}
+
+}  // namespace
+
 ParsedJoint parse_joint(const ImageStack& h) {
   SUPPLE_CHECK(h.channels == 3 && h.rows > 0 && h.cols > 0, "parse_joint: expected a [3, H, W] heatmap");
   ChannelPeak p[3];
@@ -109,6 +185,21 @@ ParsedJoint parse_joint(const ImageStack& h) {
   ParsedJoint out;
   out.position = {std::clamp(value[0], 0.0, 1.0), std::clamp(value[1], 0.0, M_PI), value[2]};
   out.confidence = (best[0] + best[1] + best[2]) / 3.0;
+
+  // Eqn. 8 mixes coordinates of different blobs when the channels disagree; then a point that
+  // all three channels support better, through one of the strongest peaks, replaces it.
+  double top = score_of(h, out.position);
+  for (int c = 0; c < 3; ++c)
+    for (const ChannelPeak& peak : local_peaks(h, c, 0.25 * p[c].value, 4)) {
+      Spherical s = complete_peak(h, c, peak);
+      s = {std::clamp(s.rho, 0.0, 1.0), std::clamp(s.theta, 0.0, M_PI), s.phi};
+      const double score = score_of(h, s);
+      if (score > top + 1e-6) {
+        top = score;
+        out.position = s;
+        out.confidence = score / 3.0;
+      }
+    }
   return out;
 }
 

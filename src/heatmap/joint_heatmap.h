@@ -27,7 +27,11 @@ struct ParsedJoint {
 
 /// Eqn. 8 with sub-pixel refinement: per channel the arg-max, refined by fitting a parabola to
 /// the log values along each axis (exact for a sampled Gaussian), wrap-aware in phi; each of
-/// rho, theta, phi is taken from the channel whose peak is larger.
+/// rho, theta, phi is taken from the channel whose peak is larger. When the channels disagree
+/// (their arg-maxes belong to different blobs, so Eqn. 8 mixes coordinates of two places), the
+/// point with the largest sum of the three channels among those through one of each channel's
+/// four strongest local maxima (third coordinate: the best along its axis) replaces it; for a
+/// single blob the result is Eqn. 8's.
 ParsedJoint parse_joint(const ImageStack& heatmap);
 
 struct PeakOptions {

@@ -26,6 +26,25 @@ TEST(JointHeatmap, RoundTripWithinAQuarterPixel) {
   }
 }
 
+// Two blobs: A at 0.9 in every channel, B at 0.5, 0.5 and 1.0. Eqn. 8 alone takes rho and theta
+// from B's latitude peak and phi from A (a point near neither); the parse returns A, which all
+// three channels support (sum 2.7 against B's 2.0).
+TEST(JointHeatmap, ChannelsThatDisagreeGiveTheBestSupportedPoint) {
+  const HeatmapOptions o;
+  const Spherical a{0.4, 1.0, 1.0}, b{0.7, 2.2, 4.0};
+  const ImageStack ha = joint_heatmap({a}, o), hb = joint_heatmap({b}, o);
+  ImageStack h(3, o.rows, o.cols);
+  const float wb[3] = {0.5f, 0.5f, 1.0f};
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t k = 0; k < std::size_t(o.rows) * o.cols; ++k)
+      h.channel(c)[k] = std::max(0.9f * ha.channel(c)[k], wb[c] * hb.channel(c)[k]);
+  const ParsedJoint p = parse_joint(h);
+  EXPECT_LT(std::abs(p.position.rho - a.rho) * o.rows, 0.25);
+  EXPECT_LT(std::abs(p.position.theta - a.theta) / M_PI * o.rows, 0.25);
+  EXPECT_LT(wrapped(p.position.phi, a.phi, 2 * M_PI) / (2 * M_PI) * o.rows, 0.25);
+  EXPECT_NEAR(p.confidence, 0.9, 0.03);  // nearest-pixel values, a little under the peaks
+}
+
 TEST(JointHeatmap, PeaksSitAtTheChannelPixelOfTheGrid) {
   Random rng(5);
   HeatmapOptions o;
