@@ -8,6 +8,7 @@
 #include "profile/image_pooling.h"
 #include "profile/point_splat.h"
 #include "profile/spherical_profile.h"
+#include "skeleton/joint_containment.h"
 
 namespace supple {
 
@@ -16,10 +17,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-/// The networks' part, once r.frame and r.profile are set.
-void assemble(ExtractResult& r, const SkeletonEstimator& estimate) {
+/// The networks' part, once r.frame and r.profile are set; `full` is the unpooled profile.
+void assemble(ExtractResult& r, const ImageStack& full, const SkeletonEstimator& estimate) {
   const auto t1 = Clock::now();
   r.canonical = estimate(r.profile, &r.trace);
+  keep_joints_under_outer_surface(r.canonical, full);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);
   r.embed_ms = ms_since(t1);
@@ -48,9 +50,10 @@ ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, cons
   std::vector<Vec3> canonical;
   canonical.reserve(cloud.points.size());
   for (const Vec3& p : cloud.points) canonical.push_back(r.frame.to_canonical(p));
-  r.profile = average_pool(splat_points(canonical), 2);
+  const ImageStack full = splat_points(canonical);
+  r.profile = average_pool(full, 2);
   r.convert_ms = ms_since(t0);
-  assemble(r, estimate);
+  assemble(r, full, estimate);
   return r;
 }
 
@@ -58,9 +61,10 @@ ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estima
   const auto t0 = Clock::now();
   ExtractResult r;
   r.frame = estimate_canonical_frame(mesh);
-  r.profile = average_pool(convert_to_profile(to_canonical(mesh, r.frame)), 2);
+  const ImageStack full = convert_to_profile(to_canonical(mesh, r.frame));
+  r.profile = average_pool(full, 2);
   r.convert_ms = ms_since(t0);
-  assemble(r, estimate);
+  assemble(r, full, estimate);
   return r;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Mesh or point cloud -> skeleton in the input's own coordinates: canonicalize, convert to P_rsc
-// (Ha = Wa = 2 Hb), pool to the heatmap size, estimate the skeleton, map back. Times each stage.
+// (Ha = Wa = 2 Hb), pool to the heatmap size, estimate the skeleton, keep its joints under the
+// outer surface (skeleton/joint_containment.h), map back. Times each stage.
 #include <functional>
 #include <string>
 
