@@ -69,6 +69,14 @@ HumanGenerator::HumanGenerator(const MakeHumanModel& model, HumanGeneratorOption
   for (int k = 1; k <= 4; ++k) hand_bones_.push_back(b("metacarpal" + std::to_string(k) + ".L"));
   for (int f = 1; f <= 5; ++f)
     for (int k = 1; k <= 3; ++k) hand_bones_.push_back(b("finger" + std::to_string(f) + "-" + std::to_string(k) + ".L"));
+  std::vector<int> head_bones;
+  std::vector<char> below_head(model_.bones().size(), 0);
+  for (std::size_t k = 0; k < model_.bones().size(); ++k) {  // parents precede children
+    const int parent = model_.bones()[k].parent;
+    below_head[k] = int(k) == b("head") || (parent >= 0 && below_head[parent]);
+    if (below_head[k]) head_bones.push_back(int(k));
+  }
+  head_weight_ = model_.weight_of(head_bones);
 }
 
 std::vector<double> HumanGenerator::bone_stretch(Random& rng, const std::vector<std::string>& prefixes) const {
@@ -103,6 +111,10 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
     } else if (mode < 0.65) {  // arms against the torso, legs crossed
       if (arm) lo[2] = hi[2] = 0, lo[2] = side > 0 ? -50 : 30, hi[2] = side > 0 ? -30 : 50;
       if (leg) lo[2] = side > 0 ? -25 : 10, hi[2] = side > 0 ? -10 : 25;
+    } else if (mode < 0.85) {  // bind pose of rigged assets: T- to A-pose, legs straight
+      for (int a = 0; a < 3; ++a) lo[a] = -5, hi[a] = 5;
+      if (arm) lo[2] = side > 0 ? -10 : -50, hi[2] = side > 0 ? 50 : 10;
+      if (leg) lo[2] = side > 0 ? -3 : -10, hi[2] = side > 0 ? 10 : 3;
     }
     double e[3];
     for (int a = 0; a < 3; ++a) e[a] = k * rng.uniform(lo[a], hi[a]);
@@ -110,7 +122,13 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   }
   const auto tr = model_.bone_transforms(joints, rot, bone_stretch(rng, {"upperleg", "lowerleg", "foot", "upperarm",
                                                                           "lowerarm", "neck", "spine", "clavicle"}));
-  const std::vector<Vec3> posed = model_.skin(rest, tr);
+  std::vector<Vec3> posed = model_.skin(rest, tr);
+  if (rng.uniform() < options_.stylised_share) {  // stylised: the head grows about its base joint
+    const int head = model_.bone("head");
+    const Vec3 base = tr[head](joints[model_.bones()[head].head]);
+    const double f = rng.uniform(1.1, std::max(1.1, options_.max_head_scale)) - 1;
+    for (std::size_t v = 0; v < posed.size(); ++v) posed[v] += f * head_weight_[v] * (posed[v] - base);
+  }
 
   GeneratedShape s;
   s.category = Category::body;

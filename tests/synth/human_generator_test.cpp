@@ -109,5 +109,31 @@ TEST(HumanGenerator, HandPoseMixHasOpenFannedHands) {
   EXPECT_GT(gap[gap.size() / 2], 1.5);
 }
 
+// Stylised bodies: the head grows about its base joint (SMPL joint 15) by a factor in
+// [1.1, max_head_scale]; the skeleton and everything below the neck stay as they are.
+TEST(HumanGenerator, StylisedBodiesHaveLargerHeadsAndTheSameSkeleton) {
+  REQUIRE_MAKEHUMAN();
+  HumanGeneratorOptions plain, stylised;
+  plain.stylised_share = 0;
+  stylised.stylised_share = 1;
+  const HumanGenerator a(model(), plain), b(model(), stylised);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const GeneratedShape s0 = a.body(seed), s1 = b.body(seed);
+    ASSERT_EQ(s0.mesh.num_vertices(), s1.mesh.num_vertices());
+    for (std::size_t j = 0; j < s0.skeleton.joints.size(); ++j) EXPECT_EQ(s0.skeleton.joints[j].pos, s1.skeleton.joints[j].pos);
+    const Vec3 head = s0.skeleton.joints[15].pos;
+    double most = 1;
+    std::size_t unchanged = 0;
+    for (std::size_t v = 0; v < s0.mesh.num_vertices(); ++v) {
+      unchanged += s0.mesh.vertices[v] == s1.mesh.vertices[v];
+      const double d0 = (s0.mesh.vertices[v] - head).norm();
+      if (d0 > 1e-3) most = std::max(most, (s1.mesh.vertices[v] - head).norm() / d0);
+    }
+    EXPECT_GT(most, 1.1 - 1e-9) << seed;
+    EXPECT_LT(most, stylised.max_head_scale + 1e-9) << seed;
+    EXPECT_GT(unchanged, s0.mesh.num_vertices() / 2) << seed;  // the face is a third of the mesh
+  }
+}
+
 }  // namespace
 }  // namespace supple
