@@ -24,6 +24,9 @@ constexpr double kTwoPi = 2 * M_PI;
 // Culling margin in radians; larger than the error of the approximations below (< 1e-4).
 constexpr double kPad = 2e-3;
 constexpr std::size_t kGrain = 2048;  // triangles per task
+// A segment is skipped only when its bound is worse than a pixel's kept value by more than this
+// (canonical units; the rounding of the bounds is below 1e-15).
+constexpr double kSkipMargin = 1e-12;
 
 /// atan2 to within 1e-5 rad, for culling only.
 inline double approx_atan2(double y, double x) {
@@ -202,13 +205,17 @@ void longitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
           centre_range(dmin, dmax, rows, i0, i1);
           i0 = std::max(i0, 0);
           i1 = std::min(i1, rows - 1);
+          // the smallest |z| on the segment: nothing in a pixel that keeps a smaller one can win
+          const double zmin = p.y() * q.y() <= 0 ? 0.0 : std::min(std::abs(p.y()), std::abs(q.y()));
           for (int i = i0; i <= i1; ++i) {
+            LongitudeBest& kept = acc[std::size_t(i) * cols + j];
+            if (zmin > std::abs(kept.z) + kSkipMargin) continue;
             const double rho = pixel_center(i, rows, 1.0);
             double u[2];
             const int n = detail::circle_segment(p, e, rho * rho, u);
             for (int k = 0; k < n; ++k) {
               const Vec2 x = p + u[k] * e;
-              acc[std::size_t(i) * cols + j].offer(x.y(), x.x());
+              kept.offer(x.y(), x.x());
             }
           }
         });
@@ -277,12 +284,16 @@ void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
             const double radius = rho * st[i];
             Vec2 p, q;
             if (!tri.cut(rho * ct[i], p, q)) continue;
+            // every point of the cut has x >= the smaller end's (to rounding, far below the margin):
+            // nothing here can beat a kept x below it
+            LatitudeBest& kept = acc[std::size_t(i) * cols + j];
+            if (std::min(p.x(), q.x()) > kept.x + kSkipMargin) continue;
             const Vec2 e = q - p;
             double u[2];
             const int n = detail::circle_segment(p, e, radius * radius, u);
             for (int k = 0; k < n; ++k) {
               const Vec2 x = p + u[k] * e;
-              acc[std::size_t(i) * cols + j].offer(x.x(), x.y());
+              kept.offer(x.x(), x.y());
             }
           }
         }
