@@ -42,12 +42,14 @@ add_library(supple_io
   src/io/mesh_reader.cpp
   src/io/model_description.cpp
   src/io/npy_format.cpp
+  src/io/obj_reader.cpp
   src/io/point_cloud_reader.cpp
   src/io/skinned_export.cpp
   src/io/png_writer.cpp
   src/io/ply_writer.cpp
   src/io/skeleton_json.cpp)
-target_link_libraries(supple_io PUBLIC supple_core PRIVATE Open3D::Open3D supple::assimp supple::stb supple::tinygltf nlohmann_json::nlohmann_json)
+target_link_libraries(supple_io PUBLIC supple_core PRIVATE Open3D::Open3D supple::assimp supple::stb supple::tinygltf tinyobjloader::tinyobjloader
+  nlohmann_json::nlohmann_json)
 
 add_library(supple_geometry
   src/geometry/canonical_frame.cpp

@@ -17,6 +17,7 @@ add_executable(supple_tests
   io/point_cloud_reader_test.cpp
   io/declared_counts_test.cpp
   io/model_description_test.cpp
+  io/obj_reader_test.cpp
   geometry/point_surface_test.cpp
   profile/point_splat_test.cpp
   profile/spherical_profile_test.cpp

@@ -16,6 +16,7 @@
 
 #include "core/errors.h"
 #include "io/declared_counts.h"
+#include "io/obj_reader.h"
 
 namespace supple {
 
@@ -217,6 +218,8 @@ MeshAsset read_mesh_asset(const std::filesystem::path& path, const MeshReadLimit
   for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
   if (ext == ".off") check_off_indices(path, file, size, limits);
   check_declared_counts(path, {limits.max_vertices, limits.max_faces});
+
+  if (ext == ".obj") return MeshAsset{read_obj_mesh(path, limits), std::nullopt};
 
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(

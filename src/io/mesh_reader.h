@@ -1,8 +1,8 @@
 #pragma once
-// Mesh input: OBJ, PLY (ASCII and binary), OFF, STL (ASCII and binary), glTF / GLB, read with
-// assimp. Polygons are triangulated; all meshes of a scene are merged (node transforms applied,
-// except to skinned meshes, which stay in their bind space as glTF prescribes). Coordinates are
-// the file's own ("input coordinates").
+// Mesh input: OBJ (tinyobjloader, io/obj_reader.h), PLY (ASCII and binary), OFF, STL (ASCII
+// and binary), glTF / GLB (assimp). Polygons are triangulated; all meshes of a scene are merged
+// (node transforms applied, except to skinned meshes, which stay in their bind space as glTF
+// prescribes). Coordinates are the file's own ("input coordinates").
 //
 // Throws InputError (naming the file and the reason) for: a missing or unreadable file, an
 // unknown or corrupt format, a file over the limits, non-finite coordinates, face indices out
