@@ -39,6 +39,7 @@ target_link_libraries(supple_core INTERFACE Eigen3::Eigen)
 add_library(supple_io
   src/io/atomic_output.cpp
   src/io/declared_counts.cpp
+  src/io/file_access.cpp
   src/io/mesh_reader.cpp
   src/io/model_description.cpp
   src/io/npy_format.cpp

@@ -7,15 +7,14 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "io/file_access.h"
 
 namespace supple::cli {
 
 inline bool is_mesh_file(const std::filesystem::path& p) {
   static const std::set<std::string> ext = {".obj", ".ply", ".off", ".stl", ".gltf", ".glb",
                                              ".xyz", ".xyzn", ".pts", ".pcd"};
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), ::tolower);
-  return ext.count(e) > 0;
+  return ext.count(lower_extension(p)) > 0;
 }
 
 /// Files are taken as given; directories are searched recursively for mesh files.

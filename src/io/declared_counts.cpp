@@ -11,18 +11,13 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "io/file_access.h"
 
 namespace supple {
 
 namespace {
 
 using u128 = unsigned __int128;
-
-std::string lower_extension(const std::filesystem::path& p) {
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return e;
-}
 
 std::uint64_t file_bytes(const std::filesystem::path& path) {
   std::error_code ec;
@@ -316,13 +311,11 @@ void check_gltf_json(const std::string& text, std::uint64_t bin_chunk, const std
 
 void check_gltf(const std::filesystem::path& path, const DeclaredLimits& limits, bool binary) {
   const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
   if (!binary) {
-    std::ostringstream text;
-    text << in.rdbuf();
-    check_gltf_json(text.str(), 0, path, limits);
+    check_gltf_json(read_file_bytes(path), 0, path, limits);
     return;
   }
+  std::ifstream in(path, std::ios::binary);
   const std::uint64_t size = file_bytes(path);
   std::array<std::uint32_t, 5> head{};  // magic, version, length, chunk 0 length, chunk 0 type
   in.read(reinterpret_cast<char*>(head.data()), sizeof head);

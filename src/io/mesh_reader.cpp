@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "io/file_access.h"
 #include "io/declared_counts.h"
 #include "io/obj_reader.h"
 
@@ -214,8 +215,7 @@ MeshAsset read_mesh_asset(const std::filesystem::path& path, const MeshReadLimit
     throw InputError(file, "file is larger than the limit of " + std::to_string(limits.max_file_bytes) + " bytes");
   if (!std::ifstream(path, std::ios::binary)) throw InputError(file, "cannot open for reading");
 
-  std::string ext = path.extension().string();
-  for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  const std::string ext = lower_extension(path);
   if (ext == ".off") check_off_indices(path, file, size, limits);
   check_declared_counts(path, {limits.max_vertices, limits.max_faces});
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "io/file_access.h"
 
 namespace supple {
 
@@ -44,11 +45,8 @@ ModelDescription parse_model_description(const std::string& text, const std::str
 }
 
 ModelDescription read_model_description(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "model description not found (train it with `supple train`)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_model_description(text.str(), path.string());
+  return parse_model_description(read_file_bytes(path, "model description not found (train it with `supple train`)"),
+                                 path.string());
 }
 
 }  // namespace supple

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "core/errors.h"
+#include "io/file_access.h"
 
 namespace supple {
 
@@ -83,11 +84,7 @@ void check_obj_text(const std::string& text, const std::string& file, const Mesh
 
 Mesh read_obj_mesh(const std::filesystem::path& path, const MeshReadLimits& limits) {
   const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(file, "cannot open for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = read_file_bytes(path);
   check_obj_text(text, file, limits);
 
   tinyobj::ObjReaderConfig config;

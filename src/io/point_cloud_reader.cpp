@@ -9,17 +9,12 @@
 #include <fstream>
 
 #include "core/errors.h"
+#include "io/file_access.h"
 #include "io/declared_counts.h"
 
 namespace supple {
 
 namespace {
-
-std::string lower_extension(const std::filesystem::path& p) {
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), ::tolower);
-  return e;
-}
 
 /// Whether a PLY header declares a face element with a non-zero count (false when the header
 /// is malformed: the mesh reader then reports it).

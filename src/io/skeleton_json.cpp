@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "io/file_access.h"
 
 namespace supple {
 
@@ -55,11 +56,7 @@ Skeleton parse_skeleton_json(const std::string& text, const std::string& name) {
 }
 
 Skeleton read_skeleton_json(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open skeleton file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_skeleton_json(ss.str(), path.string());
+  return parse_skeleton_json(read_file_bytes(path, "cannot open skeleton file"), path.string());
 }
 
 std::string encode_skeleton_json(const Skeleton& s) {
