@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Regenerates docs/RESULTS.md from scratch: every figure below comes from a supple command run
 # here, on this machine, with the shipped models. Usage: bash scripts/results.sh [--quick]
-#   --quick: 8 shapes per generated suite instead of 40 (a smoke run; the file says so)
+#   --quick: 8 shapes per generated set instead of 200 (test sets) and 40 (robustness suites)
+#   (a smoke run; the file says so)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 supple=./build/supple
 shared=../shared
-n=40
-[ "${1:-}" = "--quick" ] && n=8
+n=40        # shapes per robustness suite
+test_n=200  # shapes per generated test set
+[ "${1:-}" = "--quick" ] && n=8 && test_n=8
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 out=docs/RESULTS.md.tmp
@@ -52,17 +54,17 @@ have_models() { [ -f "models/$1/joints.pt" ]; }
     cp "$work/last.csv" "$work/real_$c.csv"
   done
   echo
-  echo "## 2. Generated test shapes (in distribution, $n per category)"
+  echo "## 2. Generated test shapes (in distribution, $test_n per category)"
   echo
   echo "$header"
   for c in body hand quadruped; do
     if ! have_models "$c"; then echo "| $c | | | no trained model | | | | | | | |"; continue; fi
-    "$supple" generate --category "$c" --count "$n" --seed 2024 -o "$work/gen_$c" -q
+    "$supple" generate --category "$c" --count "$test_n" --seed 2024 -o "$work/gen_$c" -q
     summary_row "$c (joints, P_rsc)" "$(eval_json "$c" "$work/gen_$c")"
     [ -f "models/$c/filter.pt" ] && [ -f "models/$c/mounter.pt" ] && summary_row "$c (branches)" "$(eval_json "$c" "$work/gen_$c" --method branches)"
   done
   echo
-  echo "## 3. Robustness (generated bodies, $n each, the same shapes as in 2 before the change)"
+  echo "## 3. Robustness (generated bodies, $n each: the first $n shapes of 2 before the change)"
   echo
   if have_models body; then
     echo "$header"
