@@ -183,10 +183,15 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   const auto tr = model_.bone_transforms(joints, rot, bone_stretch(rng, {"finger", "metacarpal"}));
   const std::vector<Vec3> posed = model_.skin(rest, tr);
 
+  // the hand, and for 60 % of them the forearm up to 2-9 cm from the wrist (as scans and most
+  // hand assets have it)
   const std::vector<double> w = model_.weight_of(hand_bones_);
+  const Vec3 wrist_posed = tr[model_.bone("wrist.L")](wrist);
+  const double forearm = rng.uniform() < 0.6 ? rng.uniform(0.2, 0.9) : 0.0;  // decimetres
+  const auto kept = [&](int v) { return w[v] >= 0.5 || (posed[v] - wrist_posed).norm() < forearm; };
   std::vector<Triangle> faces;
   for (const Triangle& t : model_.body_faces())
-    if (w[t[0]] >= 0.5 && w[t[1]] >= 0.5 && w[t[2]] >= 0.5) faces.push_back(t);
+    if (kept(t[0]) && kept(t[1]) && kept(t[2])) faces.push_back(t);
   GeneratedShape s;
   s.category = Category::hand;
   s.mesh = compact_mesh(posed, faces);

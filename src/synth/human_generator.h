@@ -3,9 +3,10 @@
 // female to male, short to tall; for some bodies the enlarged head of stylised game
 // characters), a random pose within joint limits (everyday, wide, sitting, arms against the
 // torso, crossed legs, the T- to A-pose of rigged assets; for hands open, curled, fists and
-// pinches), posed by linear blend skinning. Bodies carry the SMPL 24-joint skeleton, hands (the left hand cut at
-// the wrist, mirrored to a right hand half of the time) the 21-joint MANO/MPII skeleton, both
-// read off the posed MakeHuman rig. Deterministic by seed.
+// pinches), posed by linear blend skinning. Bodies carry the SMPL 24-joint skeleton, hands
+// (the left hand cut at the wrist or a little up the forearm, mirrored to a right hand half of
+// the time) the 21-joint MANO/MPII skeleton, both read off the posed MakeHuman rig.
+// Deterministic by seed.
 #include <cstdint>
 
 #include "core/random.h"

@@ -135,5 +135,24 @@ TEST(HumanGenerator, StylisedBodiesHaveLargerHeadsAndTheSameSkeleton) {
   }
 }
 
+// Most hand scans and assets include some forearm: 60 % of the generated hands keep it up to
+// 2-9 cm from the wrist (more than 2 cm of it away from the middle finger's knuckle in most).
+TEST(HumanGenerator, SomeHandsKeepPartOfTheForearm) {
+  REQUIRE_MAKEHUMAN();
+  const HumanGenerator gen(model());
+  int with_forearm = 0;
+  const int n = 40;
+  for (std::uint64_t seed = 1; seed <= std::uint64_t(n); ++seed) {
+    const GeneratedShape s = gen.hand(seed);
+    const Vec3 wrist = s.skeleton.joints[0].pos, up = (s.skeleton.joints[9].pos - wrist).normalized();
+    double beyond = 0;
+    for (const Vec3& v : s.mesh.vertices) beyond = std::max(beyond, -(v - wrist).dot(up));
+    EXPECT_LT(beyond, 0.1) << seed;  // metres
+    with_forearm += beyond > 0.02;
+  }
+  EXPECT_GT(with_forearm, n / 4);
+  EXPECT_LT(with_forearm, n * 9 / 10);
+}
+
 }  // namespace
 }  // namespace supple
