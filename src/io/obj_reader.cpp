@@ -2,6 +2,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -46,10 +47,11 @@ void check_obj_text(const std::string& text, const std::string& file, const Mesh
   std::size_t vertices = 0, faces = 0, line_no = 0;
   std::size_t start = 0;
   while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
+    // lines end at \n, \r\n or a lone \r, as tinyobjloader splits them
+    std::size_t end = text.find_first_of("\r\n", start);
     if (end == std::string::npos) end = text.size();
     std::string_view line(text.data() + start, end - start);
-    start = end + 1;
+    start = end + (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
     ++line_no;
     std::size_t k = 0;
     while (k < line.size() && is_space(line[k])) ++k;
@@ -71,10 +73,13 @@ void check_obj_text(const std::string& text, const std::string& file, const Mesh
     for_each_token(line.substr(2), [&](std::string_view t) {
       const std::string index(t.substr(0, t.find('/')));
       char* stop = nullptr;
+      errno = 0;
       const long i = std::strtol(index.c_str(), &stop, 10);
       if (index.empty() || *stop != '\0') throw InputError(file, where() + "face index '" + index.substr(0, 32) + "' is not an integer");
-      if (i == 0 || (i > 0 && std::size_t(i) > vertices) || (i < 0 && std::size_t(-i) > vertices))
-        throw InputError(file, where() + "face refers to vertex " + index + " of " + std::to_string(vertices));
+      const bool out_of_range = errno == ERANGE || i == 0 || (i > 0 && std::size_t(i) > vertices) ||
+                                (i < 0 && (i < -long(limits.max_vertices) || std::size_t(-i) > vertices));
+      if (out_of_range)
+        throw InputError(file, where() + "face refers to vertex " + index.substr(0, 32) + " of " + std::to_string(vertices));
     });
     if (++faces > limits.max_faces) throw InputError(file, "more than " + std::to_string(limits.max_faces) + " faces");
   }

@@ -54,6 +54,14 @@ TEST(ObjReader, BrokenFilesNameTheLineAndTheProblem) {
   expect_error(d.write("back.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n"), "face refers to vertex -4 of 3");
   expect_error(d.write("text.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n"), "face index 'x' is not an integer");
   expect_error(d.write("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n"), "no triangle faces");
+  // lone carriage returns end lines too: the face on line 4 is checked
+  expect_error(d.write("cr.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 4\r"), "line 4: face refers to vertex 4 of 3");
+}
+
+// Fuzzing finding: a face index below LONG_MIN (strtol saturates) was negated, undefined behaviour.
+TEST(ObjReader, FaceIndexBeyondTheRangeOfLong) {
+  const auto p = std::filesystem::path(SUPPLE_SOURCE_DIR) / "tests/data/obj_face_index_long_min.obj";
+  expect_error(p, "line 6: face refers to vertex -1888");
 }
 
 TEST(ObjReader, LimitsCountVerticesAndFaces) {
