@@ -406,15 +406,19 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
   throw InputError(file, "PLY header has no end_header in its first 64 KiB");
 }
 
-void check_declared_counts(const std::filesystem::path& path, const DeclaredLimits& limits) {
+std::string effective_extension(const std::filesystem::path& path) {
   std::string ext = lower_extension(path);
   if (ext != ".ply" && ext != ".stl" && ext != ".pcd" && ext != ".pts" && ext != ".gltf" && ext != ".glb") {
-    // assimp recognises formats by their content too: the magic words decide here as well
     char magic[4] = {};
     std::ifstream(path, std::ios::binary).read(magic, 4);
     if (std::memcmp(magic, "ply", 3) == 0 && (magic[3] == '\n' || magic[3] == '\r')) ext = ".ply";
     else if (std::memcmp(magic, "glTF", 4) == 0) ext = ".glb";
   }
+  return ext;
+}
+
+void check_declared_counts(const std::filesystem::path& path, const DeclaredLimits& limits) {
+  const std::string ext = effective_extension(path);
   if (ext == ".ply") check_ply(path, limits);
   else if (ext == ".stl") check_stl(path, limits);
   else if (ext == ".pcd") check_pcd(path, limits);

@@ -43,8 +43,12 @@ struct DeclaredLimits {
   std::uint64_t max_faces = 100'000'000;
 };
 
-/// Checks the counts the header of `path` declares (format from its extension, or from the
-/// "ply" and "glTF" magic words when the extension is another; other formats pass): each must fit in the bytes the file has and stay within the limits. Throws InputError
+/// The format a content-sniffing reader (assimp) sees: the lower-case extension, or ".ply" /
+/// ".glb" from the "ply" and "glTF" magic words when the extension names no format checked here.
+std::string effective_extension(const std::filesystem::path& path);
+
+/// Checks the counts the header of `path` declares (format: effective_extension; other formats
+/// pass): each must fit in the bytes the file has and stay within the limits. Throws InputError
 /// naming the file and the count that does not fit.
 void check_declared_counts(const std::filesystem::path& path, const DeclaredLimits& limits);
 

@@ -182,5 +182,16 @@ TEST(MeshReader, LimitsAreEnforced) {
   EXPECT_THROW(read_mesh(p, lim), InputError);
 }
 
+// Fuzzing finding: assimp read out of bounds on a binary PLY whose vertex element is empty and
+// has no coordinates; PLY meshes now need x, y, z and faces before assimp sees them.
+TEST(MeshReader, PlyWithoutCoordinatesOrFacesIsRefused) {
+  expect_input_error(std::filesystem::path(SUPPLE_SOURCE_DIR) / "tests/data/ply_no_vertices_no_faces.ply",
+                     "lack x, y or z");
+  TempDir d;
+  expect_input_error(d.write("points.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                           "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n"),
+                     "3 vertices and 0 faces: no surface");
+}
+
 }  // namespace
 }  // namespace supple
