@@ -175,16 +175,29 @@ void check_pcd(const std::filesystem::path& path, const DeclaredLimits& limits) 
   bool have_points = false;
   std::uint64_t width = 0, height = 1;
   std::vector<std::uint64_t> sizes, counts;
+  std::size_t names = 0, types = 0;
+  bool have_counts = false;
   while (header < (1u << 16) && std::getline(in, line)) {
     header += line.size() + 1;
     std::istringstream words(line);
     std::string key, token;
     words >> key;
-    if (key == "SIZE" || key == "COUNT") {
+    if (key == "FIELDS") {
+      while (words >> token) ++names;
+    } else if (key == "TYPE") {
+      while (words >> token) {
+        if (token != "F" && token != "I" && token != "U") throw InputError(file, "PCD TYPE '" + token.substr(0, 16) + "' is not F, I or U");
+        ++types;
+      }
+    } else if (key == "SIZE" || key == "COUNT") {
       auto& v = key == "SIZE" ? sizes : counts;
+      have_counts |= key == "COUNT";
       std::uint64_t x;
-      while (words >> token)
-        if (parse_count(token, x)) v.push_back(x);
+      while (words >> token) {
+        if (!parse_count(token, x) || x == 0 || (key == "SIZE" && x != 1 && x != 2 && x != 4 && x != 8) || x > 4096)
+          throw InputError(file, "PCD " + key + " entry '" + token.substr(0, 16) + "' is not valid");
+        v.push_back(x);
+      }
     } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
       std::uint64_t x = 0;
       if (!(words >> token) || !parse_count(token, x)) throw InputError(file, "PCD " + key + " is not a count");
@@ -197,6 +210,11 @@ void check_pcd(const std::filesystem::path& path, const DeclaredLimits& limits) 
     }
   }
   if (data.empty()) return;  // no complete header: the parser reports it
+  // Open3D reads fields without a size or type from uninitialised memory
+  if (names == 0 || sizes.size() != names || types != names || (have_counts && counts.size() != names))
+    throw InputError(file, "PCD header: FIELDS, SIZE, TYPE and COUNT must list the same number of entries");
+  if (data != "ascii" && data != "binary" && data != "binary_compressed")
+    throw InputError(file, "PCD DATA '" + data.substr(0, 16) + "' is not ascii, binary or binary_compressed");
   if (!have_points) points = std::uint64_t(std::min<u128>(u128(width) * height, ~0ull));
   check_count(file, "points", points, limits.max_vertices);
   for (std::size_t k = 0; k < sizes.size(); ++k) {

@@ -205,6 +205,19 @@ TEST(DeclaredCounts, PcdPoints) {
   DeclaredLimits few;
   few.max_vertices = 1;
   expect_rejected(dir.write("over.pcd", head + "2\nDATA binary\n" + data), "more than the limit of 1", few);
+  expect_rejected(dir.write("type.pcd", "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F Q\nWIDTH 2\nPOINTS 2\nDATA binary\n" + data),
+                  "is not F, I or U");
+  expect_rejected(dir.write("size.pcd", "VERSION .7\nFIELDS x y z\nSIZE 4 4 3\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA binary\n" + data),
+                  "SIZE entry '3'");
+  expect_rejected(dir.write("data.pcd", head + "2\nDATA text\n" + data), "is not ascii, binary");
+}
+
+// Found by fuzz/ (fuzz_pcd): Open3D parsed a header without SIZE and TYPE lines (and a COUNT of
+// "!") from uninitialised field descriptions and crashed in strtod.
+TEST(DeclaredCounts, PcdFieldsNeedSizesAndTypes) {
+  const auto p = std::filesystem::path(SUPPLE_SOURCE_DIR) / "tests/data/pcd_header_without_size_and_type.pcd";
+  EXPECT_THROW(check_declared_counts(p, {}), InputError);
+  EXPECT_THROW(read_point_cloud(p), InputError);
 }
 
 }  // namespace
