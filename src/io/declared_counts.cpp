@@ -77,7 +77,7 @@ class PlyValues {
       if (!(in_ >> token)) return false;
       char* end = nullptr;
       v = std::strtod(token.c_str(), &end);
-      return end && *end == '\0';
+      return end == token.c_str() + token.size() && !token.empty();  // all of it: no NUL inside
     }
     unsigned char b[8];
     const std::size_t n = ply_scalar_bytes(type);

@@ -286,3 +286,17 @@ TEST(DeclaredCounts, PtsPointCount) {
 
 }  // namespace
 }  // namespace supple
+
+namespace supple {
+namespace {
+
+// Found by fuzz/ (fuzz_ply): an ASCII face value starting with a NUL byte read as 0 here, and
+// assimp's ASCII PLY parser then allocated over 2 GB on it; such a value is now malformed.
+TEST(DeclaredCounts, AsciiPlyValueWithNulIsMalformed) {
+  const auto p = std::filesystem::path(SUPPLE_SOURCE_DIR) / "tests/data/ply_ascii_face_with_nul.ply";
+  EXPECT_THROW(check_declared_counts(p, {}), InputError);
+  EXPECT_THROW(read_mesh(p), InputError);
+}
+
+}  // namespace
+}  // namespace supple
