@@ -47,23 +47,35 @@ struct ChannelPeak {
   double row = 0, col = 0, value = 0;
 };
 
-ChannelPeak channel_peak(const ImageStack& h, int c) {
+/// Wrap-aware read access to one heatmap channel (0 outside a non-periodic axis).
+struct ChannelView {
+  const ImageStack& h;
+  int c;
+  bool wrap_r = kAxes[c].row_coord == 2, wrap_c = kAxes[c].col_coord == 2;
   const float* d = h.channel(c);
-  const std::size_t n = std::size_t(h.rows) * h.cols;
-  const std::size_t k = std::size_t(std::max_element(d, d + n) - d);
-  const int r = int(k / h.cols), q = int(k % h.cols);
-  const bool wrap_r = kAxes[c].row_coord == 2, wrap_c = kAxes[c].col_coord == 2;
-  auto at = [&](int rr, int cc) -> double {
+
+  double at(int rr, int cc) const {
     if (wrap_r) rr = (rr % h.rows + h.rows) % h.rows;
     if (wrap_c) cc = (cc % h.cols + h.cols) % h.cols;
     if (rr < 0 || rr >= h.rows || cc < 0 || cc >= h.cols) return 0.0;
     return d[std::size_t(rr) * h.cols + cc];
-  };
-  ChannelPeak p;
-  p.value = d[k];
-  p.row = r + ((wrap_r || (r > 0 && r + 1 < h.rows)) ? refine(at(r - 1, q), at(r, q), at(r + 1, q)) : 0.0);
-  p.col = q + ((wrap_c || (q > 0 && q + 1 < h.cols)) ? refine(at(r, q - 1), at(r, q), at(r, q + 1)) : 0.0);
-  return p;
+  }
+
+  /// The peak at pixel (r, q) with its sub-pixel position (log-parabola per axis).
+  ChannelPeak refined_peak(int r, int q) const {
+    ChannelPeak p;
+    p.value = at(r, q);
+    p.row = r + ((wrap_r || (r > 0 && r + 1 < h.rows)) ? refine(at(r - 1, q), p.value, at(r + 1, q)) : 0.0);
+    p.col = q + ((wrap_c || (q > 0 && q + 1 < h.cols)) ? refine(at(r, q - 1), p.value, at(r, q + 1)) : 0.0);
+    return p;
+  }
+};
+
+ChannelPeak channel_peak(const ImageStack& h, int c) {
+  const float* d = h.channel(c);
+  const std::size_t n = std::size_t(h.rows) * h.cols;
+  const std::size_t k = std::size_t(std::max_element(d, d + n) - d);
+  return ChannelView{h, c}.refined_peak(int(k / h.cols), int(k % h.cols));
 }
 
 }  // namespace
@@ -118,29 +130,17 @@ void set_coord(Spherical& s, int axis, double x) { (axis == 0 ? s.rho : axis == 
 
 /// Local maxima (3 x 3, wrap-aware) of channel c of at least `floor`, strongest first, at most k.
 std::vector<ChannelPeak> local_peaks(const ImageStack& h, int c, double floor, std::size_t k) {
-  const bool wrap_r = kAxes[c].row_coord == 2, wrap_c = kAxes[c].col_coord == 2;
-  const float* d = h.channel(c);
-  auto at = [&](int rr, int cc) -> double {
-    if (wrap_r) rr = (rr % h.rows + h.rows) % h.rows;
-    if (wrap_c) cc = (cc % h.cols + h.cols) % h.cols;
-    if (rr < 0 || rr >= h.rows || cc < 0 || cc >= h.cols) return 0.0;
-    return d[std::size_t(rr) * h.cols + cc];
-  };
+  const ChannelView view{h, c};
   std::vector<ChannelPeak> peaks;
   for (int i = 0; i < h.rows; ++i)
     for (int j = 0; j < h.cols; ++j) {
-      const double v = d[std::size_t(i) * h.cols + j];
+      const double v = view.at(i, j);
       if (v < floor) continue;
       bool is_max = true;
       for (int di = -1; di <= 1 && is_max; ++di)
         for (int dj = -1; dj <= 1; ++dj)
-          if ((di || dj) && at(i + di, j + dj) > v) { is_max = false; break; }
-      if (!is_max) continue;
-      ChannelPeak p;
-      p.value = v;
-      p.row = i + ((wrap_r || (i > 0 && i + 1 < h.rows)) ? refine(at(i - 1, j), v, at(i + 1, j)) : 0.0);
-      p.col = j + ((wrap_c || (j > 0 && j + 1 < h.cols)) ? refine(at(i, j - 1), v, at(i, j + 1)) : 0.0);
-      peaks.push_back(p);
+          if ((di || dj) && view.at(i + di, j + dj) > v) { is_max = false; break; }
+      if (is_max) peaks.push_back(view.refined_peak(i, j));
     }
   std::stable_sort(peaks.begin(), peaks.end(), [](const ChannelPeak& a, const ChannelPeak& b) { return a.value > b.value; });
   if (peaks.size() > k) peaks.resize(k);
