@@ -50,9 +50,21 @@ void check_count(const std::string& file, const char* what, std::uint64_t count,
 
 void check_ply_faces(const std::filesystem::path& path, const PlyHeader& h);
 
+void check_ply_surface(const std::string& file, const PlyHeader& h) {
+  bool x = false, y = false, z = false;
+  for (const PlyHeader::Element& e : h.elements)
+    if (e.name == "vertex")
+      for (const PlyHeader::Property& p : e.properties) x |= p.name == "x", y |= p.name == "y", z |= p.name == "z";
+  if (!(x && y && z)) throw InputError(file, "PLY vertices lack x, y or z coordinates");
+  if (h.count("vertex") < 3 || h.count("face") == 0)
+    throw InputError(file, "PLY declares " + std::to_string(h.count("vertex")) + " vertices and " +
+                               std::to_string(h.count("face")) + " faces: no surface");
+}
+
 void check_ply(const std::filesystem::path& path, const DeclaredLimits& limits) {
   const std::string file = path.string();
   const PlyHeader h = read_ply_header(path);
+  if (limits.surface) check_ply_surface(file, h);
   check_count(file, "vertices", h.count("vertex"), limits.max_vertices);
   check_count(file, "faces", h.count("face"), limits.max_faces);
   const std::uint64_t size = file_bytes(path), body = size - std::min(size, h.header_bytes);
@@ -424,6 +436,9 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
   throw InputError(file, "PLY header has no end_header in its first 64 KiB");
 }
 
+namespace {
+
+/// The format a content-sniffing reader (assimp) sees.
 std::string effective_extension(const std::filesystem::path& path) {
   std::string ext = lower_extension(path);
   if (ext != ".ply" && ext != ".stl" && ext != ".pcd" && ext != ".pts" && ext != ".gltf" && ext != ".glb") {
@@ -434,6 +449,8 @@ std::string effective_extension(const std::filesystem::path& path) {
   }
   return ext;
 }
+
+}  // namespace
 
 void check_declared_counts(const std::filesystem::path& path, const DeclaredLimits& limits) {
   const std::string ext = effective_extension(path);

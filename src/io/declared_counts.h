@@ -41,13 +41,14 @@ PlyHeader read_ply_header(const std::filesystem::path& path);
 struct DeclaredLimits {
   std::uint64_t max_vertices = 50'000'000;  ///< vertices, or points of a point cloud
   std::uint64_t max_faces = 100'000'000;
+  /// The file must hold a surface: a PLY then needs vertices with x, y, z, at least 3 of them,
+  /// and a face (assimp crashes on some headers without them; fuzzing finding:
+  /// tests/data/ply_no_vertices_no_faces.ply). Point clouds leave it false.
+  bool surface = false;
 };
 
-/// The format a content-sniffing reader (assimp) sees: the lower-case extension, or ".ply" /
-/// ".glb" from the "ply" and "glTF" magic words when the extension names no format checked here.
-std::string effective_extension(const std::filesystem::path& path);
-
-/// Checks the counts the header of `path` declares (format: effective_extension; other formats
+/// Checks the counts the header of `path` declares (format: the lower-case extension, or PLY /
+/// GLB by their magic words when the extension names none of these, as assimp sniffs; others
 /// pass): each must fit in the bytes the file has and stay within the limits. Throws InputError
 /// naming the file and the count that does not fit.
 void check_declared_counts(const std::filesystem::path& path, const DeclaredLimits& limits);

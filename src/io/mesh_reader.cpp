@@ -174,24 +174,6 @@ void check_off_indices(const std::filesystem::path& path, const std::string& fil
   }
 }
 
-/// A PLY mesh needs vertices with x, y, z and at least one face; assimp crashes on some headers
-/// without them (fuzzing finding: tests/data/ply_no_vertices_no_faces.ply).
-void check_ply_mesh_header(const std::filesystem::path& path, const std::string& file) {
-  const PlyHeader h = read_ply_header(path);
-  bool x = false, y = false, z = false;
-  for (const PlyHeader::Element& e : h.elements)
-    if (e.name == "vertex")
-      for (const PlyHeader::Property& p : e.properties) x |= p.name == "x", y |= p.name == "y", z |= p.name == "z";
-  if (!(x && y && z)) throw InputError(file, "PLY vertices lack x, y or z coordinates");
-  if (h.count("vertex") < 3 || h.count("face") == 0)
-    throw InputError(file, "PLY declares " + std::to_string(h.count("vertex")) + " vertices and " +
-                               std::to_string(h.count("face")) + " faces: no surface");
-}
-
-}  // namespace
-
-namespace {
-
 /// A PLY mesh read by Open3D, checked like assimp's results; nothing when Open3D cannot read it
 /// or finds no triangles.
 std::optional<Mesh> read_ply_with_open3d(const std::filesystem::path& path, const std::string& file, const MeshReadLimits& limits) {
@@ -231,8 +213,7 @@ MeshAsset read_mesh_asset(const std::filesystem::path& path, const MeshReadLimit
 
   const std::string ext = lower_extension(path);
   if (ext == ".off") check_off_indices(path, file, size, limits);
-  check_declared_counts(path, {limits.max_vertices, limits.max_faces});
-  if (effective_extension(path) == ".ply") check_ply_mesh_header(path, file);
+  check_declared_counts(path, {limits.max_vertices, limits.max_faces, /*surface=*/true});
 
   if (ext == ".obj") return MeshAsset{read_obj_mesh(path, limits), std::nullopt};
 
