@@ -3,10 +3,7 @@
 #include <tiny_obj_loader.h>
 
 #include <cerrno>
-#include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string_view>
 
 #include "core/errors.h"
