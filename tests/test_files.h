@@ -1,10 +1,12 @@
 #pragma once
-// Temporary files for the tests.
+// Temporary files for the tests, and the check that a loader rejects a file.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "core/errors.h"
 
 namespace supple::test {
 
@@ -33,6 +35,19 @@ class TempDir {
 inline std::string read_file(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// Expects `load()` to throw an InputError whose message names `file` and contains `fragment`.
+template <class Load>
+void expect_input_error(Load&& load, const std::string& file, const std::string& fragment = "") {
+  try {
+    load();
+    ADD_FAILURE() << "no error for " << file;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file), std::string::npos) << what;
+    EXPECT_NE(what.find(fragment), std::string::npos) << what;
+  }
 }
 
 }  // namespace supple::test

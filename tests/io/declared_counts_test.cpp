@@ -35,13 +35,7 @@ std::string small_binary_ply() {
 
 /// Expects check_declared_counts to throw an InputError naming the file and containing `fragment`.
 void expect_rejected(const std::filesystem::path& p, const std::string& fragment, const DeclaredLimits& limits = {}) {
-  try {
-    check_declared_counts(p, limits);
-    ADD_FAILURE() << "no error for " << p;
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
+  test::expect_input_error([&] { check_declared_counts(p, limits); }, p.string(), fragment);
 }
 
 TEST(PlyHeader, ParsesElementsAndRecordSizes) {
@@ -82,12 +76,7 @@ TEST(PlyHeader, MalformedHeadersAreRejected) {
   };
   for (const auto& [text, why] : cases) {
     const auto p = dir.write("bad.ply", text);
-    try {
-      read_ply_header(p);
-      ADD_FAILURE() << "accepted: " << text;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
-    }
+    test::expect_input_error([&] { read_ply_header(p); }, p.string(), why);
   }
 }
 
@@ -115,12 +104,7 @@ TEST(DeclaredCounts, MeshReaderChecksBeforeParsing) {
   std::string huge = small_binary_ply();
   huge.replace(huge.find("face 1"), 6, "face 40000000");
   const auto p = dir.write("huge.ply", huge);
-  try {
-    read_mesh(p);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
-  }
+  test::expect_input_error([&] { read_mesh(p); }, p.string(), "truncated");
   // OFF: counts beyond what the file can hold
   const auto off = dir.write("huge.off", "OFF\n3000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_THROW(read_mesh(off), InputError);
@@ -230,12 +214,7 @@ namespace {
 // tried to allocate 7 GB; the reader now refuses a first word that is not an OFF keyword.
 TEST(DeclaredCounts, OffKeywordRunningIntoCountsIsRejected) {
   const std::filesystem::path p = std::filesystem::path(SUPPLE_SOURCE_DIR) / "tests/data/off_keyword_runs_into_counts.off";
-  try {
-    read_mesh(p);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not an OFF file"), std::string::npos) << e.what();
-  }
+  test::expect_input_error([&] { read_mesh(p); }, p.string(), "not an OFF file");
 }
 
 }  // namespace

@@ -41,15 +41,7 @@ std::string binary_ply(bool truncate) {
 
 /// Expects read_mesh to throw an InputError whose message names the file.
 void expect_input_error(const std::filesystem::path& p, const std::string& fragment = "") {
-  try {
-    read_mesh(p);
-    ADD_FAILURE() << "no error for " << p;
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
-    if (!fragment.empty()) {
-      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-    }
-  }
+  test::expect_input_error([&] { read_mesh(p); }, p.string(), fragment);
 }
 
 TEST(MeshReader, ObjQuadsAreTriangulated) {

@@ -42,13 +42,7 @@ TEST(ModelDescription, BadRecordsNameTheFileAndTheField) {
       {R"({"widths":[16,24,32,48,64,96],"step":-1})", "\"step\""},
   };
   for (const auto& [text, why] : cases) {
-    try {
-      parse_model_description(text, "m.json");
-      ADD_FAILURE() << "accepted: " << text;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("m.json"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << text << " -> " << e.what();
-    }
+    test::expect_input_error([&] { parse_model_description(text, "m.json"); }, "m.json", why);
   }
 }
 

@@ -11,14 +11,7 @@ namespace {
 using test::TempDir;
 
 void expect_error(const std::filesystem::path& p, const std::string& fragment) {
-  try {
-    read_obj_mesh(p, {});
-    ADD_FAILURE() << "no error for " << p;
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(p.string()), std::string::npos) << what;
-    EXPECT_NE(what.find(fragment), std::string::npos) << what;
-  }
+  test::expect_input_error([&] { read_obj_mesh(p, {}); }, p.string(), fragment);
 }
 
 TEST(ObjReader, PolygonsGroupsAndIndexStyles) {

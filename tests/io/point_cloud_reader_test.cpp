@@ -12,14 +12,7 @@ namespace {
 using test::TempDir;
 
 void expect_input_error(const std::filesystem::path& p, const std::string& fragment) {
-  try {
-    read_point_cloud(p);
-    ADD_FAILURE() << "no error for " << p;
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(p.string()), std::string::npos) << what;
-    EXPECT_NE(what.find(fragment), std::string::npos) << what;
-  }
+  test::expect_input_error([&] { read_point_cloud(p); }, p.string(), fragment);
 }
 
 TEST(PointCloudReader, ReadsXyzPlyAndPcdWithAndWithoutNormals) {
