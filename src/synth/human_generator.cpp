@@ -77,6 +77,12 @@ HumanGenerator::HumanGenerator(const MakeHumanModel& model, HumanGeneratorOption
     if (below_head[k]) head_bones.push_back(int(k));
   }
   head_weight_ = model_.weight_of(head_bones);
+  const MakeHumanBone& head = model_.bones()[b("head")];
+  const std::vector<Vec3> rest = model_.shape({});
+  const std::vector<Vec3> joints = model_.joint_positions(rest);
+  const Vec3 up = (joints[head.tail] - joints[head.head]).normalized();
+  for (std::size_t v = 0; v < rest.size(); ++v)
+    if (head_weight_[v] > 0.5) chin_drop_ = std::max(chin_drop_, -(rest[v] - joints[head.head]).dot(up));
 }
 
 std::vector<double> HumanGenerator::bone_stretch(Random& rng, const std::vector<std::string>& prefixes) const {
@@ -120,14 +126,29 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
     for (int a = 0; a < 3; ++a) e[a] = k * rng.uniform(lo[a], hi[a]);
     rot[l.bone] = euler(e[0], e[1], e[2]);
   }
-  const auto tr = model_.bone_transforms(joints, rot, bone_stretch(rng, {"upperleg", "lowerleg", "foot", "upperarm",
-                                                                          "lowerarm", "neck", "spine", "clavicle"}));
+  std::vector<double> stretch =
+      bone_stretch(rng, {"upperleg", "lowerleg", "foot", "upperarm", "lowerarm", "neck", "spine", "clavicle"});
+  // stylised game characters: the head grows about the level of its lowest point (so it stays
+  // on the shoulders); legs and arms shorten (the upper bone's stretch carries down the limb)
+  const bool stylised = rng.uniform() < options_.stylised_share;
+  double head_growth = 0;
+  if (stylised) {
+    head_growth = rng.uniform(0.1, std::max(0.1, options_.max_head_scale - 1));
+    const double lo = std::min(1.0, options_.min_limb_scale), legs = rng.uniform(lo, 1.0), arms = rng.uniform(lo, 1.0);
+    for (std::size_t b = 0; b < stretch.size(); ++b) {
+      const std::string& name = model_.bones()[b].name;
+      if (name.rfind("upperleg01", 0) == 0) stretch[b] *= legs;
+      if (name.rfind("upperarm01", 0) == 0) stretch[b] *= arms;
+    }
+  }
+  const auto tr = model_.bone_transforms(joints, rot, stretch);
   std::vector<Vec3> posed = model_.skin(rest, tr);
-  if (rng.uniform() < options_.stylised_share) {  // stylised: the head grows about its base joint
-    const int head = model_.bone("head");
-    const Vec3 base = tr[head](joints[model_.bones()[head].head]);
-    const double f = rng.uniform(1.1, std::max(1.1, options_.max_head_scale)) - 1;
-    for (std::size_t v = 0; v < posed.size(); ++v) posed[v] += f * head_weight_[v] * (posed[v] - base);
+  if (stylised) {
+    const MakeHumanBone& head = model_.bones()[model_.bone("head")];
+    const Affine& ht = tr[model_.bone("head")];
+    const Vec3 base = ht(joints[head.head]), up = (ht(joints[head.tail]) - base).normalized();
+    const Vec3 anchor = base - chin_drop_ * up;
+    for (std::size_t v = 0; v < posed.size(); ++v) posed[v] += head_growth * head_weight_[v] * (posed[v] - anchor);
   }
 
   GeneratedShape s;

@@ -1,7 +1,7 @@
 #pragma once
 // Bodies and hands from the MakeHuman model: a random macro shape (child to old, slim to heavy,
-// female to male, short to tall; for some bodies the enlarged head of stylised game
-// characters), a random pose within joint limits (everyday, wide, sitting, arms against the
+// female to male, short to tall; for some bodies the large head and short limbs of stylised
+// game characters), a random pose within joint limits (everyday, wide, sitting, arms against the
 // torso, crossed legs, the T- to A-pose of rigged assets; for hands open, curled, fists and
 // pinches), posed by linear blend skinning. Bodies carry the SMPL 24-joint skeleton, hands
 // (the left hand cut at the wrist or a little up the forearm, mirrored to a right hand half of
@@ -19,8 +19,9 @@ namespace supple {
 struct HumanGeneratorOptions {
   double pose_strength = 1.0;  ///< scales every joint range (0: rest A-pose)
   double bone_jitter = 0.08;   ///< limb and finger bones are lengthened by up to +-this fraction, each side on its own
-  double stylised_share = 0.3;      ///< fraction of bodies whose head is enlarged
-  double max_head_scale = 1.7;      ///< their head scale, uniform in [1.1, this]
+  double stylised_share = 0.3;      ///< fraction of stylised bodies: larger head, shorter limbs
+  double max_head_scale = 3.0;      ///< their head scale, uniform in [1.1, this]
+  double min_limb_scale = 0.6;      ///< their arms' and legs' lengths, each uniform in [this, 1]
 };
 
 class HumanGenerator {
@@ -42,6 +43,7 @@ class HumanGenerator {
   std::vector<int> smpl_bones_;   // bone whose head is each SMPL joint (-1: special)
   std::vector<int> hand_bones_;   // bones of the left hand (wrist, metacarpals, fingers)
   std::vector<double> head_weight_;  // per vertex: skin weight of the head and the bones below it
+  double chin_drop_ = 0;             // rest depth of the lowest head vertex below the head joint, along the head bone
 };
 
 }  // namespace supple

@@ -109,30 +109,59 @@ TEST(HumanGenerator, HandPoseMixHasOpenFannedHands) {
   EXPECT_GT(gap[gap.size() / 2], 1.5);
 }
 
-// Stylised bodies: the head grows about its base joint (SMPL joint 15) by a factor in
-// [1.1, max_head_scale]; the skeleton and everything below the neck stay as they are.
+// Stylised bodies: the head grows by a factor in [1.1, max_head_scale] about the level of its
+// lowest point; with full-length limbs the skeleton and everything below the neck stay as they are.
 TEST(HumanGenerator, StylisedBodiesHaveLargerHeadsAndTheSameSkeleton) {
   REQUIRE_MAKEHUMAN();
   HumanGeneratorOptions plain, stylised;
   plain.stylised_share = 0;
   stylised.stylised_share = 1;
+  stylised.min_limb_scale = 1;
   const HumanGenerator a(model(), plain), b(model(), stylised);
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const GeneratedShape s0 = a.body(seed), s1 = b.body(seed);
     ASSERT_EQ(s0.mesh.num_vertices(), s1.mesh.num_vertices());
     for (std::size_t j = 0; j < s0.skeleton.joints.size(); ++j) EXPECT_EQ(s0.skeleton.joints[j].pos, s1.skeleton.joints[j].pos);
-    const Vec3 head = s0.skeleton.joints[15].pos;
-    double most = 1;
+    // head height: from its lowest moved vertex to its top, along neck -> head
+    const Vec3 head = s0.skeleton.joints[15].pos, up = (head - s0.skeleton.joints[12].pos).normalized();
+    double top0 = -1e9, top1 = -1e9, low0 = 1e9, low1 = 1e9;
     std::size_t unchanged = 0;
     for (std::size_t v = 0; v < s0.mesh.num_vertices(); ++v) {
-      unchanged += s0.mesh.vertices[v] == s1.mesh.vertices[v];
-      const double d0 = (s0.mesh.vertices[v] - head).norm();
-      if (d0 > 1e-3) most = std::max(most, (s1.mesh.vertices[v] - head).norm() / d0);
+      const Vec3 &p0 = s0.mesh.vertices[v], &p1 = s1.mesh.vertices[v];
+      unchanged += p0 == p1;
+      top0 = std::max(top0, (p0 - head).dot(up)), top1 = std::max(top1, (p1 - head).dot(up));
+      if ((p1 - p0).norm() > 0.05 * (p1 - head).norm()) low0 = std::min(low0, (p0 - head).dot(up)), low1 = std::min(low1, (p1 - head).dot(up));
     }
-    EXPECT_GT(most, 1.1 - 1e-9) << seed;
-    EXPECT_LT(most, stylised.max_head_scale + 1e-9) << seed;
+    const double growth = (top1 - low1) / (top0 - low0);
+    EXPECT_GT(growth, 1.1 - 0.02) << seed;
+    EXPECT_LT(growth, stylised.max_head_scale + 0.02) << seed;
+    EXPECT_GT(low1, low0 - 0.2 * (top0 - low0)) << seed;              // the chin does not sink into the chest
     EXPECT_GT(unchanged, s0.mesh.num_vertices() / 2) << seed;  // the face is a third of the mesh
   }
+}
+
+// Stylised bodies' legs (hip -> ankle) and arms (shoulder -> wrist) are shortened by factors in
+// [min_limb_scale, 1], each limb pair on its own.
+TEST(HumanGenerator, StylisedBodiesHaveShorterLimbs) {
+  REQUIRE_MAKEHUMAN();
+  HumanGeneratorOptions plain, stylised;
+  plain.stylised_share = 0;
+  stylised.stylised_share = 1;
+  const HumanGenerator a(model(), plain), b(model(), stylised);
+  double shortest = 1;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const GeneratedShape s0 = a.body(seed), s1 = b.body(seed);
+    for (const auto& [from, to] : std::vector<std::pair<int, int>>{{1, 7}, {2, 8}, {16, 20}, {17, 21}}) {
+      const auto length = [&](const GeneratedShape& s) {
+        return (s.skeleton.joints[to].pos - s.skeleton.joints[from].pos).norm();
+      };
+      const double r = length(s1) / length(s0);
+      EXPECT_GT(r, stylised.min_limb_scale - 0.02) << seed << " " << from;
+      EXPECT_LT(r, 1.0 + 1e-9) << seed << " " << from;
+      shortest = std::min(shortest, r);
+    }
+  }
+  EXPECT_LT(shortest, 0.85);
 }
 
 // Most hand scans and assets include some forearm: 60 % of the generated hands keep it up to
