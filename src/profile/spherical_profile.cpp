@@ -162,6 +162,9 @@ void ray_channel(const Mesh& mesh, int rows, int cols, float* out) {
       mesh, std::size_t(rows) * cols,
       [&](std::size_t f, std::vector<double>& acc) {
         const auto c = mesh.corners(f);
+        // no point of the triangle lies farther from the origin than its farthest corner (the
+        // rounding of the hit's t is far below the 1e-9 margin)
+        const double tmax = std::sqrt(std::max({c[0].squaredNorm(), c[1].squaredNorm(), c[2].squaredNorm()})) + 1e-9;
         for_each_azimuth(va.of(mesh.faces[f]), rows, [&](int i) {
           Vec2 p, q;
           if (!halfplane_segment(c, az.c[i], az.s[i], p, q)) return;
@@ -174,6 +177,7 @@ void ray_channel(const Mesh& mesh, int rows, int cols, float* out) {
           const double pe = p.x() * e.y() - p.y() * e.x();
           double* row = acc.data() + std::size_t(i) * cols;
           for (int j = j0; j <= j1; ++j) {
+            if (!(tmax > row[j])) continue;  // a hit here is no farther out than the kept one
             // ray direction in (r, z): (sin theta, cos theta); solve t * dir = p + u * e
             const double denom = st[j] * e.y() - ct[j] * e.x();
             if (denom == 0) continue;
@@ -260,6 +264,8 @@ struct HeightSortedTriangle {
 void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
   std::vector<double> st(rows), ct(rows);
   for (int i = 0; i < rows; ++i) st[i] = std::sin(pixel_center(i, rows, kPi)), ct[i] = std::cos(pixel_center(i, rows, kPi));
+  std::vector<double> inv_rho(cols);
+  for (int j = 0; j < cols; ++j) inv_rho[j] = 1.0 / pixel_center(j, cols, 1.0);
   const double per_theta = rows / kPi;
   auto best = reduce_over_faces<LatitudeBest>(
       mesh, std::size_t(rows) * cols,
@@ -272,21 +278,24 @@ void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
         centre_range(dmin, dmax, cols, j0, j1);
         j0 = std::max(j0, 0);
         j1 = std::min(j1, cols - 1);
+        const double xmin = std::min({c[0].x(), c[1].x(), c[2].x()});
         for (int j = j0; j <= j1; ++j) {
           const double rho = pixel_center(j, cols, 1.0);
-          const double zlo = tri.lo.z() / rho, zhi = tri.hi.z() / rho;
+          const double zlo = tri.lo.z() * inv_rho[j], zhi = tri.hi.z() * inv_rho[j];
           if (zlo > 1 || zhi < -1) continue;
           int i0, i1;
           centre_range(approx_acos(zhi) - kPad, approx_acos(zlo) + kPad, per_theta, i0, i1);
           i0 = std::max(i0, 0);
           i1 = std::min(i1, rows - 1);
           for (int i = i0; i <= i1; ++i) {
+            // every point of the triangle, and of its cut, has x >= the smallest corner's or the
+            // cut's smaller end's (to rounding, far below the margin): nothing here can beat a
+            // kept x below them
+            LatitudeBest& kept = acc[std::size_t(i) * cols + j];
+            if (xmin > kept.x + kSkipMargin) continue;
             const double radius = rho * st[i];
             Vec2 p, q;
             if (!tri.cut(rho * ct[i], p, q)) continue;
-            // every point of the cut has x >= the smaller end's (to rounding, far below the margin):
-            // nothing here can beat a kept x below it
-            LatitudeBest& kept = acc[std::size_t(i) * cols + j];
             if (std::min(p.x(), q.x()) > kept.x + kSkipMargin) continue;
             const Vec2 e = q - p;
             double u[2];
