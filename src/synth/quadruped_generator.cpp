@@ -88,6 +88,7 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   auto rz = [&](double lo, double hi) { return Eigen::AngleAxisd(s * rng.uniform(lo, hi) * kDeg, Vec3::UnitZ()).toRotationMatrix(); };
   const double mode = rng.uniform();
   const bool sitting = mode >= 0.55 && mode < 0.75, lying = mode >= 0.75 && mode < 0.9;
+  const bool bind = mode < 0.25;  // the bind pose of rigged assets: standing square, legs straight
   for (int k = 1; k <= 6; ++k) rot[J("spine" + std::to_string(k))] = ry(-6, 6) * rx(-4, 4);
   rot[J("neck1")] = ry(-25, 25) * rx(-30, 25);
   rot[J("neck2")] = ry(-15, 15) * rx(-20, 20);
@@ -108,6 +109,10 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
       rot[J(n + "_upper")] = front ? rx(-90, -60) : rx(-80, -50);
       rot[J(n + "_lower")] = front ? rx(40, 80) : rx(60, 110);
       rot[J(n + "_ankle")] = rx(-20, 20);
+    } else if (bind) {
+      rot[J(n + "_upper")] = rz(-4, 4) * rx(-8, 8);
+      rot[J(n + "_lower")] = rx(-8, 8);
+      rot[J(n + "_ankle")] = rx(-8, 8);
     } else {
       rot[J(n + "_upper")] = rz(-10, 10) * rx(-35, 35);
       rot[J(n + "_lower")] = front ? rx(-5, 60) : rx(-40, 10);

@@ -2,9 +2,9 @@
 // Quadrupeds from a parametric template: breed proportions sampled continuously between cat,
 // dog, fox, wolf, deer and horse (body length, leg, neck, head and muzzle lengths, torso and limb
 // thickness, ears, tail length and thickness), left/right asymmetry, and a pose within joint
-// limits (standing, walking, sitting, lying, head up or down, straight or curled tails). The
-// surface is a smooth union of tapered capsules and ellipsoids around the skeleton, meshed by
-// marching cubes, so every joint lies inside it. Skeleton: the 33-joint quadruped layout.
+// limits (the square stance of rigged assets, walking, sitting, lying, head up or down, straight
+// or curled tails). The surface is a smooth union of tapered capsules and ellipsoids around the
+// skeleton, meshed by marching cubes, so every joint lies inside it. Skeleton: the 33-joint quadruped layout.
 // Frame: metres, +y up, +z forward (head), +x the animal's left. Deterministic by seed.
 #include <cstdint>
 

@@ -30,5 +30,24 @@ TEST(QuadrupedGenerator, RestPoseStandsOnFourPaws) {
   EXPECT_GT(s.skeleton.joints[l.joint("head")].pos.z(), s.skeleton.joints[l.joint("pelvis")].pos.z());
 }
 
+// A quarter of the animals stand square, as rigged assets do: every leg within 15 degrees of
+// vertical from its upper joint to its paw (walking legs swing up to 35 degrees each).
+TEST(QuadrupedGenerator, SomeAnimalsStandSquareLikeRiggedAssets) {
+  const CategoryLayout l = category_layout(Category::quadruped);
+  const int n = 48;
+  int square = 0;
+  for (std::uint64_t seed = 1; seed <= std::uint64_t(n); ++seed) {
+    const GeneratedShape s = generate_quadruped(seed);
+    bool all = true;
+    for (const std::string leg : {"front_left", "front_right", "hind_left", "hind_right"}) {
+      const Vec3 d = s.skeleton.joints[l.joint(leg + "_paw")].pos - s.skeleton.joints[l.joint(leg + "_upper")].pos;
+      all = all && -d.y() > std::cos(15 * M_PI / 180) * d.norm();
+    }
+    square += all;
+  }
+  EXPECT_GE(square, n / 6);
+  EXPECT_LE(square, n / 2);
+}
+
 }  // namespace
 }  // namespace supple
