@@ -147,9 +147,15 @@ std::vector<ChannelPeak> local_peaks(const ImageStack& h, int c, double floor, s
   return peaks;
 }
 
+bool excluded(const Spherical& s, const ExcludedRegion* region) {
+  return region && (to_cartesian(s) - region->centre).norm() < region->radius;
+}
+
+Spherical clamped(const Spherical& s) { return {std::clamp(s.rho, 0.0, 1.0), std::clamp(s.theta, 0.0, M_PI), s.phi}; }
+
 /// The point through a peak of channel c whose third coordinate maximises the sum of the two
-/// other channels there.
-Spherical complete_peak(const ImageStack& h, int c, const ChannelPeak& peak) {
+/// other channels there (outside `region` when given); nullopt when every such point is excluded.
+std::optional<Spherical> complete_peak(const ImageStack& h, int c, const ChannelPeak& peak, const ExcludedRegion* region) {
   const int rc = kAxes[c].row_coord, cc = kAxes[c].col_coord, t = 3 - rc - cc;
   Spherical s;
   set_coord(s, rc, from_pixel(peak.row, rc, h.rows));
@@ -159,19 +165,27 @@ Spherical complete_peak(const ImageStack& h, int c, const ChannelPeak& peak) {
   std::vector<double> sum(n);
   for (int i = 0; i < n; ++i) {
     set_coord(s, t, from_pixel(i, t, n));
-    sum[i] = value_at(h, others[0], s) + value_at(h, others[1], s);
+    sum[i] = excluded(clamped(s), region) ? -1.0 : value_at(h, others[0], s) + value_at(h, others[1], s);
   }
   const int best = int(std::max_element(sum.begin(), sum.end()) - sum.begin());
+  if (sum[best] < 0) return std::nullopt;
   const bool wrap = t == 2;
   const auto at = [&](int i) { return wrap ? sum[(i % n + n) % n] : (i < 0 || i >= n ? 0.0 : sum[i]); };
   const double off = (wrap || (best > 0 && best + 1 < n)) ? refine(at(best - 1), sum[best], at(best + 1)) : 0.0;
   set_coord(s, t, from_pixel(best + off, t, n));
-  return s;
+  return clamped(s);
 }
 
-}  // namespace
+/// How far parse_joint looks beyond Eqn. 8's point.
+struct CandidateSearch {
+  double floor = 0.25;                  ///< local maxima of at least this fraction of the channel's peak
+  std::size_t peaks = 4;                ///< per channel, strongest first
+  const ExcludedRegion* region = nullptr;
+};
 
-ParsedJoint parse_joint(const ImageStack& h) {
+/// Eqn. 8's point (unless excluded), replaced by the best-supported candidate through the
+/// channels' strongest local maxima when one scores higher.
+std::optional<ParsedJoint> best_supported(const ImageStack& h, const CandidateSearch& search) {
   SUPPLE_CHECK(h.channels == 3 && h.rows > 0 && h.cols > 0, "parse_joint: expected a [3, H, W] heatmap");
   ChannelPeak p[3];
   for (int c = 0; c < 3; ++c) p[c] = channel_peak(h, c);
@@ -182,25 +196,34 @@ ParsedJoint parse_joint(const ImageStack& h) {
     if (p[c].value > best[rc]) best[rc] = p[c].value, value[rc] = from_pixel(p[c].row, rc, h.rows);
     if (p[c].value > best[cc]) best[cc] = p[c].value, value[cc] = from_pixel(p[c].col, cc, h.cols);
   }
-  ParsedJoint out;
-  out.position = {std::clamp(value[0], 0.0, 1.0), std::clamp(value[1], 0.0, M_PI), value[2]};
-  out.confidence = (best[0] + best[1] + best[2]) / 3.0;
-
+  std::optional<ParsedJoint> out;
+  double top = -1;
+  const Spherical eqn8 = clamped({value[0], value[1], value[2]});
+  if (!excluded(eqn8, search.region)) {
+    out = ParsedJoint{eqn8, (best[0] + best[1] + best[2]) / 3.0};
+    top = score_of(h, eqn8);
+  }
   // Eqn. 8 mixes coordinates of different blobs when the channels disagree; then a point that
   // all three channels support better, through one of the strongest peaks, replaces it.
-  double top = score_of(h, out.position);
   for (int c = 0; c < 3; ++c)
-    for (const ChannelPeak& peak : local_peaks(h, c, 0.25 * p[c].value, 4)) {
-      Spherical s = complete_peak(h, c, peak);
-      s = {std::clamp(s.rho, 0.0, 1.0), std::clamp(s.theta, 0.0, M_PI), s.phi};
-      const double score = score_of(h, s);
+    for (const ChannelPeak& peak : local_peaks(h, c, search.floor * p[c].value, search.peaks)) {
+      const std::optional<Spherical> s = complete_peak(h, c, peak, search.region);
+      if (!s) continue;
+      const double score = score_of(h, *s);
       if (score > top + 1e-6) {
         top = score;
-        out.position = s;
-        out.confidence = score / 3.0;
+        out = ParsedJoint{*s, score / 3.0};
       }
     }
   return out;
+}
+
+}  // namespace
+
+ParsedJoint parse_joint(const ImageStack& h) { return *best_supported(h, {}); }
+
+std::optional<ParsedJoint> parse_joint_outside(const ImageStack& h, const ExcludedRegion& region) {
+  return best_supported(h, {0.1, 6, &region});
 }
 
 int count_peaks(const ImageStack& h, const PeakOptions& o) {

@@ -4,6 +4,7 @@
 // profile/profile_grid.h (ray: rows phi / cols theta; longitude: rows rho / cols phi; latitude:
 // rows theta / cols rho). A coordinate c of range R maps to the continuous pixel position
 // c / R * n - 0.5 (pixel i's centre is at i). Gaussians wrap around in phi.
+#include <optional>
 #include <vector>
 
 #include "core/image_stack.h"
@@ -33,6 +34,19 @@ struct ParsedJoint {
 /// four strongest local maxima (third coordinate: the best along its axis) replaces it; for a
 /// single blob the result is Eqn. 8's.
 ParsedJoint parse_joint(const ImageStack& heatmap);
+
+/// Points a parse must not return: those within `radius` of `centre` (canonical Cartesian).
+struct ExcludedRegion {
+  Vec3 centre = Vec3::Zero();
+  double radius = 0;
+};
+
+/// parse_joint's choice restricted to points outside `region`: Eqn. 8's point when it lies
+/// outside, else the best-supported point through one of each channel's six strongest local
+/// maxima of at least a tenth of its peak (third coordinate: the best outside the region).
+/// nullopt when every candidate lies inside. For the second of two joints whose maps hold the
+/// same two blobs (mirror images: a left and a right knee).
+std::optional<ParsedJoint> parse_joint_outside(const ImageStack& heatmap, const ExcludedRegion& region);
 
 struct PeakOptions {
   double threshold = 0.3;  ///< a peak must exceed this value

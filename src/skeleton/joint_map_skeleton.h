@@ -2,14 +2,30 @@
 // Skeleton inference in one pass (the paper's P_rsc-e2e variant): a network gives one heatmap
 // per joint of the category layout, in layout order; each is parsed (Eqn. 8) and the layout
 // supplies names and parents. Canonical frame, [3 J, Hb, Wb] maps.
+#include <vector>
+
 #include "category/category_layout.h"
 #include "core/image_stack.h"
 #include "core/skeleton.h"
+#include "heatmap/joint_heatmap.h"
 #include "skeleton/skeleton_assembly.h"
 
 namespace supple {
 
-/// Joints in canonical Cartesian coordinates with the layout's names and parents; confidence =
+/// Mirror joints closer than this (canonical units, 1 = the bounding radius) are taken to be one
+/// blob parsed twice.
+constexpr double kMirrorSeparation = 0.05;
+
+/// Training compares each shape with its mirrored labelling too (a canonical frame cannot tell
+/// left from right), so a left and a right joint's maps may both hold both sides' blobs and
+/// parse to the same one. For each mirror pair (layout's mirror_joints) parsed closer than
+/// kMirrorSeparation, the less confident joint is parsed again outside that blob
+/// (parse_joint_outside). Then, parents first, a pair swaps positions when that shortens the
+/// two bones to their parents (so a limb does not cross the body). `parsed`: one per joint.
+void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed);
+
+/// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs
+/// separated (separate_mirror_pairs); confidence =
 /// the parsed peak value (clamped to [0, 1]). `trace` (optional) receives per-branch maps (the
 /// pixel-wise maximum of the root's and the branch joints' maps), the layout's joint counts and
 /// each joint's branch. Throws InvalidArgument unless maps has 3 J channels.

@@ -87,5 +87,26 @@ TEST(JointHeatmap, MaximumNotSumAndPeakCounting) {
   EXPECT_EQ(count_peaks(joint_heatmap({})), 0);
 }
 
+// One map holding two equal blobs (a left and a right knee): outside a region around one, the
+// parse returns the other to a quarter pixel; a region holding the whole ball leaves nothing.
+TEST(JointHeatmap, ParseOutsideARegionFindsTheOtherBlob) {
+  Random rng(5);
+  const HeatmapOptions o;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Spherical a{rng.uniform(0.2, 0.8), rng.uniform(0.3, M_PI - 0.3), rng.uniform(0, 2 * M_PI)};
+    Spherical b = a;
+    while ((to_cartesian(b) - to_cartesian(a)).norm() < 0.1)
+      b = {rng.uniform(0.2, 0.8), rng.uniform(0.3, M_PI - 0.3), rng.uniform(0, 2 * M_PI)};
+    const ImageStack h = joint_heatmap({a, b}, o);
+    const std::optional<ParsedJoint> p = parse_joint_outside(h, {to_cartesian(a), 0.05});
+    ASSERT_TRUE(p.has_value()) << trial;
+    EXPECT_LT(std::abs(p->position.rho - b.rho) * o.rows, 0.25) << trial;
+    EXPECT_LT(std::abs(p->position.theta - b.theta) / M_PI * o.rows, 0.25) << trial;
+    EXPECT_LT(wrapped(p->position.phi, b.phi, 2 * M_PI) / (2 * M_PI) * o.rows, 0.25) << trial;
+    EXPECT_GT(p->confidence, 0.85) << trial;
+  }
+  EXPECT_FALSE(parse_joint_outside(joint_heatmap({{0.5, 1.0, 1.0}}, o), {Vec3::Zero(), 2.0}).has_value());
+}
+
 }  // namespace
 }  // namespace supple

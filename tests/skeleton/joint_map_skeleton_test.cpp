@@ -9,17 +9,41 @@
 namespace supple {
 namespace {
 
+/// A random skeleton of the layout: each joint 0.05-0.07 from its parent, left joints 0.04-0.06
+/// further to +y than their parent, right joints to -y (so mirror pairs stay apart).
+std::vector<Spherical> random_skeleton(const CategoryLayout& layout, Random& rng) {
+  std::vector<Vec3> p(layout.num_joints(), Vec3(0.01, 0.02, 0.03));
+  std::vector<int> order = {layout.root};
+  for (std::size_t k = 0; k < order.size(); ++k)
+    for (int j = 0; j < layout.num_joints(); ++j)
+      if (layout.parents[j] == order[k]) order.push_back(j);
+  const std::vector<int> mirror = mirror_joints(layout);
+  for (int j : order) {
+    if (j == layout.root) continue;
+    const std::string& n = layout.joint_names[j];
+    const double side = mirror[j] == j ? 0.0 : n.find("left") != std::string::npos ? 1.0 : -1.0;
+    Vec3 step(rng.uniform(-1, 1), 0, rng.uniform(-1, 1));
+    step = rng.uniform(0.05, 0.07) * step.normalized();
+    step.y() = side * rng.uniform(0.04, 0.06);
+    p[j] = p[layout.parents[j]] + step;
+  }
+  std::vector<Spherical> s;
+  for (const Vec3& x : p) s.push_back(to_spherical(x));
+  return s;
+}
+
+void set_map(ImageStack& maps, int j, const std::vector<Spherical>& joints) {
+  const ImageStack h = joint_heatmap(joints);
+  std::copy(h.data.begin(), h.data.end(), maps.data.begin() + std::size_t(j) * h.data.size());
+}
+
 TEST(JointMapSkeleton, ExactMapsGiveTheJointsWithLayoutNamesAndParents) {
   for (Category c : {Category::body, Category::hand, Category::quadruped}) {
     const CategoryLayout layout = category_layout(c);
     Random rng(3);
-    std::vector<Spherical> joints;
+    const std::vector<Spherical> joints = random_skeleton(layout, rng);
     ImageStack maps(3 * layout.num_joints(), 128, 128);
-    for (int j = 0; j < layout.num_joints(); ++j) {
-      joints.push_back({rng.uniform(0.1, 0.9), rng.uniform(0.2, M_PI - 0.2), rng.uniform(0, 2 * M_PI)});
-      const ImageStack h = joint_heatmap({joints.back()});
-      std::copy(h.data.begin(), h.data.end(), maps.data.begin() + std::size_t(j) * h.data.size());
-    }
+    for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
     AssemblyTrace trace;
     const Skeleton s = skeleton_from_joint_maps(maps, layout, &trace);
     ASSERT_EQ(int(s.joints.size()), layout.num_joints());
@@ -34,6 +58,27 @@ TEST(JointMapSkeleton, ExactMapsGiveTheJointsWithLayoutNamesAndParents) {
     // each branch map holds the root's peak and its own joints' peaks
     const ImageStack b0 = channel_group(trace.branch_maps, 0);
     EXPECT_EQ(count_peaks(b0), 1 + int(layout.branches[0].joints.size()));
+  }
+}
+
+// Both knees' maps hold both knees (as a mirror-invariant loss allows), and the elbows' maps
+// are swapped: the knees come out apart, and every joint on the side of its parent.
+TEST(JointMapSkeleton, MirrorPairsAreSeparatedAndKeptOnTheirParentsSide) {
+  const CategoryLayout layout = category_layout(Category::body);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Random rng(seed);
+    const std::vector<Spherical> joints = random_skeleton(layout, rng);
+    ImageStack maps(3 * layout.num_joints(), 128, 128);
+    for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
+    const int lk = layout.joint("left_knee"), rk = layout.joint("right_knee");
+    const int le = layout.joint("left_elbow"), re = layout.joint("right_elbow");
+    set_map(maps, lk, {joints[lk], joints[rk]});
+    set_map(maps, rk, {joints[lk], joints[rk]});
+    set_map(maps, le, {joints[re]});
+    set_map(maps, re, {joints[le]});
+    const Skeleton s = skeleton_from_joint_maps(maps, layout);
+    for (int j = 0; j < layout.num_joints(); ++j)
+      EXPECT_LT((s.joints[j].pos - to_cartesian(joints[j])).norm(), 0.5 / 128) << layout.joint_names[j] << " seed " << seed;
   }
 }
 
