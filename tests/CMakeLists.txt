@@ -5,6 +5,7 @@ add_executable(supple_tests
   category/category_layout_test.cpp
   geometry/canonical_frame_test.cpp
   heatmap/joint_heatmap_test.cpp
+  geometry/point_grid_test.cpp
   geometry/surface_sampling_test.cpp
   geometry/triangle_distance_test.cpp
   io/mesh_reader_test.cpp

@@ -49,9 +49,11 @@ std::vector<Vec3> sample_poisson_disk(const Mesh& mesh, std::size_t count, std::
   const std::vector<Vec3> candidates = sample_uniform(mesh, 6 * count, seed);
   const double area = surface_area(mesh);
   // Hexagonal packing of `count` disks of diameter r covers the area at r = sqrt(2A / (sqrt3 n));
-  // random dart throwing reaches about 55% of that density, so start below and shrink until enough.
-  double r = 0.75 * std::sqrt(2.0 * area / (std::sqrt(3.0) * double(count)));
-  for (int attempt = 0; attempt < 40; ++attempt, r *= 0.9) {
+  // random dart throwing jams at about 55% of that density, and 6 n candidates reach less: start
+  // at 0.6 r (36 %); when the candidates run out first, shrink r by the shortfall (a disk count
+  // grows as 1 / r^2), at least by 10 %.
+  double r = 0.6 * std::sqrt(2.0 * area / (std::sqrt(3.0) * double(count)));
+  for (int attempt = 0; attempt < 40; ++attempt) {
     PointGrid grid(r);
     std::vector<Vec3> accepted;
     accepted.reserve(count);
@@ -61,6 +63,7 @@ std::vector<Vec3> sample_poisson_disk(const Mesh& mesh, std::size_t count, std::
       accepted.push_back(p);
       if (accepted.size() == count) return accepted;
     }
+    r *= std::min(0.9, 0.97 * std::sqrt(double(accepted.size()) / double(count)));
   }
   return std::vector<Vec3>(candidates.begin(), candidates.begin() + count);
 }
