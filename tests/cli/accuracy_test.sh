@@ -9,7 +9,7 @@ root=$2
 source "$(dirname "$0")/check.sh"
 
 # category, shapes, CDJ bound. The bounds sit ~20 % above what the shipped models measured on
-# these sets (body 6.37, hand 6.23, quadruped 4.25 with the 6000/6400-step models), so a broken
+# these sets (body 4.27, hand 5.96, quadruped 3.32 with the 10000/7400/7500-step models), so a broken
 # model, parser, loader or coordinate mapping fails.
 while read -r category count bound; do
   data="$tmp/$category"
@@ -23,8 +23,8 @@ while read -r category count bound; do
   check "$category no failures" python3 -c 'import json,sys; sys.exit(json.loads(sys.argv[1])["failures"] != 0)' "$summary"
   check "$category mean CDJ <= $bound" python3 -c 'import json,sys; sys.exit(not json.loads(sys.argv[1])["cdj_mean"] <= float(sys.argv[2]))' "$summary" "$bound"
 done <<'EOF'
-body 16 7.6
-hand 16 7.5
-quadruped 16 5.1
+body 16 5.1
+hand 16 7.2
+quadruped 16 4.0
 EOF
 finish
