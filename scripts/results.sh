@@ -50,8 +50,8 @@ have_models() { [ -f "models/$1/joints.pt" ]; }
     mkdir -p "$work/real_$c"
     for d in "$shared"/realdata/${prefix}_*; do cp -r "$d" "$work/real_$c/"; done
     summary_row "$c (joints)" "$(eval_json "$c" "$work/real_$c")"
-    [ -f "models/$c/filter.pt" ] && [ -f "models/$c/mounter.pt" ] && summary_row "$c (branches)" "$(eval_json "$c" "$work/real_$c" --method branches)"
     cp "$work/last.csv" "$work/real_$c.csv"
+    [ -f "models/$c/filter.pt" ] && [ -f "models/$c/mounter.pt" ] && summary_row "$c (branches)" "$(eval_json "$c" "$work/real_$c" --method branches)"
   done
   echo
   echo "## 2. Generated test shapes (in distribution, $test_n per category)"
@@ -107,7 +107,7 @@ SUITES
   "$supple" bench nn
   echo '```'
   echo
-  echo "## Per-mesh results on the real shapes"
+  echo "## Per-mesh results on the real shapes (joints method)"
   for c in body hand quadruped; do
     [ -f "$work/real_$c.csv" ] || continue
     echo
