@@ -64,7 +64,6 @@ void check_ply_surface(const std::string& file, const PlyHeader& h) {
 void check_ply(const std::filesystem::path& path, const DeclaredLimits& limits) {
   const std::string file = path.string();
   const PlyHeader h = read_ply_header(path);
-  if (limits.surface) check_ply_surface(file, h);
   check_count(file, "vertices", h.count("vertex"), limits.max_vertices);
   check_count(file, "faces", h.count("face"), limits.max_faces);
   const std::uint64_t size = file_bytes(path), body = size - std::min(size, h.header_bytes);
@@ -74,6 +73,7 @@ void check_ply(const std::filesystem::path& path, const DeclaredLimits& limits) 
     throw InputError(file, "truncated: the header declares at least " + std::to_string(std::uint64_t(std::min<u128>(need, ~0ull))) +
                                " bytes of elements, the file has " + std::to_string(body));
   if (h.count("face") > 0) check_ply_faces(path, h);
+  if (limits.surface) check_ply_surface(file, h);
 }
 
 /// Successive values of a PLY body, ASCII or binary.
