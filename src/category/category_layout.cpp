@@ -151,4 +151,12 @@ void validate_layout(const CategoryLayout& l) {
     SUPPLE_CHECK(seen[j] == (j == l.root ? 0 : 1), "layout: joint '" + l.joint_names[j] + "' not in exactly one branch");
 }
 
+std::vector<int> parents_first(const CategoryLayout& layout) {
+  std::vector<int> order = {layout.root};
+  for (std::size_t k = 0; k < order.size(); ++k)
+    for (int j = 0; j < layout.num_joints(); ++j)
+      if (layout.parents[j] == order[k]) order.push_back(j);
+  return order;
+}
+
 }  // namespace supple

@@ -37,6 +37,9 @@ struct CategoryLayout {
 /// right, so training may compare against the mirrored labelling too.
 std::vector<int> mirror_joints(const CategoryLayout& layout);
 
+/// Every joint of the layout, each parent before its children (breadth-first from the root).
+std::vector<int> parents_first(const CategoryLayout& layout);
+
 /// The layout of a category (built once per call; cheap).
 CategoryLayout category_layout(Category category);
 

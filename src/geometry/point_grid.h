@@ -16,8 +16,9 @@ class PointGrid {
 
   void insert(const Vec3& p) {
     if (2 * (used_ + 1) > slots_.size()) grow();
-    Slot& s = slot_for(key(cell_of(p)));
-    if (s.head == kNone) ++used_, s.key = key(cell_of(p));
+    const std::uint64_t k = key(cell_of(p));
+    Slot& s = slot_for(k);
+    if (s.head == kNone) ++used_, s.key = k;
     points_.push_back(p);
     next_.push_back(s.head);
     s.head = std::uint32_t(points_.size() - 1);

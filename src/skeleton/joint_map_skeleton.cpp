@@ -7,19 +7,6 @@
 
 namespace supple {
 
-namespace {
-
-/// Joints ordered so that every parent comes before its children.
-std::vector<int> parents_first(const CategoryLayout& layout) {
-  std::vector<int> order = {layout.root};
-  for (std::size_t k = 0; k < order.size(); ++k)
-    for (int j = 0; j < layout.num_joints(); ++j)
-      if (layout.parents[j] == order[k]) order.push_back(j);
-  return order;
-}
-
-}  // namespace
-
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed) {
   const std::vector<int> mirror = mirror_joints(layout);
   const auto at = [&](int j) { return to_cartesian(parsed[j].position); };

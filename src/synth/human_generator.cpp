@@ -144,8 +144,9 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   const auto tr = model_.bone_transforms(joints, rot, stretch);
   std::vector<Vec3> posed = model_.skin(rest, tr);
   if (stylised) {
-    const MakeHumanBone& head = model_.bones()[model_.bone("head")];
-    const Affine& ht = tr[model_.bone("head")];
+    const int head_bone = model_.bone("head");
+    const MakeHumanBone& head = model_.bones()[head_bone];
+    const Affine& ht = tr[head_bone];
     const Vec3 base = ht(joints[head.head]), up = (ht(joints[head.tail]) - base).normalized();
     const Vec3 anchor = base - chin_drop_ * up;
     for (std::size_t v = 0; v < posed.size(); ++v) posed[v] += head_growth * head_weight_[v] * (posed[v] - anchor);

@@ -66,5 +66,20 @@ TEST(CategoryLayout, MirrorJointsSwapLeftAndRight) {
   for (int j = 0; j < h.num_joints(); ++j) EXPECT_EQ(mh[j], j);  // a hand has no mirror joints
 }
 
+TEST(CategoryLayout, ParentsFirstListsEveryJointOnceAfterItsParent) {
+  for (Category c : {Category::body, Category::hand, Category::quadruped}) {
+    const CategoryLayout l = category_layout(c);
+    const std::vector<int> order = parents_first(l);
+    ASSERT_EQ(int(order.size()), l.num_joints());
+    std::vector<int> position(l.num_joints(), -1);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      ASSERT_EQ(position[order[k]], -1) << "twice: " << l.joint_names[order[k]];
+      position[order[k]] = int(k);
+    }
+    for (int j = 0; j < l.num_joints(); ++j)
+      if (l.parents[j] >= 0) EXPECT_LT(position[l.parents[j]], position[j]) << l.joint_names[j];
+  }
+}
+
 }  // namespace
 }  // namespace supple

@@ -13,12 +13,8 @@ namespace {
 /// further to +y than their parent, right joints to -y (so mirror pairs stay apart).
 std::vector<Spherical> random_skeleton(const CategoryLayout& layout, Random& rng) {
   std::vector<Vec3> p(layout.num_joints(), Vec3(0.01, 0.02, 0.03));
-  std::vector<int> order = {layout.root};
-  for (std::size_t k = 0; k < order.size(); ++k)
-    for (int j = 0; j < layout.num_joints(); ++j)
-      if (layout.parents[j] == order[k]) order.push_back(j);
   const std::vector<int> mirror = mirror_joints(layout);
-  for (int j : order) {
+  for (int j : parents_first(layout)) {
     if (j == layout.root) continue;
     const std::string& n = layout.joint_names[j];
     const double side = mirror[j] == j ? 0.0 : n.find("left") != std::string::npos ? 1.0 : -1.0;
