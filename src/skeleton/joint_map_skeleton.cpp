@@ -1,27 +1,78 @@
 #include "skeleton/joint_map_skeleton.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "core/errors.h"
 #include "heatmap/joint_heatmap.h"
 
 namespace supple {
 
+namespace {
+
+Vec3 position(const std::vector<ParsedJoint>& parsed, int j) { return to_cartesian(parsed[j].position); }
+
+/// The plane that parts a mirror pair (j, m) and a reference point on each side (a: j's, b: m's).
+struct PairSides {
+  Vec3 a, b, origin, normal;
+};
+
+/// Halfway between the pair's parents, normal to their offset; for a pair sharing its parent
+/// (hips), through the parent, normal to the offset of the pair's children (knees). nullopt when
+/// the reference points are closer than kMirrorSeparation or there are none.
+std::optional<PairSides> pair_sides(const CategoryLayout& layout, const std::vector<int>& mirror,
+                                    const std::vector<ParsedJoint>& parsed, int j, int m) {
+  const int pj = layout.parents[j], pm = layout.parents[m];
+  PairSides s;
+  if (pj != pm) {
+    s.a = position(parsed, pj), s.b = position(parsed, pm), s.origin = 0.5 * (s.a + s.b);
+  } else {
+    int c = 0;
+    while (c < layout.num_joints() && !(layout.parents[c] == j && mirror[c] >= 0 && layout.parents[mirror[c]] == m)) ++c;
+    if (c == layout.num_joints()) return std::nullopt;
+    s.a = position(parsed, c), s.b = position(parsed, mirror[c]), s.origin = position(parsed, pj);
+  }
+  if ((s.a - s.b).norm() < kMirrorSeparation) return std::nullopt;
+  s.normal = (s.a - s.b).normalized();
+  return s;
+}
+
+/// The more confident joint of the pair and its mirror image, each on the side it is nearer.
+void mirror_more_confident(const PairSides& s, int j, int m, std::vector<ParsedJoint>& parsed) {
+  const Vec3 x = position(parsed, parsed[j].confidence >= parsed[m].confidence ? j : m);
+  const Vec3 image = x - 2 * (x - s.origin).dot(s.normal) * s.normal;
+  const bool x_is_j = (x - s.a).norm() + (image - s.b).norm() <= (image - s.a).norm() + (x - s.b).norm();
+  parsed[j].position = to_spherical(x_is_j ? x : image);
+  parsed[m].position = to_spherical(x_is_j ? image : x);
+}
+
+}  // namespace
+
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed) {
   const std::vector<int> mirror = mirror_joints(layout);
-  const auto at = [&](int j) { return to_cartesian(parsed[j].position); };
+  const auto at = [&](int j) { return position(parsed, j); };
+  std::vector<bool> lone(layout.num_joints(), false);  // the pair's maps hold one blob between them
   for (int j = 0; j < layout.num_joints(); ++j) {
     const int m = mirror[j];
     if (m <= j || (at(j) - at(m)).norm() >= kMirrorSeparation) continue;
     const int keep = parsed[j].confidence >= parsed[m].confidence ? j : m, redo = keep == j ? m : j;
-    if (auto q = parse_joint_outside(channel_group(maps, redo), {at(keep), kMirrorSeparation})) parsed[redo] = *q;
+    const auto q = parse_joint_outside(channel_group(maps, redo), {at(keep), kMirrorSeparation});
+    if (q && q->confidence >= kLoneBlob * parsed[keep].confidence)
+      parsed[redo] = *q;
+    else
+      lone[j] = true;
   }
   for (int j : parents_first(layout)) {
     const int m = mirror[j], pj = layout.parents[j], pm = m >= 0 ? layout.parents[m] : -1;
-    if (m <= j || pj < 0 || pm < 0 || pj == pm) continue;
-    const double kept = (at(j) - at(pj)).norm() + (at(m) - at(pm)).norm();
-    const double swapped = (at(m) - at(pj)).norm() + (at(j) - at(pm)).norm();
-    if (swapped < kept) std::swap(parsed[j], parsed[m]);
+    if (m <= j || pj < 0 || pm < 0) continue;
+    if (lone[j]) {
+      if (const std::optional<PairSides> sides = pair_sides(layout, mirror, parsed, j, m))
+        mirror_more_confident(*sides, j, m, parsed);
+    } else if (pj != pm) {
+      const double kept = (at(j) - at(pj)).norm() + (at(m) - at(pm)).norm();
+      const double swapped = (at(m) - at(pj)).norm() + (at(j) - at(pm)).norm();
+      if (swapped < kept) std::swap(parsed[j], parsed[m]);
+    }
   }
 }
 

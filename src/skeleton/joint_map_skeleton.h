@@ -16,12 +16,19 @@ namespace supple {
 /// blob parsed twice.
 constexpr double kMirrorSeparation = 0.05;
 
+/// A re-parse weaker than this fraction of the kept joint's confidence found no second blob.
+constexpr double kLoneBlob = 0.5;
+
 /// Training compares each shape with its mirrored labelling too (a canonical frame cannot tell
 /// left from right), so a left and a right joint's maps may both hold both sides' blobs and
 /// parse to the same one. For each mirror pair (layout's mirror_joints) parsed closer than
 /// kMirrorSeparation, the less confident joint is parsed again outside that blob
 /// (parse_joint_outside). Then, parents first, a pair swaps positions when that shortens the
-/// two bones to their parents (so a limb does not cross the body). `parsed`: one per joint.
+/// two bones to their parents (so a limb does not cross the body). A pair whose maps hold one
+/// blob only (no re-parse of at least kLoneBlob) gets the more confident joint and its mirror
+/// image through the plane halfway between the pair's parents, normal to their offset (for a
+/// pair sharing its parent, hips and collars: through the parent, normal to the offset of the
+/// pair's children), each on the side of its parent (child). `parsed`: one per joint.
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed);
 
 /// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs

@@ -78,6 +78,36 @@ TEST(JointMapSkeleton, MirrorPairsAreSeparatedAndKeptOnTheirParentsSide) {
   }
 }
 
+/// p's mirror image through the plane through `origin` normal to n (unit).
+Vec3 mirrored(const Vec3& p, const Vec3& origin, const Vec3& n) { return p - 2 * (p - origin).dot(n) * n; }
+
+// Both maps of a pair hold one of its joints only: the other comes out as its mirror image, for
+// the knees through the plane halfway between the hips, for the hips (which share the pelvis, so
+// no swap can part them) through the pelvis, between the knees; each on its own side.
+TEST(JointMapSkeleton, APairWithOneBlobGetsItsMirrorImage) {
+  const CategoryLayout layout = category_layout(Category::body);
+  const int pelvis = layout.joint("pelvis"), lh = layout.joint("left_hip"), rh = layout.joint("right_hip");
+  const int lk = layout.joint("left_knee"), rk = layout.joint("right_knee");
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    Random rng(seed);
+    std::vector<Spherical> joints = random_skeleton(layout, rng);
+    const auto at = [&](int j) { return to_cartesian(joints[j]); };
+    const bool hips = seed <= 4;
+    const int left = hips ? lh : lk, right = hips ? rh : rk;
+    const Vec3 origin = hips ? at(pelvis) : Vec3(0.5 * (at(lh) + at(rh)));
+    const Vec3 n = hips ? (at(lk) - at(rk)).normalized() : (at(lh) - at(rh)).normalized();
+    joints[right] = to_spherical(mirrored(at(left), origin, n));
+    ImageStack maps(3 * layout.num_joints(), 128, 128);
+    for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
+    const int seen = seed % 2 ? left : right;  // the joint both maps hold
+    set_map(maps, left, {joints[seen]});
+    set_map(maps, right, {joints[seen]});
+    const Skeleton s = skeleton_from_joint_maps(maps, layout);
+    for (int j : {left, right})
+      EXPECT_LT((s.joints[j].pos - at(j)).norm(), 1.0 / 128) << layout.joint_names[j] << " seed " << seed;
+  }
+}
+
 TEST(JointMapSkeleton, RejectsMapsOfTheWrongSize) {
   EXPECT_THROW(skeleton_from_joint_maps(ImageStack(9, 8, 8), category_layout(Category::hand)), InvalidArgument);
 }
