@@ -48,7 +48,8 @@ add_library(supple_io
   src/io/skinned_export.cpp
   src/io/png_writer.cpp
   src/io/ply_writer.cpp
-  src/io/skeleton_json.cpp)
+  src/io/skeleton_json.cpp
+  src/io/weight_file.cpp)
 target_link_libraries(supple_io PUBLIC supple_core PRIVATE Open3D::Open3D supple::assimp supple::stb supple::tinygltf tinyobjloader::tinyobjloader
   nlohmann_json::nlohmann_json)
 
@@ -110,7 +111,7 @@ if(SUPPLE_WITH_TORCH)
   find_package(Torch QUIET)
 endif()
 if(Torch_FOUND)
-  add_library(supple_nn src/nn/backbone.cpp src/nn/torch_networks.cpp)
+  add_library(supple_nn src/nn/backbone.cpp src/nn/module_weights.cpp src/nn/torch_networks.cpp)
   target_link_libraries(supple_nn PUBLIC ${TORCH_LIBRARIES} supple_core supple_skeleton supple_io PRIVATE nlohmann_json::nlohmann_json)
   add_library(supple_train src/train/trainer.cpp)
   target_link_libraries(supple_train PUBLIC supple_nn supple_train_data PRIVATE nlohmann_json::nlohmann_json)

@@ -4,7 +4,7 @@
 set(SUPPLE_FUZZ_HARNESSES
   obj:1:.obj ply:1:.ply off:1:.off stl:1:.stl gltf:1:.gltf glb:1:.glb
   xyz:2:.xyz pts:2:.pts pcd:2:.pcd ply_points:2:.ply
-  skeleton_json:3:.json model_json:4:.json)
+  skeleton_json:3:.json model_json:4:.json weights:5:.safetensors)
 foreach(spec ${SUPPLE_FUZZ_HARNESSES})
   string(REPLACE ":" ";" parts ${spec})
   list(GET parts 0 name)

@@ -1,8 +1,9 @@
 // libFuzzer harness of one input parser. The build picks the parser with SUPPLE_FUZZ_PARSER
-// (1: mesh reader, 2: point-cloud reader, 3: skeleton JSON, 4: model description) and, for the
-// file readers, the extension the input bytes are written under (SUPPLE_FUZZ_EXTENSION). An
-// InputError is the expected answer to bad bytes; any other exception, a crash, a leak, undefined
-// behaviour (ASan + UBSan), a timeout or an allocation over libFuzzer's RSS limit is a finding.
+// (1: mesh reader, 2: point-cloud reader, 3: skeleton JSON, 4: model description, 5: weight
+// file) and, for the file readers, the extension the input bytes are written under
+// (SUPPLE_FUZZ_EXTENSION). An InputError is the expected answer to bad bytes; any other exception,
+// a crash, a leak, undefined behaviour (ASan + UBSan), a timeout or an allocation over
+// libFuzzer's RSS limit is a finding.
 #include <unistd.h>
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include "io/model_description.h"
 #include "io/point_cloud_reader.h"
 #include "io/skeleton_json.h"
+#include "io/weight_file.h"
 
 namespace {
 
@@ -47,8 +49,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     supple::parse_skeleton_json(bytes, "input");
 #elif SUPPLE_FUZZ_PARSER == 4
     supple::parse_model_description(bytes, "input");
+#elif SUPPLE_FUZZ_PARSER == 5
+    supple::decode_weight_file(bytes, "input");
 #else
-#error "SUPPLE_FUZZ_PARSER must be 1 to 4"
+#error "SUPPLE_FUZZ_PARSER must be 1 to 5"
 #endif
   } catch (const supple::InputError&) {
   }

@@ -12,7 +12,7 @@ runs=${RUNS:-100000}
 seconds=${SECONDS_PER_HARNESS:-600}
 out=build/fuzz
 harnesses=("$@")
-if [ ${#harnesses[@]} -eq 0 ]; then harnesses=(obj ply off stl gltf glb xyz pts pcd ply_points skeleton_json model_json); fi
+if [ ${#harnesses[@]} -eq 0 ]; then harnesses=(obj ply off stl gltf glb xyz pts pcd ply_points skeleton_json model_json weights); fi
 mkdir -p "$out"
 CC=clang CXX=clang++ cmake -S . -B "$out" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSUPPLE_FUZZ=ON \
   -DSUPPLE_SANITIZE=address,undefined -DSUPPLE_WITH_TORCH=OFF -DSUPPLE_BUILD_TESTS=OFF -DSUPPLE_NATIVE=OFF > "$out/configure.log" 2>&1 \

@@ -30,7 +30,7 @@ eval_json() {  # eval_json CATEGORY DIR [extra eval options]: the summary JSON l
   local c=$1 d=$2; shift 2
   "$supple" eval --category "$c" --data "$d" --json --csv "$work/last.csv" "$@" 2>/dev/null | tail -n 1
 }
-have_models() { [ -f "models/$1/joints.pt" ]; }
+have_models() { [ -f "models/$1/joints.safetensors" ]; }
 
 {
   echo "# Results"
@@ -51,7 +51,7 @@ have_models() { [ -f "models/$1/joints.pt" ]; }
     for d in "$shared"/realdata/${prefix}_*; do cp -r "$d" "$work/real_$c/"; done
     summary_row "$c (joints)" "$(eval_json "$c" "$work/real_$c")"
     cp "$work/last.csv" "$work/real_$c.csv"
-    [ -f "models/$c/filter.pt" ] && [ -f "models/$c/mounter.pt" ] && summary_row "$c (branches)" "$(eval_json "$c" "$work/real_$c" --method branches)"
+    [ -f "models/$c/filter.safetensors" ] && [ -f "models/$c/mounter.safetensors" ] && summary_row "$c (branches)" "$(eval_json "$c" "$work/real_$c" --method branches)"
   done
   echo
   echo "## 2. Generated test shapes (in distribution, $test_n per category)"
@@ -61,7 +61,7 @@ have_models() { [ -f "models/$1/joints.pt" ]; }
     if ! have_models "$c"; then echo "| $c | | | no trained model | | | | | | | |"; continue; fi
     "$supple" generate --category "$c" --count "$test_n" --seed 2024 -o "$work/gen_$c" -q
     summary_row "$c (joints, P_rsc)" "$(eval_json "$c" "$work/gen_$c")"
-    [ -f "models/$c/filter.pt" ] && [ -f "models/$c/mounter.pt" ] && summary_row "$c (branches)" "$(eval_json "$c" "$work/gen_$c" --method branches)"
+    [ -f "models/$c/filter.safetensors" ] && [ -f "models/$c/mounter.safetensors" ] && summary_row "$c (branches)" "$(eval_json "$c" "$work/gen_$c" --method branches)"
   done
   echo
   echo "## 3. Robustness (generated bodies, $n each: the first $n shapes of 2 before the change)"

@@ -19,6 +19,7 @@ add_executable(supple_tests
   io/declared_counts_test.cpp
   io/model_description_test.cpp
   io/obj_reader_test.cpp
+  io/weight_file_test.cpp
   geometry/point_surface_test.cpp
   profile/point_splat_test.cpp
   profile/spherical_profile_test.cpp
@@ -48,7 +49,7 @@ if(Torch_FOUND)
     ${PROJECT_BINARY_DIR}/tools)
   add_test(NAME accuracy_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/accuracy_test.sh $<TARGET_FILE:supple> ${PROJECT_SOURCE_DIR})
 
-  add_executable(supple_nn_tests nn/backbone_test.cpp train/trainer_test.cpp)
+  add_executable(supple_nn_tests nn/backbone_test.cpp nn/module_weights_test.cpp train/trainer_test.cpp)
   target_link_libraries(supple_nn_tests PRIVATE supple_train GTest::gtest_main)
   target_compile_definitions(supple_nn_tests PRIVATE SUPPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(supple_nn_tests DISCOVERY_TIMEOUT 120)

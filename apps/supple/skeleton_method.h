@@ -1,6 +1,6 @@
 #pragma once
 // The choice of inference method shared by `extract` and `eval`: --method joints (one pass:
-// models/<category>/joints.pt) or branches (recurrent: locnet, filter, mounter and the eraser),
+// models/<category>/joints.safetensors) or branches (recurrent: locnet, filter, mounter and the eraser),
 // --joint-counts for the recurrent one, --points for point clouds, --models for the directory;
 // and the one way both read an input that may be a mesh or a point cloud.
 #include <CLI/CLI.hpp>

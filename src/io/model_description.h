@@ -1,6 +1,6 @@
 #pragma once
 // The architecture record `<module>.json` that `supple train` writes beside each model's weights
-// (`<module>.pt`): channel counts and the backbone's widths (stem, then 5 encoder levels).
+// (`<module>.safetensors`): channel counts and the backbone's widths (stem, then 5 encoder levels).
 // Read before any tensor is built, so a corrupt record fails here with a clear error instead of
 // allocating from unchecked numbers.
 #include <cstdint>

@@ -5,13 +5,14 @@
 #include "core/errors.h"
 #include "io/model_description.h"
 #include "nn/backbone.h"
+#include "nn/module_weights.h"
 
 namespace supple::nn {
 
 namespace {
 
 Backbone load_module(const std::filesystem::path& dir, const std::string& name, int in, int out) {
-  const auto weights = dir / (name + ".pt"), arch = dir / (name + ".json");
+  const auto weights = dir / (name + ".safetensors"), arch = dir / (name + ".json");
   if (!std::filesystem::exists(weights)) throw InputError(weights.string(), "model file not found (train it with `supple train`)");
   const ModelDescription d = read_model_description(arch);
   if (d.in_channels != in || d.out_channels != out)
@@ -22,11 +23,7 @@ Backbone load_module(const std::filesystem::path& dir, const std::string& name, 
   o.out_channels = d.out_channels;
   o.widths = d.widths;
   Backbone m(o);
-  try {
-    torch::load(m, weights.string());
-  } catch (const c10::Error& e) {
-    throw InputError(weights.string(), "cannot load model: " + std::string(e.what()).substr(0, 200));
-  }
+  load_module_weights(*m, weights);
   m->eval();
   to_channels_last(*m);
   return m;

@@ -1,6 +1,6 @@
 #pragma once
 // The trained modules: the recurrent set behind the AssemblyNetworks interface, and the one-pass
-// joints module. Loads <module>.pt with its <module>.json (architecture) from model directories
+// joints module. Loads <module>.safetensors (weights) with its <module>.json (architecture) from model directories
 // written by `supple train`, and runs them on the CPU (or CUDA when present) in inference mode.
 #include <filesystem>
 #include <memory>
@@ -32,7 +32,7 @@ class TorchAssemblyNetworks : public AssemblyNetworks {
 /// The one-pass joints module: profile [3, Hb, Wb] -> one heatmap per layout joint [3 J, Hb, Wb].
 class TorchJointNetwork {
  public:
-  /// category_dir holds joints.pt and joints.json. Throws InputError naming a missing or unfit file.
+  /// category_dir holds joints.safetensors and joints.json. Throws InputError naming a missing or unfit file.
   TorchJointNetwork(const std::filesystem::path& category_dir, const CategoryLayout& layout);
   ~TorchJointNetwork();
   ImageStack joint_maps(const ImageStack& profile);

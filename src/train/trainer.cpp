@@ -17,6 +17,7 @@
 #include "heatmap/joint_heatmap.h"
 #include "io/model_description.h"
 #include "nn/backbone.h"
+#include "nn/module_weights.h"
 #include "train/training_sample.h"
 
 namespace supple {
@@ -175,28 +176,10 @@ Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& 
   return v;
 }
 
-/// Copies every parameter and buffer of a saved Backbone whose name and shape match (the
-/// architecture is read from the .json beside it); the rest keeps its fresh initialisation.
+/// Copies every parameter of a saved model whose name and shape match; the rest keeps its fresh
+/// initialisation.
 void warm_start(nn::Backbone& model, const std::filesystem::path& from) {
-  const ModelDescription d = read_model_description(std::filesystem::path(from).replace_extension(".json"));
-  nn::BackboneOptions bo;
-  bo.in_channels = d.in_channels;
-  bo.out_channels = d.out_channels;
-  bo.widths = d.widths;
-  nn::Backbone source(bo);
-  try {
-    torch::load(source, from.string());
-  } catch (const c10::Error& e) {
-    throw InputError(from.string(), "cannot load model: " + std::string(e.what()).substr(0, 200));
-  }
-  torch::NoGradGuard guard;
-  const auto src = source->named_parameters(true);
-  int copied = 0;
-  for (auto& p : model->named_parameters(true)) {
-    const torch::Tensor* q = src.find(p.key());
-    if (q && q->sizes() == p.value().sizes()) p.value().copy_(*q), ++copied;
-  }
-  if (copied == 0) throw InputError(from.string(), "no parameter fits the model being trained");
+  if (nn::copy_matching_weights(*model, from) == 0) throw InputError(from.string(), "no parameter fits the model being trained");
 }
 
 }  // namespace
@@ -219,7 +202,7 @@ TrainSummary train(const TrainOptions& o) {
   bo.out_channels = module_output_channels(module, layout);
   nn::Backbone model(bo);
   std::filesystem::create_directories(o.output);
-  const auto weights = o.output / (o.module + ".pt"), opt_path = o.output / (o.module + ".opt.pt");
+  const auto weights = o.output / (o.module + ".safetensors"), opt_path = o.output / (o.module + ".opt.pt");
   const auto state_path = o.output / (o.module + ".json"), log_path = o.output / (o.module + "_log.csv");
   torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(o.learning_rate));
   std::int64_t step = 0;
@@ -229,7 +212,7 @@ TrainSummary train(const TrainOptions& o) {
   if (!resuming && !o.init.empty()) warm_start(model, o.init);
   if (resuming) {
     try {
-      torch::load(model, weights.string());
+      nn::load_module_weights(*model, weights);
       // shipped models may come without their Adam state (to keep models/ small): Adam restarts
       if (std::filesystem::exists(opt_path)) torch::load(optimizer, opt_path.string());
       else std::fprintf(stderr, "%s: no optimizer state; Adam starts afresh\n", opt_path.string().c_str());
@@ -237,7 +220,7 @@ TrainSummary train(const TrainOptions& o) {
       for (auto& group : optimizer.param_groups())
         static_cast<torch::optim::AdamOptions&>(group.options()).lr(o.learning_rate);
     } catch (const c10::Error& e) {
-      throw InputError(weights.string(), "cannot resume from this checkpoint: " + std::string(e.what()).substr(0, 200));
+      throw InputError(opt_path.string(), "cannot resume from this optimizer state: " + std::string(e.what()).substr(0, 200));
     }
     step = read_model_description(state_path).step;
     std::ifstream in(state_path);
@@ -258,9 +241,8 @@ TrainSummary train(const TrainOptions& o) {
   if (new_log) log << "step,loss,aux_loss,samples_per_s,val_loss,val_joint_error,val_count_accuracy\n";
 
   auto save = [&] {
-    torch::save(model, (weights.string() + ".tmp"));
+    nn::save_module_weights(*model, weights);
     torch::save(optimizer, (opt_path.string() + ".tmp"));
-    std::filesystem::rename(weights.string() + ".tmp", weights);
     std::filesystem::rename(opt_path.string() + ".tmp", opt_path);
     nlohmann::json st = {{"category", category_name(o.category)}, {"module", o.module}, {"step", step},
                          {"batch", o.batch}, {"learning_rate", o.learning_rate}, {"foreground_weight", o.foreground_weight}, {"seed", o.seed},

@@ -131,10 +131,18 @@ if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/ba
   check "unknown method explained" grep -q "joints or branches" "$tmp/stderr"
   "$supple" extract "$root/examples/base_character.obj" --category body --models "$tmp/models" -o "$tmp/none.json" 2> "$tmp/stderr"
   check "missing model fails" test $? -ne 0
-  check "missing model named" grep -q "joints.pt" "$tmp/stderr"
+  check "missing model named" grep -q "joints.safetensors" "$tmp/stderr"
   check "missing model writes nothing" test ! -e "$tmp/none.json"
   "$supple" extract "$root/examples/base_character.obj" --category body --method branches --models "$tmp/models" -o "$tmp/none.json" 2> "$tmp/stderr"
-  check "missing branch model named" grep -q "locnet.pt" "$tmp/stderr"
+  check "missing branch model named" grep -q "locnet.safetensors" "$tmp/stderr"
+  # a corrupt weight file: one line naming it, nothing written
+  mkdir -p "$tmp/badmodels/hand"
+  cp "$tmp/models/hand/joints.json" "$tmp/badmodels/hand/"
+  head -c 5000 "$tmp/models/hand/joints.safetensors" > "$tmp/badmodels/hand/joints.safetensors"
+  "$supple" extract "$root/examples/base_character.obj" --category hand --models "$tmp/badmodels" -o "$tmp/none.json" 2> "$tmp/stderr"
+  check "truncated model fails" test $? -ne 0
+  check "truncated model named" grep -q "joints.safetensors: weight file" "$tmp/stderr"
+  check "truncated model writes nothing" test ! -e "$tmp/none.json"
 fi
 
 finish

@@ -34,19 +34,5 @@ TEST(Backbone, CircularPaddingWrapsAround) {
   EXPECT_LT((a - b).abs().max().item<double>(), 1e-4);
 }
 
-TEST(Backbone, SaveLoadGivesIdenticalOutputs) {
-  torch::manual_seed(2);
-  nn::Backbone a(nn::BackboneOptions{}), b(nn::BackboneOptions{});
-  const auto path = std::filesystem::temp_directory_path() / "supple_backbone_test.pt";
-  torch::save(a, path.string());
-  torch::load(b, path.string());
-  std::filesystem::remove(path);
-  a->eval();
-  b->eval();
-  torch::NoGradGuard g;
-  const torch::Tensor x = torch::randn({1, 3, 64, 64});
-  EXPECT_TRUE(torch::equal(a->forward(x).first, b->forward(x).first));
-}
-
 }  // namespace
 }  // namespace supple

@@ -89,7 +89,7 @@ TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   const TrainSummary s = train(o);
   EXPECT_EQ(s.steps, 40);
   EXPECT_LT(s.last_loss, 0.7 * s.first_loss);
-  EXPECT_TRUE(std::filesystem::exists(o.output / "locnet.pt"));
+  EXPECT_TRUE(std::filesystem::exists(o.output / "locnet.safetensors"));
   o.steps = 45;
   o.resume = true;
   EXPECT_EQ(train(o).steps, 45);
@@ -102,13 +102,13 @@ TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   j.steps = 4;
   j.resume = false;
   j.validate_every = 4;
-  j.init = o.output / "locnet.pt";
+  j.init = o.output / "locnet.safetensors";
   EXPECT_EQ(train(j).steps, 4);
   std::ifstream state(o.output / "joints.json");
   const std::string text((std::istreambuf_iterator<char>(state)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"init\""), std::string::npos);
-  j.init = o.output / "missing.pt";
-  std::filesystem::remove(o.output / "joints.pt");
+  j.init = o.output / "missing.safetensors";
+  std::filesystem::remove(o.output / "joints.safetensors");
   EXPECT_THROW(train(j), InputError);
   std::filesystem::remove_all(o.output);
   o.module = "dragonnet";

@@ -1,0 +1,69 @@
+#include "nn/module_weights.h"
+
+#include <algorithm>
+#include <map>
+
+#include "core/errors.h"
+#include "io/weight_file.h"
+
+namespace supple::nn {
+
+namespace {
+
+/// Parameters and buffers by name (a module's tensors share storage with these handles).
+std::map<std::string, torch::Tensor> named_tensors(const torch::nn::Module& module) {
+  std::map<std::string, torch::Tensor> out;
+  for (const auto& p : module.named_parameters(true)) out[p.key()] = p.value();
+  for (const auto& b : module.named_buffers(true)) out[b.key()] = b.value();
+  return out;
+}
+
+void copy_into(torch::Tensor& target, const NamedArray& a) {
+  torch::NoGradGuard guard;
+  const torch::Tensor src = torch::from_blob(const_cast<float*>(a.values.data()), a.shape, torch::kFloat32);
+  target.copy_(src);
+}
+
+}  // namespace
+
+void save_module_weights(const torch::nn::Module& module, const std::filesystem::path& path) {
+  std::vector<NamedArray> arrays;
+  for (const auto& [name, t] : named_tensors(module)) {
+    const torch::Tensor c = t.detach().to(torch::kCPU, torch::kFloat32).contiguous();
+    NamedArray a{name, std::vector<std::int64_t>(c.sizes().begin(), c.sizes().end()), {}};
+    a.values.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+    arrays.push_back(std::move(a));
+  }
+  write_weight_file(path, arrays);
+}
+
+void load_module_weights(torch::nn::Module& module, const std::filesystem::path& path) {
+  const std::vector<NamedArray> arrays = read_weight_file(path);
+  std::map<std::string, torch::Tensor> tensors = named_tensors(module);
+  for (const NamedArray& a : arrays) {
+    const auto it = tensors.find(a.name);
+    if (it == tensors.end()) throw InputError(path.string(), "holds tensor \"" + a.name + "\" the model lacks");
+    if (it->second.sizes() != torch::IntArrayRef(a.shape))
+      throw InputError(path.string(), "tensor \"" + a.name + "\" has another shape than the model's");
+  }
+  for (const auto& [name, t] : tensors) {
+    const auto it = std::find_if(arrays.begin(), arrays.end(), [&](const NamedArray& a) { return a.name == name; });
+    if (it == arrays.end()) throw InputError(path.string(), "lacks the model's tensor \"" + name + "\"");
+    torch::Tensor target = t;
+    copy_into(target, *it);
+  }
+}
+
+int copy_matching_weights(torch::nn::Module& module, const std::filesystem::path& path) {
+  std::map<std::string, torch::Tensor> tensors = named_tensors(module);
+  int copied = 0;
+  for (const NamedArray& a : read_weight_file(path)) {
+    const auto it = tensors.find(a.name);
+    if (it == tensors.end() || it->second.sizes() != torch::IntArrayRef(a.shape)) continue;
+    copy_into(it->second, a);
+    ++copied;
+  }
+  return copied;
+}
+
+}  // namespace supple::nn
