@@ -87,18 +87,20 @@ void run_bench(const BenchArgs& a) {
     ref.method = ProfileMethod::brute_force;
     const bool run_ref = double(canonical.num_faces()) * a.size * a.size <= a.reference_budget;
     ImageStack out(3, a.size, a.size);
-    double total_fast = 0, total_ref = 0;
+    double total_ref = 0;
     for (ProfileChannel c : {ProfileChannel::ray, ProfileChannel::longitude, ProfileChannel::latitude}) {
       double tf = 0, tr = -1;
       arena.execute([&] {
         tf = median_ms(a.repeat, [&] { convert_channel(canonical, c, fast, out); });
         if (run_ref) tr = time_ms([&] { convert_channel(canonical, c, ref, out); });
       });
-      total_fast += tf;
       total_ref += tr;
       report(a, bm.name, bm.mesh.num_vertices(), channel_name(c), tf, tr);
     }
-    report(a, bm.name, bm.mesh.num_vertices(), "all", total_fast, run_ref ? total_ref : -1);
+    // all three as extraction converts them: P_r and P_s share one pass (convert_to_profile)
+    double all_fast = 0;
+    arena.execute([&] { all_fast = median_ms(a.repeat, [&] { out = convert_to_profile(canonical, fast); }); });
+    report(a, bm.name, bm.mesh.num_vertices(), "all", all_fast, run_ref ? total_ref : -1);
   }
 }
 struct GenerateBenchArgs {

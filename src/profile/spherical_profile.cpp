@@ -146,86 +146,99 @@ std::vector<Acc> reduce_over_faces(const Mesh& mesh, std::size_t pixels, Body&& 
                       std::vector<Acc>& acc = locals.local();
                       for (std::size_t f = r.begin(); f != r.end(); ++f) body(f, acc);
                     });
-  std::vector<Acc> out(pixels);
-  for (const std::vector<Acc>& l : locals)
-    for (std::size_t i = 0; i < pixels; ++i) merge(out[i], l[i]);
+  if (locals.empty()) return std::vector<Acc>(pixels);
+  // into the first thread's accumulator: no fresh (page-faulting) image for one thread
+  auto first = locals.begin();
+  std::vector<Acc> out = std::move(*first);
+  for (auto l = std::next(first); l != locals.end(); ++l)
+    for (std::size_t i = 0; i < pixels; ++i) merge(out[i], (*l)[i]);
   return out;
 }
 
-void ray_channel(const Mesh& mesh, int rows, int cols, float* out) {
-  const AzimuthTables az(rows);
+/// What one azimuth half-plane keeps per pixel: the ray channel's farthest hit t along the ray
+/// of each polar angle, and the longitude channel's best intersection on the semicircle of each
+/// radius. Both channels cut triangles with the same half-planes, so one pass serves both.
+struct AzimuthalBest {
+  double t = 0;
+  LongitudeBest lon;
+};
+
+/// P_r into ray_out ([rows = azimuths, cols = polar angles]) and/or P_s into lon_out ([rows =
+/// radii, cols = azimuths]); either may be null. Both at once needs rows == cols (one azimuth
+/// per row of P_r and per column of P_s). Accumulators are laid out by azimuth: [azimuth][polar
+/// angle or radius].
+void azimuthal_channels(const Mesh& mesh, int rows, int cols, float* ray_out, float* lon_out) {
+  SUPPLE_CHECK(!(ray_out && lon_out) || rows == cols, "azimuthal_channels: P_r and P_s together need a square image");
+  const int azimuths = ray_out ? rows : cols, along = ray_out ? cols : rows;
+  const AzimuthTables az(azimuths);
   std::vector<double> st(cols), ct(cols);
   for (int j = 0; j < cols; ++j) st[j] = std::sin(pixel_center(j, cols, kPi)), ct[j] = std::cos(pixel_center(j, cols, kPi));
   const VertexAzimuths va(mesh);
   const double per_theta = cols / kPi;
-  auto best = reduce_over_faces<double>(
-      mesh, std::size_t(rows) * cols,
-      [&](std::size_t f, std::vector<double>& acc) {
+  auto best = reduce_over_faces<AzimuthalBest>(
+      mesh, std::size_t(azimuths) * along,
+      [&](std::size_t f, std::vector<AzimuthalBest>& acc) {
         const auto c = mesh.corners(f);
         // no point of the triangle lies farther from the origin than its farthest corner (the
         // rounding of the hit's t is far below the 1e-9 margin)
         const double tmax = std::sqrt(std::max({c[0].squaredNorm(), c[1].squaredNorm(), c[2].squaredNorm()})) + 1e-9;
-        for_each_azimuth(va.of(mesh.faces[f]), rows, [&](int i) {
+        for_each_azimuth(va.of(mesh.faces[f]), azimuths, [&](int k) {
           Vec2 p, q;
-          if (!halfplane_segment(c, az.c[i], az.s[i], p, q)) return;
+          if (!halfplane_segment(c, az.c[k], az.s[k], p, q)) return;
+          AzimuthalBest* line = acc.data() + std::size_t(k) * along;
           const Vec2 e = q - p;
-          const double ap = approx_atan2(p.x(), p.y()), aq = approx_atan2(q.x(), q.y());
-          int j0, j1;
-          centre_range(std::min(ap, aq) - kPad, std::max(ap, aq) + kPad, per_theta, j0, j1);
-          j0 = std::max(j0, 0);
-          j1 = std::min(j1, cols - 1);
-          const double pe = p.x() * e.y() - p.y() * e.x();
-          double* row = acc.data() + std::size_t(i) * cols;
-          for (int j = j0; j <= j1; ++j) {
-            if (!(tmax > row[j])) continue;  // a hit here is no farther out than the kept one
-            // ray direction in (r, z): (sin theta, cos theta); solve t * dir = p + u * e
-            const double denom = st[j] * e.y() - ct[j] * e.x();
-            if (denom == 0) continue;
-            const double t = pe / denom, u = (p.x() * ct[j] - p.y() * st[j]) / denom;
-            if (u >= 0 && u <= 1 && t >= 0 && t > row[j]) row[j] = t;
+          if (ray_out) {
+            const double ap = approx_atan2(p.x(), p.y()), aq = approx_atan2(q.x(), q.y());
+            int j0, j1;
+            centre_range(std::min(ap, aq) - kPad, std::max(ap, aq) + kPad, per_theta, j0, j1);
+            j0 = std::max(j0, 0);
+            j1 = std::min(j1, cols - 1);
+            const double pe = p.x() * e.y() - p.y() * e.x();
+            for (int j = j0; j <= j1; ++j) {
+              double& kept = line[j].t;
+              if (!(tmax > kept)) continue;  // a hit here is no farther out than the kept one
+              // ray direction in (r, z): (sin theta, cos theta); solve t * dir = p + u * e
+              const double denom = st[j] * e.y() - ct[j] * e.x();
+              if (denom == 0) continue;
+              const double t = pe / denom, u = (p.x() * ct[j] - p.y() * st[j]) / denom;
+              if (u >= 0 && u <= 1 && t >= 0 && t > kept) kept = t;
+            }
           }
-        });
-      },
-      [](double& a, double b) { a = std::max(a, b); });
-  for (std::size_t k = 0; k < best.size(); ++k) out[k] = float(best[k]);
-}
-
-void longitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
-  const AzimuthTables az(cols);
-  const VertexAzimuths va(mesh);
-  auto best = reduce_over_faces<LongitudeBest>(
-      mesh, std::size_t(rows) * cols,
-      [&](std::size_t f, std::vector<LongitudeBest>& acc) {
-        const auto c = mesh.corners(f);
-        for_each_azimuth(va.of(mesh.faces[f]), cols, [&](int j) {
-          Vec2 p, q;
-          if (!halfplane_segment(c, az.c[j], az.s[j], p, q)) return;
-          const Vec2 e = q - p;
-          const double len2 = e.squaredNorm();
-          if (!(len2 > 0)) return;
-          const double t = std::clamp(-p.dot(e) / len2, 0.0, 1.0);
-          const double dmin = (p + t * e).norm(), dmax = std::sqrt(std::max(p.squaredNorm(), q.squaredNorm()));
-          int i0, i1;
-          centre_range(dmin, dmax, rows, i0, i1);
-          i0 = std::max(i0, 0);
-          i1 = std::min(i1, rows - 1);
-          // the smallest |z| on the segment: nothing in a pixel that keeps a smaller one can win
-          const double zmin = p.y() * q.y() <= 0 ? 0.0 : std::min(std::abs(p.y()), std::abs(q.y()));
-          for (int i = i0; i <= i1; ++i) {
-            LongitudeBest& kept = acc[std::size_t(i) * cols + j];
-            if (zmin > std::abs(kept.z) + kSkipMargin) continue;
-            const double rho = pixel_center(i, rows, 1.0);
-            double u[2];
-            const int n = detail::circle_segment(p, e, rho * rho, u);
-            for (int k = 0; k < n; ++k) {
-              const Vec2 x = p + u[k] * e;
-              kept.offer(x.y(), x.x());
+          if (lon_out) {
+            const double len2 = e.squaredNorm();
+            if (!(len2 > 0)) return;
+            const double t = std::clamp(-p.dot(e) / len2, 0.0, 1.0);
+            const double dmin = (p + t * e).norm(), dmax = std::sqrt(std::max(p.squaredNorm(), q.squaredNorm()));
+            int i0, i1;
+            centre_range(dmin, dmax, rows, i0, i1);
+            i0 = std::max(i0, 0);
+            i1 = std::min(i1, rows - 1);
+            // the smallest |z| on the segment: nothing in a pixel that keeps a smaller one can win
+            const double zmin = p.y() * q.y() <= 0 ? 0.0 : std::min(std::abs(p.y()), std::abs(q.y()));
+            for (int i = i0; i <= i1; ++i) {
+              LongitudeBest& kept = line[i].lon;
+              if (zmin > std::abs(kept.z) + kSkipMargin) continue;
+              const double rho = pixel_center(i, rows, 1.0);
+              double u[2];
+              const int n = detail::circle_segment(p, e, rho * rho, u);
+              for (int m = 0; m < n; ++m) {
+                const Vec2 x = p + u[m] * e;
+                kept.offer(x.y(), x.x());
+              }
             }
           }
         });
       },
-      [](LongitudeBest& a, const LongitudeBest& b) { a.merge(b); });
-  for (std::size_t k = 0; k < best.size(); ++k) out[k] = detail::longitude_value(best[k]);
+      [](AzimuthalBest& a, const AzimuthalBest& b) {
+        a.t = std::max(a.t, b.t);
+        a.lon.merge(b.lon);
+      });
+  for (int k = 0; k < azimuths; ++k)
+    for (int m = 0; m < along; ++m) {
+      const AzimuthalBest& b = best[std::size_t(k) * along + m];
+      if (ray_out) ray_out[std::size_t(k) * cols + m] = float(b.t);
+      if (lon_out) lon_out[std::size_t(m) * cols + k] = detail::longitude_value(b.lon);
+    }
 }
 
 /// A triangle sorted by height, for cutting it with horizontal planes z = h quickly: the cut
@@ -326,14 +339,21 @@ void convert_channel(const Mesh& canonical, ProfileChannel channel, const Profil
     return;
   }
   switch (channel) {
-    case ProfileChannel::ray: ray_channel(canonical, options.rows, options.cols, dst); break;
-    case ProfileChannel::longitude: longitude_channel(canonical, options.rows, options.cols, dst); break;
+    case ProfileChannel::ray: azimuthal_channels(canonical, options.rows, options.cols, dst, nullptr); break;
+    case ProfileChannel::longitude: azimuthal_channels(canonical, options.rows, options.cols, nullptr, dst); break;
     case ProfileChannel::latitude: latitude_channel(canonical, options.rows, options.cols, dst); break;
   }
 }
 
 ImageStack convert_to_profile(const Mesh& canonical, const ProfileOptions& options) {
   ImageStack out(3, options.rows, options.cols);
+  if (options.method == ProfileMethod::scan_conversion && options.rows == options.cols) {
+    // P_r and P_s in one pass over the azimuth half-planes, then P_c
+    convert_channel(canonical, ProfileChannel::latitude, options, out);
+    azimuthal_channels(canonical, options.rows, options.cols, out.channel(int(ProfileChannel::ray)),
+                       out.channel(int(ProfileChannel::longitude)));
+    return out;
+  }
   for (ProfileChannel c : {ProfileChannel::ray, ProfileChannel::longitude, ProfileChannel::latitude})
     convert_channel(canonical, c, options, out);
   return out;

@@ -25,10 +25,10 @@ struct TrainOptions {
   int validate_every = 500;
   int checkpoint_every = 200;
   int net_threads = 1;                 ///< threads of the network's passes (the data thread comes on top)
-  bool resume = false;                 ///< continue from <module>.pt (and <module>.opt.pt when present)
+  bool resume = false;                 ///< continue from <module>.safetensors (and <module>.opt.pt when present)
   std::filesystem::path init;          ///< a fresh run starts from this model's matching parameters (warm start)
   bool progress = true;
-  std::filesystem::path output;        ///< directory: <module>.pt, <module>.opt.pt, <module>.json, <module>_log.csv
+  std::filesystem::path output;        ///< directory: <module>.safetensors, <module>.opt.pt, <module>.json, <module>_log.csv
   std::filesystem::path makehuman = "../shared/makehuman";
 };
 

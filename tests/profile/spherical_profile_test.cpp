@@ -60,6 +60,18 @@ TEST_P(FastEqualsReference, ClosedBumpySphereAroundTheAxis) {
   for (int c = 0; c < 3; ++c) EXPECT_EQ(mismatches(fast, ref, c, c == 0 ? 1e-6 : 0.0), 0) << "channel " << c;
 }
 
+// convert_to_profile cuts P_r and P_s with the same half-planes in one pass (square images);
+// each channel alone gives the same bits.
+TEST(SphericalProfile, SharedPassEqualsChannelsOneByOne) {
+  const Mesh m = test::random_triangle_soup(200, 7);
+  ProfileOptions o;
+  o.rows = o.cols = 48;
+  const ImageStack all = convert_to_profile(m, o);
+  ImageStack one(3, 48, 48);
+  for (ProfileChannel c : kChannels) convert_channel(m, c, o, one);
+  EXPECT_EQ(all.data, one.data);
+}
+
 INSTANTIATE_TEST_SUITE_P(Sizes, FastEqualsReference,
                          ::testing::Values(SizeCase{16, 16}, SizeCase{33, 33}, SizeCase{64, 64}, SizeCase{40, 24}));
 

@@ -44,7 +44,9 @@ TEST(TrainingSample, AssemblyModulesHaveTheirChannelsAndTargets) {
     EXPECT_EQ(e.input.channels, 6);
     // the erased map has one peak fewer than the full one (or both are empty)
     const int before = count_peaks(group(e.input, 1)), after = count_peaks(e.target);
-    if (before > 0) EXPECT_LE(after, before - 1);
+    if (before > 0) {
+      EXPECT_LE(after, before - 1);
+    }
     const NetSample f = make_net_sample(Module::filter, &source, layout, seed);
     EXPECT_EQ(f.input.channels, 9);
     EXPECT_EQ(f.target.channels, 3);
