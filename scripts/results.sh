@@ -107,6 +107,17 @@ SUITES
   "$supple" bench nn
   echo '```'
   echo
+  echo "## 6. Ablations"
+  echo
+  if [ -f docs/ABLATIONS.md ]; then
+    echo "From docs/ABLATIONS.md (its own command, \`bash scripts/ablations.sh\`: it trains one model per"
+    echo "variant, far longer than this script runs):"
+    echo
+    grep '^|' docs/ABLATIONS.md
+  else
+    echo "Not measured: run \`bash scripts/ablations.sh\`."
+  fi
+  echo
   echo "## Per-mesh results on the real shapes (joints method)"
   for c in body hand quadruped; do
     [ -f "$work/real_$c.csv" ] || continue

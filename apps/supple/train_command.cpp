@@ -21,6 +21,7 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--foreground-weight", o->foreground_weight, "loss weight 1 + w * target (0: plain MSE)")
       ->check(CLI::Range(0.0, 1000.0));
   cmd->add_option("--seed", o->seed, "run seed of the training shapes");
+  cmd->add_option("--sigma", o->sigma, "target Gaussians' standard deviation, heatmap pixels (128^2)")->check(CLI::Range(0.25, 16.0));
   cmd->add_option("--validate-every", o->validate_every, "steps between validations")->check(CLI::PositiveNumber);
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")->check(CLI::PositiveNumber);
   cmd->add_option("--validation-shapes", o->validation_shapes, "size of the fixed validation set")->check(CLI::Range(1, 10000));

@@ -40,13 +40,35 @@ inline double approx_atan2(double y, double x) {
   return y < 0 ? -r : r;
 }
 
-/// acos to within 1e-4 rad (Abramowitz-Stegun 4.4.45), for culling only.
-inline double approx_acos(double x) {
-  x = std::clamp(x, -1.0, 1.0);
-  const double ax = std::abs(x);
-  const double r = std::sqrt(1 - ax) * (1.5707288 + ax * (-0.2121144 + ax * (0.0742610 - 0.0187293 * ax)));
-  return x >= 0 ? r : kPi - r;
-}
+/// The rows of a latitude image whose circles' heights rho cos(theta_i) can fall in a range
+/// [zlo, zhi] rho, by table: heights in [-1, 1] are cut into bins, and each bin stores the
+/// first row below its upper edge and the last row at or above its lower edge, so a lookup
+/// gives a superset of the rows (exact rows to within one bin, 2 / kBins in cos theta).
+class LatitudeRows {
+ public:
+  explicit LatitudeRows(const std::vector<double>& cos_theta) : first_(kBins), last_(kBins) {
+    for (int b = 0; b < kBins; ++b) {
+      const double lo = -1 + 2.0 * b / kBins - 1e-9, hi = -1 + 2.0 * (b + 1) / kBins + 1e-9;
+      // cos theta decreases with the row: rows at or above a height are a prefix
+      const auto above = [&](double h) {
+        return int(std::partition_point(cos_theta.begin(), cos_theta.end(), [h](double c) { return c >= h; }) -
+                   cos_theta.begin());
+      };
+      first_[b] = above(hi);
+      last_[b] = above(lo) - 1;
+    }
+  }
+  /// Rows [i0, i1] (empty when i0 > i1) for heights zlo <= zhi, both over rho.
+  void range(double zlo, double zhi, int& i0, int& i1) const {
+    i0 = first_[bin(zhi)];
+    i1 = last_[bin(zlo)];
+  }
+
+ private:
+  static constexpr int kBins = 4096;
+  static int bin(double z) { return std::clamp(int((z + 1) * (kBins / 2)), 0, kBins - 1); }
+  std::vector<int> first_, last_;
+};
 
 /// Indices i of pixel centres (i + 0.5) / per_unit inside [lo, hi] (lo, hi in coordinate units).
 inline void centre_range(double lo, double hi, double per_unit, int& i0, int& i1) {
@@ -279,7 +301,7 @@ void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
   for (int i = 0; i < rows; ++i) st[i] = std::sin(pixel_center(i, rows, kPi)), ct[i] = std::cos(pixel_center(i, rows, kPi));
   std::vector<double> inv_rho(cols);
   for (int j = 0; j < cols; ++j) inv_rho[j] = 1.0 / pixel_center(j, cols, 1.0);
-  const double per_theta = rows / kPi;
+  const LatitudeRows latitude_rows(ct);
   auto best = reduce_over_faces<LatitudeBest>(
       mesh, std::size_t(rows) * cols,
       [&](std::size_t f, std::vector<LatitudeBest>& acc) {
@@ -297,9 +319,7 @@ void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
           const double zlo = tri.lo.z() * inv_rho[j], zhi = tri.hi.z() * inv_rho[j];
           if (zlo > 1 || zhi < -1) continue;
           int i0, i1;
-          centre_range(approx_acos(zhi) - kPad, approx_acos(zlo) + kPad, per_theta, i0, i1);
-          i0 = std::max(i0, 0);
-          i1 = std::min(i1, rows - 1);
+          latitude_rows.range(zlo, zhi, i0, i1);
           for (int i = i0; i <= i1; ++i) {
             // every point of the triangle, and of its cut, has x >= the smallest corner's or the
             // cut's smaller end's (to rounding, far below the margin): nothing here can beat a

@@ -58,16 +58,27 @@ torch::Tensor mirrored_targets_of(const Batch& b, const std::vector<int>& mirror
   return t;
 }
 
-/// Bounded producer-consumer queue of batches made by one background thread.
+/// What the training batches are made of: batch `step` holds shapes step * batch ... of the run
+/// seed.
+struct BatchRecipe {
+  Module module;
+  const ShapeSource* source;  ///< null for the eraser
+  const CategoryLayout* layout;
+  std::uint64_t seed;
+  int batch;
+  SampleOptions sample;
+};
+
+/// Bounded producer-consumer queue of batches made by one background thread, from step `first`.
 class BatchQueue {
  public:
-  BatchQueue(Module m, const ShapeSource* source, const CategoryLayout& layout, std::uint64_t seed, std::int64_t first,
-             int batch)
-      : worker_([=, &layout] {
+  BatchQueue(const BatchRecipe& r, std::int64_t first)
+      : worker_([r, first, this] {
           for (std::int64_t step = first;; ++step) {
             Batch b;
-            for (int i = 0; i < batch; ++i)
-              b.push_back(make_net_sample(m, source, layout, ShapeSource::shape_seed(seed, std::size_t(step * batch + i))));
+            for (int i = 0; i < r.batch; ++i)
+              b.push_back(make_net_sample(r.module, r.source, *r.layout,
+                                          ShapeSource::shape_seed(r.seed, std::size_t(step * r.batch + i)), r.sample));
             std::unique_lock<std::mutex> lock(m_);
             cv_.wait(lock, [&] { return stop_ || q_.size() < 4; });
             if (stop_) return;
@@ -186,7 +197,8 @@ void warm_start(nn::Backbone& model, const std::filesystem::path& from) {
 
 TrainSummary train(const TrainOptions& o) {
   const Module module = parse_module(o.module);
-  SUPPLE_CHECK(o.steps > 0 && o.batch > 0 && o.learning_rate > 0, "train: steps, batch and learning rate must be positive");
+  SUPPLE_CHECK(o.steps > 0 && o.batch > 0 && o.learning_rate > 0 && o.sigma > 0,
+               "train: steps, batch, learning rate and sigma must be positive");
   torch::manual_seed(o.seed);
   torch::set_num_threads(std::max(1, o.net_threads));  // the data thread takes another core
   const torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
@@ -195,7 +207,8 @@ TrainSummary train(const TrainOptions& o) {
   // the eraser is universal: random points in the unit ball, no shapes
   std::unique_ptr<ShapeSource> source;
   if (module != Module::eraser) source = std::make_unique<ShapeSource>(o.category, o.makehuman, 1.0);
-  const SampleOptions so;
+  SampleOptions so;
+  so.heatmap.sigma = o.sigma;
 
   nn::BackboneOptions bo;
   bo.in_channels = module_input_channels(module, layout);
@@ -227,6 +240,8 @@ TrainSummary train(const TrainOptions& o) {
     const nlohmann::json st = nlohmann::json::parse(in, nullptr, false);
     if (!st.contains("step")) throw InputError(state_path.string(), "training state lacks \"step\"");
     if (st.contains("wall_seconds") && st["wall_seconds"].is_number()) wall = st["wall_seconds"].get<double>();
+    if (st.contains("sigma") && st["sigma"].is_number() && st["sigma"].get<double>() != o.sigma)
+      throw InputError(state_path.string(), "trained with sigma " + st["sigma"].dump() + "; resume with --sigma " + st["sigma"].dump());
     if (st.contains("init") && st["init"].is_string()) init_from = st["init"].get<std::string>();
   }
   model->to(device);
@@ -254,7 +269,7 @@ TrainSummary train(const TrainOptions& o) {
   };
 
   TrainSummary summary;
-  BatchQueue queue(module, source.get(), layout, o.seed, step, o.batch);
+  BatchQueue queue({module, source.get(), &layout, o.seed, o.batch, so}, step);
   const auto t0 = std::chrono::steady_clock::now();
   double since = 0, loss_avg = 0;
   const std::int64_t first = step;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "category/category_layout.h"
+#include "heatmap/joint_heatmap.h"
 
 namespace supple {
 
@@ -19,6 +20,7 @@ struct TrainOptions {
   int batch = 8;
   double learning_rate = 5e-4;
   double foreground_weight = 0;        ///< MSE weight 1 + w * target: stresses the Gaussians over the empty background
+  double sigma = HeatmapOptions{}.sigma;  ///< target Gaussians' standard deviation, heatmap pixels
   std::uint64_t seed = 1;              ///< training shapes: seeds drawn from this run seed
   std::uint64_t validation_seed = 0x56414c;  ///< a different run seed: disjoint shapes
   int validation_shapes = 32;
