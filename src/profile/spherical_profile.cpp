@@ -110,7 +110,9 @@ inline void for_each_azimuth(const AzimuthRange& range, int n, F&& f) {
   int i0, i1;
   centre_range(range.lo, range.hi, n / kTwoPi, i0, i1);
   if (i1 - i0 + 1 >= n) i0 = 0, i1 = n - 1;
-  for (int i = i0; i <= i1; ++i) f(((i % n) + n) % n);
+  // the range starts within a pad below 0 and spans less than a turn: one wrap at most, no
+  // division per sample
+  for (int i = i0; i <= i1; ++i) f(i < 0 ? i + n : i >= n ? i - n : i);
 }
 
 struct AzimuthTables {
