@@ -30,8 +30,11 @@ out=docs/ABLATIONS.md.tmp
   echo "from scratch for $steps steps (batch 8, lr 1e-3, foreground weight 20, run seed 1, one network"
   echo "thread), the same shapes in the same order; the shipped body model had 10,000 steps, so these"
   echo "figures compare the variants with each other at a small budget, not with the shipped model."
-  echo "Generated: 40 bodies of run seed 2024; real: the 5 bodies of \`../shared/realdata/\`. CDJ in"
-  echo "canonical units × 100."
+  echo "Generated: 40 bodies of run seed 2024; real: the 5 bodies of \`../shared/realdata/\`, both"
+  echo "through \`supple eval\` (default extraction). CDJ and the validation joint error (mean distance of"
+  echo "each parsed joint to the true one on the 32 validation shapes) in canonical units × 100. The"
+  echo "validation loss is each variant's MSE against its own targets: not comparable across σ. Train"
+  echo "seconds are wall time on a machine shared with other jobs."
   echo
   echo "| variant | steps | train s | val loss | val joint error | generated CDJ | CDJ-d | IoU % | real CDJ | real IoU % |"
   echo "|---|---|---|---|---|---|---|---|---|---|"

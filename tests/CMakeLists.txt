@@ -25,6 +25,7 @@ add_executable(supple_tests
   profile/spherical_profile_test.cpp
   skeleton/skeleton_assembly_test.cpp
   skeleton/joint_map_skeleton_test.cpp
+  skeleton/mirror_pass_test.cpp
   skeleton/joint_containment_test.cpp
   synth/human_generator_test.cpp
   synth/implicit_surface_test.cpp

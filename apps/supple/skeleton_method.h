@@ -20,6 +20,7 @@ namespace supple::cli {
 
 struct MethodArgs {
   std::string method = "joints", counts = "layout", points = "splat", models = "models";
+  bool single_pass = false;  ///< no second estimate from the mirror image
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
@@ -27,6 +28,7 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
   cmd->add_option("--joint-counts", a.counts, "branches: joints per branch from the layout | LocNet's peaks");
   cmd->add_option("--points", a.points, "point clouds (.xyz .pts .pcd, .ply without faces): splat | ball-pivoting");
   cmd->add_option("--models", a.models, "model directory (<category>/ and eraser/ below it)");
+  cmd->add_flag("--single-pass", a.single_pass, "one estimate (no average with the estimate from the mirror image)");
 }
 
 /// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).
@@ -46,7 +48,9 @@ inline ShapeInput read_shape_input(const std::filesystem::path& path, const Inpu
 
 /// The skeleton of either kind of input; point clouds by the method of --points.
 inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a, const SkeletonEstimator& estimate) {
-  return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), estimate) : extract_skeleton(in.mesh, estimate);
+  ExtractOptions o;
+  o.mirror_pass = !a.single_pass;
+  return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), estimate, o) : extract_skeleton(in.mesh, estimate, o);
 }
 
 /// Loads the chosen networks (InputError for a missing model file) and returns the estimator

@@ -87,17 +87,18 @@ CategoryLayout quadruped_layout() {
 
 }  // namespace
 
+std::string mirrored_name(std::string name) {
+  for (const auto& [a, b] : {std::pair<std::string, std::string>{"left", "right"}, {"right", "left"}}) {
+    const auto pos = name.find(a);
+    if (pos != std::string::npos) return name.replace(pos, a.size(), b);
+  }
+  return name;
+}
+
 std::vector<int> mirror_joints(const CategoryLayout& layout) {
   std::vector<int> mirror(layout.num_joints());
   for (int j = 0; j < layout.num_joints(); ++j) {
-    std::string name = layout.joint_names[j];
-    for (const auto& [a, b] : {std::pair<std::string, std::string>{"left", "right"}, {"right", "left"}}) {
-      const auto pos = name.find(a);
-      if (pos != std::string::npos) {
-        name.replace(pos, a.size(), b);
-        break;
-      }
-    }
+    const std::string name = mirrored_name(layout.joint_names[j]);
     const auto it = std::find(layout.joint_names.begin(), layout.joint_names.end(), name);
     mirror[j] = it == layout.joint_names.end() ? j : int(it - layout.joint_names.begin());
   }

@@ -32,6 +32,10 @@ struct CategoryLayout {
   int joint(const std::string& name) const;
 };
 
+/// The name of a joint's mirror image: the first "left" becomes "right" or the first "right"
+/// "left"; other names stay.
+std::string mirrored_name(std::string name);
+
 /// Per joint, its mirror image's index (left_* <-> right_*, *_left_* <-> *_right_*), itself for
 /// joints on the midline. A canonical frame cannot tell a nearly symmetric shape's left from its
 /// right, so training may compare against the mirrored labelling too.

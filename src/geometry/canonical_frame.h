@@ -35,6 +35,17 @@ struct CanonicalFrame {
   double scale() const { return 1.0 / ((1.0 + epsilon) * radius); }
   Vec3 to_canonical(const Vec3& p) const { return scale() * (rotation() * (p - center)); }
   Vec3 to_input(const Vec3& q) const { return center + rotation().transpose() * q / scale(); }
+
+  /// The canonical image of the third principal axis (unit). Reflecting the input along a
+  /// principal axis leaves c, A (by the sign rules) and s unchanged, so the mirrored shape's
+  /// canonical vertices are the canonical vertices reflected across the plane through the origin
+  /// normal to this (mirror_canonical).
+  Vec3 mirror_normal() const { return rotation() * axes.col(2); }
+  /// A canonical point's mirror image: q - 2 (q . n) n with n = mirror_normal(). Its own inverse.
+  Vec3 mirror_canonical(const Vec3& q) const {
+    const Vec3 n = mirror_normal();
+    return q - 2 * q.dot(n) * n;
+  }
 };
 
 /// The matrix Lambda of paper Eqn. 5 (a proper rotation; Lambda * e_x = (1,1,1)/sqrt(3)).

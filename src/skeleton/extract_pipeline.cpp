@@ -9,6 +9,7 @@
 #include "profile/point_splat.h"
 #include "profile/spherical_profile.h"
 #include "skeleton/joint_containment.h"
+#include "skeleton/mirror_pass.h"
 
 namespace supple {
 
@@ -17,10 +18,17 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-/// The networks' part, once r.frame and r.profile are set; `full` is the unpooled profile.
-void assemble(ExtractResult& r, const ImageStack& full, const SkeletonEstimator& estimate) {
+/// The networks' part, once r.frame and r.profile are set; `full` is the unpooled profile and
+/// `mirrored` the mirror image's (null: no mirror pass).
+void assemble(ExtractResult& r, const ImageStack& full, const ImageStack* mirrored, const SkeletonEstimator& estimate) {
   const auto t1 = Clock::now();
   r.canonical = estimate(r.profile, &r.trace);
+  if (mirrored) {
+    AssemblyTrace unused;
+    Skeleton second = estimate(average_pool(*mirrored, full.rows / r.profile.rows), &unused);
+    for (Joint& j : second.joints) j.pos = r.frame.mirror_canonical(j.pos);
+    r.canonical = average_with_mirror_pass(r.canonical, second);
+  }
   keep_joints_under_outer_surface(r.canonical, full);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);
@@ -35,12 +43,13 @@ PointMethod parse_point_method(const std::string& name) {
   throw InvalidArgument("unknown point method '" + name + "' (expected splat or ball-pivoting)");
 }
 
-ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, const SkeletonEstimator& estimate) {
+ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, const SkeletonEstimator& estimate,
+                               const ExtractOptions& options) {
   if (method == PointMethod::ball_pivoting) {
     const auto t0 = Clock::now();
     const Mesh mesh = reconstruct_ball_pivoting(cloud);
     const double rebuild_ms = ms_since(t0);
-    ExtractResult r = extract_skeleton(mesh, estimate);
+    ExtractResult r = extract_skeleton(mesh, estimate, options);
     r.convert_ms += rebuild_ms;
     return r;
   }
@@ -52,19 +61,30 @@ ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, cons
   for (const Vec3& p : cloud.points) canonical.push_back(r.frame.to_canonical(p));
   const ImageStack full = splat_points(canonical);
   r.profile = average_pool(full, 2);
+  ImageStack mirrored;
+  if (options.mirror_pass) {
+    for (Vec3& p : canonical) p = r.frame.mirror_canonical(p);
+    mirrored = splat_points(canonical);
+  }
   r.convert_ms = ms_since(t0);
-  assemble(r, full, estimate);
+  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, estimate);
   return r;
 }
 
-ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estimate) {
+ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estimate, const ExtractOptions& options) {
   const auto t0 = Clock::now();
   ExtractResult r;
   r.frame = estimate_canonical_frame(mesh);
-  const ImageStack full = convert_to_profile(to_canonical(mesh, r.frame));
+  Mesh canonical = to_canonical(mesh, r.frame);
+  const ImageStack full = convert_to_profile(canonical);
   r.profile = average_pool(full, 2);
+  ImageStack mirrored;
+  if (options.mirror_pass) {
+    for (Vec3& v : canonical.vertices) v = r.frame.mirror_canonical(v);
+    mirrored = convert_to_profile(canonical);
+  }
   r.convert_ms = ms_since(t0);
-  assemble(r, full, estimate);
+  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, estimate);
   return r;
 }
 

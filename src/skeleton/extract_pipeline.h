@@ -1,7 +1,8 @@
 #pragma once
 // Mesh or point cloud -> skeleton in the input's own coordinates: canonicalize, convert to P_rsc
-// (Ha = Wa = 2 Hb), pool to the heatmap size, estimate the skeleton, keep its joints under the
-// outer surface (skeleton/joint_containment.h), map back. Times each stage.
+// (Ha = Wa = 2 Hb), pool to the heatmap size, estimate the skeleton (by default twice: from the
+// shape and from its mirror image, averaged), keep its joints under the outer surface
+// (skeleton/joint_containment.h), map back. Times each stage.
 #include <functional>
 #include <string>
 
@@ -29,7 +30,13 @@ struct ExtractResult {
 /// (skeleton/joint_map_skeleton.h).
 using SkeletonEstimator = std::function<Skeleton(const ImageStack& profile, AssemblyTrace* trace)>;
 
-ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estimate);
+struct ExtractOptions {
+  /// Estimate a second time from the shape's mirror image (CanonicalFrame::mirror_canonical)
+  /// and average the two (skeleton/mirror_pass.h): twice the conversion and network time.
+  bool mirror_pass = true;
+};
+
+ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estimate, const ExtractOptions& options = {});
 
 /// How a point cloud becomes a SUPPLE image.
 enum class PointMethod {
@@ -40,6 +47,7 @@ enum class PointMethod {
 PointMethod parse_point_method(const std::string& name);
 
 /// The same for a point cloud (input coordinates); convert_ms includes the reconstruction.
-ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, const SkeletonEstimator& estimate);
+ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, const SkeletonEstimator& estimate,
+                               const ExtractOptions& options = {});
 
 }  // namespace supple

@@ -48,6 +48,25 @@ TEST(CanonicalFrame, InvariantToRigidMotionAndScale) {
   }
 }
 
+// The mirror image of the input (reflected along any principal axis, then moved) has the
+// mirror image of the canonical vertices: the frame the networks see for a mirrored shape.
+TEST(CanonicalFrame, MirroredInputGivesTheMirroredCanonicalShape) {
+  const Mesh m = asymmetric_blob();
+  const CanonicalFrame f = estimate_canonical_frame(m);
+  const Mesh c0 = to_canonical(m, f);
+  EXPECT_NEAR(f.mirror_normal().norm(), 1, 1e-12);
+  for (int axis = 0; axis < 3; ++axis) {
+    const Vec3 a = f.axes.col(axis);
+    Mesh mirrored = m;
+    for (Vec3& v : mirrored.vertices) v = v - 2 * (v - f.center).dot(a) * a + Vec3(3, -1, 2);
+    const Mesh c1 = to_canonical(mirrored, estimate_canonical_frame(mirrored));
+    double worst = 0;
+    for (std::size_t k = 0; k < m.num_vertices(); ++k)
+      worst = std::max(worst, (c1.vertices[k] - f.mirror_canonical(c0.vertices[k])).norm());
+    EXPECT_LT(worst, 1e-5) << "axis " << axis;
+  }
+}
+
 TEST(CanonicalFrame, PointCloudFramesAreInvariantToo) {
   const std::vector<Vec3> pts = asymmetric_blob().vertices;
   const CanonicalFrame f0 = estimate_canonical_frame(pts);

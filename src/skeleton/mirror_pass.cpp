@@ -1,0 +1,37 @@
+#include "skeleton/mirror_pass.h"
+
+#include "category/category_layout.h"
+
+namespace supple {
+
+Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second) {
+  const std::size_t n = first.joints.size();
+  if (second.joints.size() != n) return first;
+  for (std::size_t j = 0; j < n; ++j)
+    if (first.joints[j].name != second.joints[j].name) return first;
+  const auto index_of = [&](const std::string& name) {
+    for (std::size_t k = 0; k < n; ++k)
+      if (first.joints[k].name == name) return k;
+    return n;
+  };
+  Skeleton out = first;
+  for (std::size_t j = 0; j < n; ++j) {
+    std::size_t from = j;
+    const std::size_t m = index_of(mirrored_name(first.joints[j].name));
+    if (m < n && m != j) {
+      const auto d = [&](std::size_t a, std::size_t b) { return (first.joints[a].pos - second.joints[b].pos).norm(); };
+      if (d(j, m) + d(m, j) < d(j, j) + d(m, m)) from = m;
+    }
+    const Joint &a = first.joints[j], &b = second.joints[from];
+    if ((a.pos - b.pos).norm() < kMirrorPassAgreement) {
+      out.joints[j].pos = 0.5 * (a.pos + b.pos);
+      out.joints[j].confidence = 0.5 * (a.confidence + b.confidence);
+    } else if (b.confidence > a.confidence) {
+      out.joints[j].pos = b.pos;
+      out.joints[j].confidence = b.confidence;
+    }
+  }
+  return out;
+}
+
+}  // namespace supple

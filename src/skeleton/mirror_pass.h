@@ -1,0 +1,20 @@
+#pragma once
+// Test-time mirroring: a second estimate from the shape's mirror image (canonical frame:
+// CanonicalFrame::mirror_canonical, the same frame the mirrored input would get), brought back
+// and averaged with the first. Left and right are the networks' guess (training compares each
+// shape with its mirrored labelling too), so each left/right pair is matched before averaging.
+#include "core/skeleton.h"
+
+namespace supple {
+
+/// Estimates of a joint farther apart than this (canonical units) disagree: the more confident
+/// is kept instead of their average.
+constexpr double kMirrorPassAgreement = 0.05;
+
+/// The joint-wise average of `first` and `second` (the mirror pass, its joints already mapped
+/// back into the first's frame), confidences averaged. For each left/right pair (mirrored_name)
+/// the second's two joints are taken in the order nearer the first's. `first` unchanged when
+/// the two differ in joint count or names (a branch assembly may give other chain lengths).
+Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second);
+
+}  // namespace supple
