@@ -4,10 +4,10 @@
 # number of steps, then evaluated on 40 generated bodies (run seed 2024) and the real bodies.
 # Writes docs/ABLATIONS.md. A budget far below the shipped model's (10,000 steps); say so when
 # quoting it. Runs resume: an interrupted run continues where its last checkpoint left off.
-# Usage: STEPS=800 ABLATION_DIR=build/ablations bash scripts/ablations.sh
+# Usage: STEPS=800 ABLATION_DIR=build/ablations [SUPPLE=path/to/supple] bash scripts/ablations.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-supple=./build/supple
+supple=${SUPPLE:-./build/supple}
 steps=${STEPS:-800}
 dir=${ABLATION_DIR:-build/ablations}
 shared=../shared
@@ -16,6 +16,9 @@ variants=(
   "sigma2|--sigma 2|σ = 2 px (the shipped models' setting)"
   "sigma1|--sigma 1|σ = 1 px"
   "sigma4|--sigma 4|σ = 4 px"
+  "ray_inner|--profile innermost-ray|P'_r: innermost hit on each ray"
+  "lon_mean|--profile mean-longitude|P'_s: mean θ on each semicircle"
+  "lat_mean|--profile mean-latitude|P'_c: mean φ on each circle"
 )
 mkdir -p "$dir"
 rm -rf "$dir/real" && mkdir -p "$dir/real"

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(supple_tests
   category/category_layout_test.cpp
   geometry/canonical_frame_test.cpp
+  geometry/mirror_geometry_test.cpp
   heatmap/joint_heatmap_test.cpp
   geometry/point_grid_test.cpp
   geometry/surface_sampling_test.cpp

@@ -63,7 +63,7 @@ void run_eval(const EvalArgs& a) {
   const Category category = parse_category(a.category);
   const CategoryLayout layout = category_layout(category);
   torch::set_num_threads(1);  // as extract: results independent of thread counts
-  const SkeletonEstimator estimate = load_estimator(a.method, layout);
+  const Estimator estimate = load_estimator(a.method, layout);
   parse_point_method(a.method.points);  // a bad --points fails before any mesh is read
   std::vector<std::filesystem::path> meshes;
   for (const auto& m : collect_mesh_files({a.data}))

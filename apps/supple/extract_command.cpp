@@ -69,7 +69,7 @@ void add_pictures(AtomicOutput& out, const std::filesystem::path& dir, const Ext
 
 /// Extracts one mesh and commits its outputs atomically; returns the one-line report.
 std::string extract_one(const std::filesystem::path& input, const JobOutputs& o, const CategoryLayout& layout,
-                        const SkeletonEstimator& estimate, const MethodArgs& method) {
+                        const Estimator& estimate, const MethodArgs& method) {
   using clock = std::chrono::steady_clock;
   const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
   const auto t0 = clock::now();
@@ -128,7 +128,7 @@ std::vector<T> shard_slice(const std::vector<T>& items, const std::string& shard
   return std::vector<T>(items.begin() + lo, items.begin() + hi);
 }
 
-void run_batch(const ExtractArgs& a, const CategoryLayout& layout, const SkeletonEstimator& estimate,
+void run_batch(const ExtractArgs& a, const CategoryLayout& layout, const Estimator& estimate,
                const std::vector<std::filesystem::path>& files) {
   std::set<std::string> extras;
   for (std::stringstream in(a.also); in.good();) {
@@ -199,7 +199,7 @@ void run_extract(const ExtractArgs& a) {
   // the networks run single-threaded: a convolution's result depends on how its sums are split
   // across threads, and the skeleton must not depend on --threads or --jobs
   torch::set_num_threads(1);
-  const SkeletonEstimator estimate = load_estimator(a.method, layout);
+  const Estimator estimate = load_estimator(a.method, layout);
   if (!batch) {
     JobOutputs o{a.output, a.png, a.outputs, a.limits};
     std::cout << extract_one(inputs[0], o, layout, estimate, a.method) << "\n";

@@ -46,30 +46,39 @@ inline ShapeInput read_shape_input(const std::filesystem::path& path, const Inpu
   return in;
 }
 
+/// Loaded networks: the estimator that owns them and the SUPPLE variant they take.
+struct Estimator {
+  SkeletonEstimator estimate;
+  ProfileVariant profile = ProfileVariant::standard;
+};
+
 /// The skeleton of either kind of input; point clouds by the method of --points.
-inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a, const SkeletonEstimator& estimate) {
+inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a, const Estimator& e) {
   ExtractOptions o;
   o.mirror_pass = !a.single_pass;
-  return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), estimate, o) : extract_skeleton(in.mesh, estimate, o);
+  o.profile = e.profile;
+  return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), e.estimate, o)
+                   : extract_skeleton(in.mesh, e.estimate, o);
 }
 
-/// Loads the chosen networks (InputError for a missing model file) and returns the estimator
-/// that owns them.
-inline SkeletonEstimator load_estimator(const MethodArgs& a, const CategoryLayout& layout) {
+/// Loads the chosen networks (InputError for a missing model file).
+inline Estimator load_estimator(const MethodArgs& a, const CategoryLayout& layout) {
   const std::filesystem::path dir = std::filesystem::path(a.models) / category_name(layout.category);
   if (a.method == "joints") {
     auto net = std::make_shared<nn::TorchJointNetwork>(dir, layout);
-    return [net, layout](const ImageStack& profile, AssemblyTrace* trace) {
-      return skeleton_from_joint_maps(net->joint_maps(profile), layout, trace);
-    };
+    return {[net, layout](const ImageStack& profile, AssemblyTrace* trace) {
+              return skeleton_from_joint_maps(net->joint_maps(profile), layout, trace);
+            },
+            net->profile_variant()};
   }
   if (a.method != "branches") throw InvalidArgument("unknown method '" + a.method + "' (expected joints or branches)");
   AssemblyOptions options;
   options.counts = parse_joint_count_rule(a.counts);
   auto nets = std::make_shared<nn::TorchAssemblyNetworks>(dir, std::filesystem::path(a.models) / "eraser", layout);
-  return [nets, layout, options](const ImageStack& profile, AssemblyTrace* trace) {
-    return assemble_skeleton(profile, layout, *nets, options, trace);
-  };
+  return {[nets, layout, options](const ImageStack& profile, AssemblyTrace* trace) {
+            return assemble_skeleton(profile, layout, *nets, options, trace);
+          },
+          ProfileVariant::standard};
 }
 
 }  // namespace supple::cli

@@ -11,6 +11,7 @@ namespace supple::cli {
 void add_train_command(CLI::App& app) {
   auto o = std::make_shared<TrainOptions>();
   auto category = std::make_shared<std::string>();
+  auto profile = std::make_shared<std::string>("standard");
   CLI::App* cmd = app.add_subcommand("train", "train a SUPPLE module on generated shapes (CPU, or CUDA when present)");
   cmd->add_option("--category", *category, "body | hand | quadruped")->required();
   cmd->add_option("--module", o->module, "locnet | eraser | filter | mounter | joints");
@@ -22,6 +23,8 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1000.0));
   cmd->add_option("--seed", o->seed, "run seed of the training shapes");
   cmd->add_option("--sigma", o->sigma, "target Gaussians' standard deviation, heatmap pixels (128^2)")->check(CLI::Range(0.25, 16.0));
+  cmd->add_option("--profile", *profile,
+                  "SUPPLE variant of the inputs (ablations): standard | innermost-ray | mean-longitude | mean-latitude");
   cmd->add_option("--validate-every", o->validate_every, "steps between validations")->check(CLI::PositiveNumber);
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")->check(CLI::PositiveNumber);
   cmd->add_option("--validation-shapes", o->validation_shapes, "size of the fixed validation set")->check(CLI::Range(1, 10000));
@@ -30,8 +33,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_flag("--resume", o->resume, "continue from the checkpoint in the output directory");
   cmd->add_flag("-q,--quiet", [o](std::int64_t) { o->progress = false; }, "no progress bar");
   cmd->add_option("-o,--output", o->output, "model directory")->required();
-  cmd->callback([o, category] {
+  cmd->callback([o, category, profile] {
     o->category = parse_category(*category);
+    o->profile = parse_profile_variant(*profile);
     // Keep freed tensor memory in the heap. By default glibc maps every block over 32 MiB
     // afresh, and the kernel zero-fills its pages again on every step (one batch of quadruped
     // targets is 52 MB): steps of the quadruped joints module ran 3.5x slower that way.

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "core/mesh.h"
+#include "geometry/mirror_geometry.h"
 
 namespace supple {
 
@@ -41,11 +42,9 @@ struct CanonicalFrame {
   /// canonical vertices are the canonical vertices reflected across the plane through the origin
   /// normal to this (mirror_canonical).
   Vec3 mirror_normal() const { return rotation() * axes.col(2); }
-  /// A canonical point's mirror image: q - 2 (q . n) n with n = mirror_normal(). Its own inverse.
-  Vec3 mirror_canonical(const Vec3& q) const {
-    const Vec3 n = mirror_normal();
-    return q - 2 * q.dot(n) * n;
-  }
+  /// A canonical point's mirror image across the plane through the origin normal to
+  /// mirror_normal(). Its own inverse.
+  Vec3 mirror_canonical(const Vec3& q) const { return reflect_across_plane(q, Vec3::Zero(), mirror_normal()); }
 };
 
 /// The matrix Lambda of paper Eqn. 5 (a proper rotation; Lambda * e_x = (1,1,1)/sqrt(3)).

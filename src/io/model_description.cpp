@@ -41,6 +41,10 @@ ModelDescription parse_model_description(const std::string& text, const std::str
       throw InputError(name, "\"step\" must be a non-negative integer");
     d.step = j["step"].get<std::int64_t>();
   }
+  if (j.contains("profile")) {
+    if (!j["profile"].is_string()) throw InputError(name, "\"profile\" must be a string");
+    d.profile = j["profile"].get<std::string>();
+  }
   return d;
 }
 

@@ -15,6 +15,9 @@ struct ModelDescription {
   int out_channels = 3;
   std::vector<int> widths;  ///< 6 entries, each in [1, kMaxModelWidth]
   std::int64_t step = 0;    ///< optimisation steps trained (0 when absent)
+  /// The SUPPLE variant the inputs were converted with (profile/spherical_profile.h,
+  /// profile_variant_name); "standard" when absent.
+  std::string profile = "standard";
 };
 
 constexpr int kMaxModelWidth = 1024;     ///< widest layer a model file may ask for
@@ -22,7 +25,7 @@ constexpr int kMaxModelChannels = 4096;  ///< most input or output channels
 
 /// Throws InputError naming the file for: a missing file, invalid JSON, missing or mistyped
 /// fields, widths that are not 6 integers in [1, kMaxModelWidth], channels outside
-/// [1, kMaxModelChannels], a negative step.
+/// [1, kMaxModelChannels], a negative step, a "profile" that is not a string.
 ModelDescription read_model_description(const std::filesystem::path& path);
 
 /// The same from JSON text; `name` is used in error messages.

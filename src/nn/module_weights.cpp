@@ -1,6 +1,5 @@
 #include "nn/module_weights.h"
 
-#include <algorithm>
 #include <map>
 
 #include "core/errors.h"
@@ -40,18 +39,18 @@ void save_module_weights(const torch::nn::Module& module, const std::filesystem:
 void load_module_weights(torch::nn::Module& module, const std::filesystem::path& path) {
   const std::vector<NamedArray> arrays = read_weight_file(path);
   std::map<std::string, torch::Tensor> tensors = named_tensors(module);
+  // every check before the first copy: a file that does not fit leaves the module as it was
+  std::map<std::string, const NamedArray*> by_name;
   for (const NamedArray& a : arrays) {
     const auto it = tensors.find(a.name);
     if (it == tensors.end()) throw InputError(path.string(), "holds tensor \"" + a.name + "\" the model lacks");
     if (it->second.sizes() != torch::IntArrayRef(a.shape))
       throw InputError(path.string(), "tensor \"" + a.name + "\" has another shape than the model's");
+    by_name[a.name] = &a;
   }
-  for (const auto& [name, t] : tensors) {
-    const auto it = std::find_if(arrays.begin(), arrays.end(), [&](const NamedArray& a) { return a.name == name; });
-    if (it == arrays.end()) throw InputError(path.string(), "lacks the model's tensor \"" + name + "\"");
-    torch::Tensor target = t;
-    copy_into(target, *it);
-  }
+  for (const auto& [name, t] : tensors)
+    if (!by_name.count(name)) throw InputError(path.string(), "lacks the model's tensor \"" + name + "\"");
+  for (auto& [name, t] : tensors) copy_into(t, *by_name.at(name));
 }
 
 int copy_matching_weights(torch::nn::Module& module, const std::filesystem::path& path) {

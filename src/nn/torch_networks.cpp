@@ -11,13 +11,21 @@ namespace supple::nn {
 
 namespace {
 
-Backbone load_module(const std::filesystem::path& dir, const std::string& name, int in, int out) {
+/// Loads <name>.safetensors with its description; `profile` receives the SUPPLE variant it was
+/// trained on.
+Backbone load_module(const std::filesystem::path& dir, const std::string& name, int in, int out,
+                     ProfileVariant& profile) {
   const auto weights = dir / (name + ".safetensors"), arch = dir / (name + ".json");
   if (!std::filesystem::exists(weights)) throw InputError(weights.string(), "model file not found (train it with `supple train`)");
   const ModelDescription d = read_model_description(arch);
   if (d.in_channels != in || d.out_channels != out)
     throw InputError(arch.string(), "model has " + std::to_string(d.in_channels) + " -> " + std::to_string(d.out_channels) +
                                         " channels, expected " + std::to_string(in) + " -> " + std::to_string(out));
+  try {
+    profile = parse_profile_variant(d.profile);
+  } catch (const InvalidArgument& e) {
+    throw InputError(arch.string(), e.what());
+  }
   BackboneOptions o;
   o.in_channels = d.in_channels;
   o.out_channels = d.out_channels;
@@ -76,10 +84,18 @@ TorchAssemblyNetworks::TorchAssemblyNetworks(const std::filesystem::path& dir, c
                                              const CategoryLayout& layout)
     : impl_(std::make_unique<Impl>()) {
   const int B = layout.num_branches();
-  impl_->locnet = load_module(dir, "locnet", 3, 3 * B);
-  impl_->filter = load_module(dir, "filter", 9, 3);
-  impl_->mounter = load_module(dir, "mounter", 3 * B, 3);
-  impl_->eraser = load_module(eraser_dir, "eraser", 6, 3);
+  const auto load = [](const std::filesystem::path& d, const std::string& name, int in, int out) {
+    ProfileVariant profile;
+    Backbone m = load_module(d, name, in, out, profile);
+    if (profile != ProfileVariant::standard)
+      throw InputError((d / (name + ".json")).string(), std::string("trained on the ") + profile_variant_name(profile) +
+                                                            " SUPPLE variant; the branch method takes standard images only");
+    return m;
+  };
+  impl_->locnet = load(dir, "locnet", 3, 3 * B);
+  impl_->filter = load(dir, "filter", 9, 3);
+  impl_->mounter = load(dir, "mounter", 3 * B, 3);
+  impl_->eraser = load(eraser_dir, "eraser", 6, 3);
   for (Backbone* m : {&impl_->locnet, &impl_->filter, &impl_->mounter, &impl_->eraser}) (*m)->to(impl_->device);
 }
 
@@ -112,16 +128,19 @@ namespace supple::nn {
 
 struct TorchJointNetwork::Impl : ModuleRunner {
   Backbone joints{nullptr};
+  ProfileVariant profile = ProfileVariant::standard;
 };
 
 TorchJointNetwork::TorchJointNetwork(const std::filesystem::path& dir, const CategoryLayout& layout)
     : impl_(std::make_unique<Impl>()) {
-  impl_->joints = load_module(dir, "joints", 3, 3 * layout.num_joints());
+  impl_->joints = load_module(dir, "joints", 3, 3 * layout.num_joints(), impl_->profile);
   impl_->joints->to(impl_->device);
 }
 
 TorchJointNetwork::~TorchJointNetwork() = default;
 
 ImageStack TorchJointNetwork::joint_maps(const ImageStack& profile) { return impl_->run(impl_->joints, {{&profile}})[0]; }
+
+ProfileVariant TorchJointNetwork::profile_variant() const { return impl_->profile; }
 
 }  // namespace supple::nn

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "category/category_layout.h"
+#include "profile/spherical_profile.h"
 #include "skeleton/skeleton_assembly.h"
 
 namespace supple::nn {
@@ -13,7 +14,8 @@ namespace supple::nn {
 class TorchAssemblyNetworks : public AssemblyNetworks {
  public:
   /// category_dir holds locnet, filter and mounter; eraser_dir holds the universal eraser.
-  /// Throws InputError naming the first missing or unreadable model file.
+  /// Throws InputError naming the first missing or unreadable model file, or one trained on a
+  /// SUPPLE variant other than the standard one.
   TorchAssemblyNetworks(const std::filesystem::path& category_dir, const std::filesystem::path& eraser_dir,
                         const CategoryLayout& layout);
   ~TorchAssemblyNetworks() override;
@@ -36,6 +38,8 @@ class TorchJointNetwork {
   TorchJointNetwork(const std::filesystem::path& category_dir, const CategoryLayout& layout);
   ~TorchJointNetwork();
   ImageStack joint_maps(const ImageStack& profile);
+  /// The SUPPLE variant the module was trained on: its inputs must be converted the same way.
+  ProfileVariant profile_variant() const;
 
  private:
   struct Impl;

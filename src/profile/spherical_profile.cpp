@@ -16,17 +16,12 @@ namespace supple {
 
 namespace {
 
-using detail::LatitudeBest;
-using detail::LongitudeBest;
 
 constexpr double kPi = M_PI;
 constexpr double kTwoPi = 2 * M_PI;
 // Culling margin in radians; larger than the error of the approximations below (< 1e-4).
 constexpr double kPad = 2e-3;
 constexpr std::size_t kGrain = 2048;  // triangles per task
-// A segment is skipped only when its bound is worse than a pixel's kept value by more than this
-// (canonical units; the rounding of the bounds is below 1e-15).
-constexpr double kSkipMargin = 1e-12;
 
 /// atan2 to within 1e-5 rad, for culling only.
 inline double approx_atan2(double y, double x) {
@@ -179,19 +174,23 @@ std::vector<Acc> reduce_over_faces(const Mesh& mesh, std::size_t pixels, Body&& 
   return out;
 }
 
-/// What one azimuth half-plane keeps per pixel: the ray channel's farthest hit t along the ray
-/// of each polar angle, and the longitude channel's best intersection on the semicircle of each
-/// radius. Both channels cut triangles with the same half-planes, so one pass serves both.
+/// What one azimuth half-plane keeps per pixel: the ray channel's hit along the ray of each
+/// polar angle, and the longitude channel's intersection on the semicircle of each radius (the
+/// keepers of profile/curve_intersection.h). Both channels cut triangles with the same
+/// half-planes, so one pass serves both.
+template <class Ray, class Lon>
 struct AzimuthalBest {
-  double t = 0;
-  LongitudeBest lon;
+  Ray ray;
+  Lon lon;
 };
 
 /// P_r into ray_out ([rows = azimuths, cols = polar angles]) and/or P_s into lon_out ([rows =
 /// radii, cols = azimuths]); either may be null. Both at once needs rows == cols (one azimuth
 /// per row of P_r and per column of P_s). Accumulators are laid out by azimuth: [azimuth][polar
 /// angle or radius].
+template <class Ray, class Lon>
 void azimuthal_channels(const Mesh& mesh, int rows, int cols, float* ray_out, float* lon_out) {
+  using Best = AzimuthalBest<Ray, Lon>;
   SUPPLE_CHECK(!(ray_out && lon_out) || rows == cols, "azimuthal_channels: P_r and P_s together need a square image");
   const int azimuths = ray_out ? rows : cols, along = ray_out ? cols : rows;
   const AzimuthTables az(azimuths);
@@ -199,9 +198,9 @@ void azimuthal_channels(const Mesh& mesh, int rows, int cols, float* ray_out, fl
   for (int j = 0; j < cols; ++j) st[j] = std::sin(pixel_center(j, cols, kPi)), ct[j] = std::cos(pixel_center(j, cols, kPi));
   const VertexAzimuths va(mesh);
   const double per_theta = cols / kPi;
-  auto best = reduce_over_faces<AzimuthalBest>(
+  auto best = reduce_over_faces<Best>(
       mesh, std::size_t(azimuths) * along,
-      [&](std::size_t f, std::vector<AzimuthalBest>& acc) {
+      [&](std::size_t f, std::vector<Best>& acc) {
         const auto c = mesh.corners(f);
         // no point of the triangle lies farther from the origin than its farthest corner (the
         // rounding of the hit's t is far below the 1e-9 margin)
@@ -209,7 +208,7 @@ void azimuthal_channels(const Mesh& mesh, int rows, int cols, float* ray_out, fl
         for_each_azimuth(va.of(mesh.faces[f]), azimuths, [&](int k) {
           Vec2 p, q;
           if (!halfplane_segment(c, az.c[k], az.s[k], p, q)) return;
-          AzimuthalBest* line = acc.data() + std::size_t(k) * along;
+          Best* line = acc.data() + std::size_t(k) * along;
           const Vec2 e = q - p;
           if (ray_out) {
             const double ap = approx_atan2(p.x(), p.y()), aq = approx_atan2(q.x(), q.y());
@@ -219,13 +218,13 @@ void azimuthal_channels(const Mesh& mesh, int rows, int cols, float* ray_out, fl
             j1 = std::min(j1, cols - 1);
             const double pe = p.x() * e.y() - p.y() * e.x();
             for (int j = j0; j <= j1; ++j) {
-              double& kept = line[j].t;
-              if (!(tmax > kept)) continue;  // a hit here is no farther out than the kept one
+              Ray& kept = line[j].ray;
+              if (!kept.may_improve(tmax)) continue;
               // ray direction in (r, z): (sin theta, cos theta); solve t * dir = p + u * e
               const double denom = st[j] * e.y() - ct[j] * e.x();
               if (denom == 0) continue;
               const double t = pe / denom, u = (p.x() * ct[j] - p.y() * st[j]) / denom;
-              if (u >= 0 && u <= 1 && t >= 0 && t > kept) kept = t;
+              if (u >= 0 && u <= 1 && t >= 0) kept.offer(t);
             }
           }
           if (lon_out) {
@@ -240,8 +239,8 @@ void azimuthal_channels(const Mesh& mesh, int rows, int cols, float* ray_out, fl
             // the smallest |z| on the segment: nothing in a pixel that keeps a smaller one can win
             const double zmin = p.y() * q.y() <= 0 ? 0.0 : std::min(std::abs(p.y()), std::abs(q.y()));
             for (int i = i0; i <= i1; ++i) {
-              LongitudeBest& kept = line[i].lon;
-              if (zmin > std::abs(kept.z) + kSkipMargin) continue;
+              Lon& kept = line[i].lon;
+              if (!kept.may_improve(zmin)) continue;
               const double rho = pixel_center(i, rows, 1.0);
               double u[2];
               const int n = detail::circle_segment(p, e, rho * rho, u);
@@ -253,15 +252,15 @@ void azimuthal_channels(const Mesh& mesh, int rows, int cols, float* ray_out, fl
           }
         });
       },
-      [](AzimuthalBest& a, const AzimuthalBest& b) {
-        a.t = std::max(a.t, b.t);
+      [](Best& a, const Best& b) {
+        a.ray.merge(b.ray);
         a.lon.merge(b.lon);
       });
   for (int k = 0; k < azimuths; ++k)
     for (int m = 0; m < along; ++m) {
-      const AzimuthalBest& b = best[std::size_t(k) * along + m];
-      if (ray_out) ray_out[std::size_t(k) * cols + m] = float(b.t);
-      if (lon_out) lon_out[std::size_t(m) * cols + k] = detail::longitude_value(b.lon);
+      const Best& b = best[std::size_t(k) * along + m];
+      if (ray_out) ray_out[std::size_t(k) * cols + m] = b.ray.value();
+      if (lon_out) lon_out[std::size_t(m) * cols + k] = b.lon.value();
     }
 }
 
@@ -298,15 +297,16 @@ struct HeightSortedTriangle {
   }
 };
 
+template <class Lat>
 void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
   std::vector<double> st(rows), ct(rows);
   for (int i = 0; i < rows; ++i) st[i] = std::sin(pixel_center(i, rows, kPi)), ct[i] = std::cos(pixel_center(i, rows, kPi));
   std::vector<double> inv_rho(cols);
   for (int j = 0; j < cols; ++j) inv_rho[j] = 1.0 / pixel_center(j, cols, 1.0);
   const LatitudeRows latitude_rows(ct);
-  auto best = reduce_over_faces<LatitudeBest>(
+  auto best = reduce_over_faces<Lat>(
       mesh, std::size_t(rows) * cols,
-      [&](std::size_t f, std::vector<LatitudeBest>& acc) {
+      [&](std::size_t f, std::vector<Lat>& acc) {
         const auto c = mesh.corners(f);
         const HeightSortedTriangle tri(c);
         const double dmin = closest_point_on_triangle(Vec3::Zero(), c[0], c[1], c[2]).norm();
@@ -326,12 +326,12 @@ void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
             // every point of the triangle, and of its cut, has x >= the smallest corner's or the
             // cut's smaller end's (to rounding, far below the margin): nothing here can beat a
             // kept x below them
-            LatitudeBest& kept = acc[std::size_t(i) * cols + j];
-            if (xmin > kept.x + kSkipMargin) continue;
+            Lat& kept = acc[std::size_t(i) * cols + j];
+            if (!kept.may_improve(xmin)) continue;
             const double radius = rho * st[i];
             Vec2 p, q;
             if (!tri.cut(rho * ct[i], p, q)) continue;
-            if (std::min(p.x(), q.x()) > kept.x + kSkipMargin) continue;
+            if (!kept.may_improve(std::min(p.x(), q.x()))) continue;
             const Vec2 e = q - p;
             double u[2];
             const int n = detail::circle_segment(p, e, radius * radius, u);
@@ -342,11 +342,45 @@ void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
           }
         }
       },
-      [](LatitudeBest& a, const LatitudeBest& b) { a.merge(b); });
-  for (std::size_t k = 0; k < best.size(); ++k) out[k] = detail::latitude_value(best[k]);
+      [](Lat& a, const Lat& b) { a.merge(b); });
+  for (std::size_t k = 0; k < best.size(); ++k) out[k] = best[k].value();
+}
+
+/// P_r and/or P_s (either output may be null) with the variant's keepers.
+void azimuthal_channels(const Mesh& mesh, const ProfileOptions& o, float* ray_out, float* lon_out) {
+  using namespace detail;
+  switch (o.variant) {
+    case ProfileVariant::innermost_ray:
+      return azimuthal_channels<RayInnermost, LongitudeBest>(mesh, o.rows, o.cols, ray_out, lon_out);
+    case ProfileVariant::mean_longitude:
+      return azimuthal_channels<RayOutermost, LongitudeMean>(mesh, o.rows, o.cols, ray_out, lon_out);
+    default: return azimuthal_channels<RayOutermost, LongitudeBest>(mesh, o.rows, o.cols, ray_out, lon_out);
+  }
+}
+
+void latitude_channel(const Mesh& mesh, const ProfileOptions& o, float* out) {
+  if (o.variant == ProfileVariant::mean_latitude) latitude_channel<detail::LatitudeMean>(mesh, o.rows, o.cols, out);
+  else latitude_channel<detail::LatitudeBest>(mesh, o.rows, o.cols, out);
 }
 
 }  // namespace
+
+ProfileVariant parse_profile_variant(const std::string& name) {
+  for (ProfileVariant v : {ProfileVariant::standard, ProfileVariant::innermost_ray, ProfileVariant::mean_longitude,
+                           ProfileVariant::mean_latitude})
+    if (name == profile_variant_name(v)) return v;
+  throw InvalidArgument("unknown profile variant '" + name +
+                        "' (expected standard, innermost-ray, mean-longitude or mean-latitude)");
+}
+
+const char* profile_variant_name(ProfileVariant v) {
+  switch (v) {
+    case ProfileVariant::innermost_ray: return "innermost-ray";
+    case ProfileVariant::mean_longitude: return "mean-longitude";
+    case ProfileVariant::mean_latitude: return "mean-latitude";
+    default: return "standard";
+  }
+}
 
 void convert_channel(const Mesh& canonical, ProfileChannel channel, const ProfileOptions& options, ImageStack& out) {
   SUPPLE_CHECK(options.rows > 0 && options.cols > 0, "convert_channel: image size must be positive");
@@ -357,13 +391,13 @@ void convert_channel(const Mesh& canonical, ProfileChannel channel, const Profil
       SUPPLE_CHECK(v >= 0 && std::size_t(v) < canonical.num_vertices(), "convert_channel: face index out of range");
   float* dst = out.channel(int(channel));
   if (options.method == ProfileMethod::brute_force) {
-    convert_channel_brute_force(canonical, channel, options.rows, options.cols, dst);
+    convert_channel_brute_force(canonical, channel, options.rows, options.cols, dst, options.variant);
     return;
   }
   switch (channel) {
-    case ProfileChannel::ray: azimuthal_channels(canonical, options.rows, options.cols, dst, nullptr); break;
-    case ProfileChannel::longitude: azimuthal_channels(canonical, options.rows, options.cols, nullptr, dst); break;
-    case ProfileChannel::latitude: latitude_channel(canonical, options.rows, options.cols, dst); break;
+    case ProfileChannel::ray: azimuthal_channels(canonical, options, dst, nullptr); break;
+    case ProfileChannel::longitude: azimuthal_channels(canonical, options, nullptr, dst); break;
+    case ProfileChannel::latitude: latitude_channel(canonical, options, dst); break;
   }
 }
 
@@ -372,7 +406,7 @@ ImageStack convert_to_profile(const Mesh& canonical, const ProfileOptions& optio
   if (options.method == ProfileMethod::scan_conversion && options.rows == options.cols) {
     // P_r and P_s in one pass over the azimuth half-planes, then P_c
     convert_channel(canonical, ProfileChannel::latitude, options, out);
-    azimuthal_channels(canonical, options.rows, options.cols, out.channel(int(ProfileChannel::ray)),
+    azimuthal_channels(canonical, options, out.channel(int(ProfileChannel::ray)),
                        out.channel(int(ProfileChannel::longitude)));
     return out;
   }

@@ -7,6 +7,8 @@
 // curve-triangle intersections. Curves lying in a triangle's plane, and curves that only touch a
 // triangle at a single point, do not count (a measure-zero set). Ties break toward the smaller
 // coordinate, so the result is the same for any thread count.
+#include <string>
+
 #include "core/image_stack.h"
 #include "core/mesh.h"
 #include "profile/profile_grid.h"
@@ -18,10 +20,24 @@ enum class ProfileMethod {
   brute_force,      ///< every pixel against every triangle (reference for tests and benchmarks)
 };
 
+/// What a pixel records (paper 5.4, Table 5 rows 1-3): the SUPPLE definition, or one channel
+/// changed for the ablations. Every other channel stays as defined.
+enum class ProfileVariant {
+  standard,        ///< P_r outermost rho, P_s theta nearest pi/2, P_c phi nearest pi
+  innermost_ray,   ///< P'_r: rho of the innermost hit on the ray
+  mean_longitude,  ///< P'_s: mean theta / pi of all intersections on the semicircle
+  mean_latitude,   ///< P'_c: mean phi / (2 pi) of all intersections on the circle
+};
+/// "standard" | "innermost-ray" | "mean-longitude" | "mean-latitude"; throws InvalidArgument
+/// naming the accepted values.
+ProfileVariant parse_profile_variant(const std::string& name);
+const char* profile_variant_name(ProfileVariant v);
+
 struct ProfileOptions {
   int rows = 256;  ///< Ha
   int cols = 256;  ///< Wa
   ProfileMethod method = ProfileMethod::scan_conversion;
+  ProfileVariant variant = ProfileVariant::standard;
 };
 
 /// All three channels. Multi-threaded with TBB (uses the calling arena's threads).

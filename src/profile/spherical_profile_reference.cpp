@@ -22,19 +22,22 @@ double ray_triangle(const Vec3& dir, const Vec3& a, const Vec3& b, const Vec3& c
   return e2.dot(qv) / det;
 }
 
+template <class Keep>
 float ray_pixel(const Mesh& m, double theta, double phi) {
   const Vec3 dir = to_cartesian({1.0, theta, phi});
-  double best = 0;
+  Keep best;
   for (std::size_t f = 0; f < m.num_faces(); ++f) {
     const auto c = m.corners(f);
-    best = std::max(best, ray_triangle(dir, c[0], c[1], c[2]));
+    const double t = ray_triangle(dir, c[0], c[1], c[2]);
+    if (t >= 0) best.offer(t);
   }
-  return float(best);
+  return best.value();
 }
 
+template <class Keep>
 float longitude_pixel(const Mesh& m, double rho, double phi) {
   const double cs = std::cos(phi), sn = std::sin(phi);
-  detail::LongitudeBest best;
+  Keep best;
   for (std::size_t f = 0; f < m.num_faces(); ++f) {
     const auto c = m.corners(f);
     double sd[3], rr[3], zz[3];
@@ -54,12 +57,13 @@ float longitude_pixel(const Mesh& m, double rho, double phi) {
       best.offer(x.y(), x.x());
     }
   }
-  return detail::longitude_value(best);
+  return best.value();
 }
 
+template <class Keep>
 float latitude_pixel(const Mesh& m, double theta, double rho) {
   const double h = rho * std::cos(theta), radius = rho * std::sin(theta);
-  detail::LatitudeBest best;
+  Keep best;
   for (std::size_t f = 0; f < m.num_faces(); ++f) {
     const auto c = m.corners(f);
     const double sd[3] = {c[0].z() - h, c[1].z() - h, c[2].z() - h};
@@ -74,25 +78,36 @@ float latitude_pixel(const Mesh& m, double theta, double rho) {
       best.offer(x.x(), x.y());
     }
   }
-  return detail::latitude_value(best);
+  return best.value();
 }
 
 }  // namespace
 
-void convert_channel_brute_force(const Mesh& m, ProfileChannel channel, int rows, int cols, float* out) {
+void convert_channel_brute_force(const Mesh& m, ProfileChannel channel, int rows, int cols, float* out,
+                                 ProfileVariant variant) {
+  const bool inner = variant == ProfileVariant::innermost_ray, lon_mean = variant == ProfileVariant::mean_longitude,
+             lat_mean = variant == ProfileVariant::mean_latitude;
   tbb::parallel_for(0, rows, [&](int i) {
     for (int j = 0; j < cols; ++j) {
       float& v = out[std::size_t(i) * cols + j];
       switch (channel) {
-        case ProfileChannel::ray:
-          v = ray_pixel(m, pixel_center(j, cols, M_PI), pixel_center(i, rows, 2 * M_PI));
+        case ProfileChannel::ray: {
+          const double theta = pixel_center(j, cols, M_PI), phi = pixel_center(i, rows, 2 * M_PI);
+          v = inner ? ray_pixel<detail::RayInnermost>(m, theta, phi) : ray_pixel<detail::RayOutermost>(m, theta, phi);
           break;
-        case ProfileChannel::longitude:
-          v = longitude_pixel(m, pixel_center(i, rows, 1.0), pixel_center(j, cols, 2 * M_PI));
+        }
+        case ProfileChannel::longitude: {
+          const double rho = pixel_center(i, rows, 1.0), phi = pixel_center(j, cols, 2 * M_PI);
+          v = lon_mean ? longitude_pixel<detail::LongitudeMean>(m, rho, phi)
+                       : longitude_pixel<detail::LongitudeBest>(m, rho, phi);
           break;
-        case ProfileChannel::latitude:
-          v = latitude_pixel(m, pixel_center(i, rows, M_PI), pixel_center(j, cols, 1.0));
+        }
+        case ProfileChannel::latitude: {
+          const double theta = pixel_center(i, rows, M_PI), rho = pixel_center(j, cols, 1.0);
+          v = lat_mean ? latitude_pixel<detail::LatitudeMean>(m, theta, rho)
+                       : latitude_pixel<detail::LatitudeBest>(m, theta, rho);
           break;
+        }
       }
     }
   });

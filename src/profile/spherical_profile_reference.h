@@ -4,10 +4,13 @@
 // The ray channel uses an independent Moller-Trumbore ray-triangle test.
 #include "core/mesh.h"
 #include "profile/profile_grid.h"
+#include "profile/spherical_profile.h"
 
 namespace supple {
 
 /// Writes channel `channel` ([rows, cols]) of the canonical mesh into out.
-void convert_channel_brute_force(const Mesh& canonical, ProfileChannel channel, int rows, int cols, float* out);
+/// `variant` as in spherical_profile.h (ProfileVariant).
+void convert_channel_brute_force(const Mesh& canonical, ProfileChannel channel, int rows, int cols, float* out,
+                                 ProfileVariant variant = ProfileVariant::standard);
 
 }  // namespace supple

@@ -18,9 +18,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-/// The networks' part, once r.frame and r.profile are set; `full` is the unpooled profile and
-/// `mirrored` the mirror image's (null: no mirror pass).
-void assemble(ExtractResult& r, const ImageStack& full, const ImageStack* mirrored, const SkeletonEstimator& estimate) {
+/// The networks' part, once r.frame and r.profile are set; `full` is the unpooled profile,
+/// `mirrored` the mirror image's (null: no mirror pass) and `outer` holds the standard ray
+/// channel (the outer surface the joints are kept under).
+void assemble(ExtractResult& r, const ImageStack& full, const ImageStack* mirrored, const ImageStack& outer,
+              const SkeletonEstimator& estimate) {
   const auto t1 = Clock::now();
   r.canonical = estimate(r.profile, &r.trace);
   if (mirrored) {
@@ -29,7 +31,7 @@ void assemble(ExtractResult& r, const ImageStack& full, const ImageStack* mirror
     for (Joint& j : second.joints) j.pos = r.frame.mirror_canonical(j.pos);
     r.canonical = average_with_mirror_pass(r.canonical, second);
   }
-  keep_joints_under_outer_surface(r.canonical, full);
+  keep_joints_under_outer_surface(r.canonical, outer);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);
   r.embed_ms = ms_since(t1);
@@ -53,6 +55,9 @@ ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, cons
     r.convert_ms += rebuild_ms;
     return r;
   }
+  if (options.profile != ProfileVariant::standard)
+    throw InvalidArgument(std::string("point clouds are splatted into standard SUPPLE images; these networks take the ") +
+                          profile_variant_name(options.profile) + " variant");
   const auto t0 = Clock::now();
   ExtractResult r;
   r.frame = estimate_canonical_frame(cloud.points);
@@ -67,7 +72,7 @@ ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, cons
     mirrored = splat_points(canonical);
   }
   r.convert_ms = ms_since(t0);
-  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, estimate);
+  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, full, estimate);
   return r;
 }
 
@@ -76,15 +81,22 @@ ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estima
   ExtractResult r;
   r.frame = estimate_canonical_frame(mesh);
   Mesh canonical = to_canonical(mesh, r.frame);
-  const ImageStack full = convert_to_profile(canonical);
+  ProfileOptions po;
+  po.variant = options.profile;
+  const ImageStack full = convert_to_profile(canonical, po);
+  ImageStack outer;  // the innermost-ray variant replaces the ray channel the joints are kept under
+  if (po.variant == ProfileVariant::innermost_ray) {
+    outer = ImageStack(3, po.rows, po.cols);
+    convert_channel(canonical, ProfileChannel::ray, ProfileOptions{}, outer);
+  }
   r.profile = average_pool(full, 2);
   ImageStack mirrored;
   if (options.mirror_pass) {
     for (Vec3& v : canonical.vertices) v = r.frame.mirror_canonical(v);
-    mirrored = convert_to_profile(canonical);
+    mirrored = convert_to_profile(canonical, po);
   }
   r.convert_ms = ms_since(t0);
-  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, estimate);
+  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, outer.data.empty() ? full : outer, estimate);
   return r;
 }
 

@@ -11,6 +11,7 @@
 #include "core/point_cloud.h"
 #include "core/skeleton.h"
 #include "geometry/canonical_frame.h"
+#include "profile/spherical_profile.h"
 #include "skeleton/skeleton_assembly.h"
 
 namespace supple {
@@ -34,6 +35,9 @@ struct ExtractOptions {
   /// Estimate a second time from the shape's mirror image (CanonicalFrame::mirror_canonical)
   /// and average the two (skeleton/mirror_pass.h): twice the conversion and network time.
   bool mirror_pass = true;
+  /// How the mesh is converted: the variant the networks were trained on (point clouds are
+  /// splatted into standard images only).
+  ProfileVariant profile = ProfileVariant::standard;
 };
 
 ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estimate, const ExtractOptions& options = {});

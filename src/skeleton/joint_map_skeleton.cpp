@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/errors.h"
+#include "geometry/mirror_geometry.h"
 #include "heatmap/joint_heatmap.h"
 
 namespace supple {
@@ -40,8 +41,8 @@ std::optional<PairSides> pair_sides(const CategoryLayout& layout, const std::vec
 /// The more confident joint of the pair and its mirror image, each on the side it is nearer.
 void mirror_more_confident(const PairSides& s, int j, int m, std::vector<ParsedJoint>& parsed) {
   const Vec3 x = position(parsed, parsed[j].confidence >= parsed[m].confidence ? j : m);
-  const Vec3 image = x - 2 * (x - s.origin).dot(s.normal) * s.normal;
-  const bool x_is_j = (x - s.a).norm() + (image - s.b).norm() <= (image - s.a).norm() + (x - s.b).norm();
+  const Vec3 image = reflect_across_plane(x, s.origin, s.normal);
+  const bool x_is_j = !crossed_matching_is_shorter(s.a, s.b, x, image);
   parsed[j].position = to_spherical(x_is_j ? x : image);
   parsed[m].position = to_spherical(x_is_j ? image : x);
 }
@@ -69,9 +70,7 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
       if (const std::optional<PairSides> sides = pair_sides(layout, mirror, parsed, j, m))
         mirror_more_confident(*sides, j, m, parsed);
     } else if (pj != pm) {
-      const double kept = (at(j) - at(pj)).norm() + (at(m) - at(pm)).norm();
-      const double swapped = (at(m) - at(pj)).norm() + (at(j) - at(pm)).norm();
-      if (swapped < kept) std::swap(parsed[j], parsed[m]);
+      if (crossed_matching_is_shorter(at(pj), at(pm), at(j), at(m))) std::swap(parsed[j], parsed[m]);
     }
   }
 }

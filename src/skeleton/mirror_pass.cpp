@@ -1,6 +1,7 @@
 #include "skeleton/mirror_pass.h"
 
 #include "category/category_layout.h"
+#include "geometry/mirror_geometry.h"
 
 namespace supple {
 
@@ -18,10 +19,9 @@ Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second)
   for (std::size_t j = 0; j < n; ++j) {
     std::size_t from = j;
     const std::size_t m = index_of(mirrored_name(first.joints[j].name));
-    if (m < n && m != j) {
-      const auto d = [&](std::size_t a, std::size_t b) { return (first.joints[a].pos - second.joints[b].pos).norm(); };
-      if (d(j, m) + d(m, j) < d(j, j) + d(m, m)) from = m;
-    }
+    if (m < n && m != j &&
+        crossed_matching_is_shorter(first.joints[j].pos, first.joints[m].pos, second.joints[j].pos, second.joints[m].pos))
+      from = m;
     const Joint &a = first.joints[j], &b = second.joints[from];
     if ((a.pos - b.pos).norm() < kMirrorPassAgreement) {
       out.joints[j].pos = 0.5 * (a.pos + b.pos);

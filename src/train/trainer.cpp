@@ -209,6 +209,7 @@ TrainSummary train(const TrainOptions& o) {
   if (module != Module::eraser) source = std::make_unique<ShapeSource>(o.category, o.makehuman, 1.0);
   SampleOptions so;
   so.heatmap.sigma = o.sigma;
+  so.profile = o.profile;
 
   nn::BackboneOptions bo;
   bo.in_channels = module_input_channels(module, layout);
@@ -242,6 +243,9 @@ TrainSummary train(const TrainOptions& o) {
     if (st.contains("wall_seconds") && st["wall_seconds"].is_number()) wall = st["wall_seconds"].get<double>();
     if (st.contains("sigma") && st["sigma"].is_number() && st["sigma"].get<double>() != o.sigma)
       throw InputError(state_path.string(), "trained with sigma " + st["sigma"].dump() + "; resume with --sigma " + st["sigma"].dump());
+    const std::string profile = st.contains("profile") && st["profile"].is_string() ? st["profile"].get<std::string>() : "standard";
+    if (profile != profile_variant_name(o.profile))
+      throw InputError(state_path.string(), "trained on the " + profile + " SUPPLE variant; resume with --profile " + profile);
     if (st.contains("init") && st["init"].is_string()) init_from = st["init"].get<std::string>();
   }
   model->to(device);
@@ -262,7 +266,8 @@ TrainSummary train(const TrainOptions& o) {
     nlohmann::json st = {{"category", category_name(o.category)}, {"module", o.module}, {"step", step},
                          {"batch", o.batch}, {"learning_rate", o.learning_rate}, {"foreground_weight", o.foreground_weight}, {"seed", o.seed},
                          {"widths", bo.widths}, {"in_channels", bo.in_channels}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
-                         {"heatmap_size", so.heatmap.rows}, {"profile_size", so.profile_size}, {"sigma", so.heatmap.sigma}};
+                         {"heatmap_size", so.heatmap.rows}, {"profile_size", so.profile_size}, {"sigma", so.heatmap.sigma},
+                         {"profile", profile_variant_name(so.profile)}};
     if (!init_from.empty()) st["init"] = init_from;
     std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";
     std::filesystem::rename(state_path.string() + ".tmp", state_path);

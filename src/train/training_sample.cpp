@@ -40,6 +40,7 @@ CanonicalShape canonical_shape(const ShapeSource& source, std::uint64_t seed, co
   CanonicalShape c;
   ProfileOptions po;
   po.rows = po.cols = o.profile_size;
+  po.variant = o.profile;
   ImageStack profile = convert_to_profile(canonical, po);
   if (o.augment && rng.uniform() < 0.3) {
     ProfileNoiseOptions n;

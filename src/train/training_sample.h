@@ -18,6 +18,7 @@
 #include "category/category_layout.h"
 #include "core/image_stack.h"
 #include "heatmap/joint_heatmap.h"
+#include "profile/spherical_profile.h"
 #include "synth/shape_source.h"
 
 namespace supple {
@@ -31,6 +32,7 @@ struct SampleOptions {
   HeatmapOptions heatmap;          ///< Hb, Wb, sigma
   double frame_jitter_deg = 10;    ///< random rotation of the canonical frame
   bool augment = true;             ///< random surface, image and heatmap augmentations
+  ProfileVariant profile = ProfileVariant::standard;  ///< the SUPPLE variant of the inputs (ablations)
 };
 
 /// Channels in and out of a module for a layout with B branches.

@@ -25,6 +25,7 @@ TEST(ModelDescription, DefaultsForOptionalFields) {
   EXPECT_EQ(d.in_channels, 3);
   EXPECT_EQ(d.out_channels, 3);
   EXPECT_EQ(d.step, 0);
+  EXPECT_EQ(d.profile, "standard");
 }
 
 TEST(ModelDescription, BadRecordsNameTheFileAndTheField) {
@@ -40,6 +41,7 @@ TEST(ModelDescription, BadRecordsNameTheFileAndTheField) {
       {R"({"widths":[16,24,32,48,64,96],"in_channels":0})", "\"in_channels\""},
       {R"({"widths":[16,24,32,48,64,96],"out_channels":"72"})", "\"out_channels\""},
       {R"({"widths":[16,24,32,48,64,96],"step":-1})", "\"step\""},
+      {R"({"widths":[16,24,32,48,64,96],"profile":2})", "\"profile\""},
   };
   for (const auto& [text, why] : cases) {
     test::expect_input_error([&] { parse_model_description(text, "m.json"); }, "m.json", why);

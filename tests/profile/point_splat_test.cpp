@@ -37,8 +37,11 @@ TEST(PointSplat, DenseSphereSamplesMatchTheExactConversion) {
     const double rho = (r + 0.5) / 64;
     for (int c = 0; c < 64; ++c) {
       const float v = splat.at(1, r, c);
-      if (std::abs(rho - 0.6) > 2.5 / 64) EXPECT_EQ(v, 0.0f) << r;
-      else if (v > 0 && std::abs(rho - 0.6) < 0.5 / 64) EXPECT_NEAR(v, 0.5, 0.05);
+      if (std::abs(rho - 0.6) > 2.5 / 64) {
+        EXPECT_EQ(v, 0.0f) << r;
+      } else if (v > 0 && std::abs(rho - 0.6) < 0.5 / 64) {
+        EXPECT_NEAR(v, 0.5, 0.05);
+      }
     }
   }
 }

@@ -14,13 +14,18 @@ namespace {
 
 constexpr ProfileChannel kChannels[3] = {ProfileChannel::ray, ProfileChannel::longitude, ProfileChannel::latitude};
 
-ImageStack convert(const Mesh& m, int rows, int cols, ProfileMethod method) {
+ImageStack convert(const Mesh& m, int rows, int cols, ProfileMethod method,
+                   ProfileVariant variant = ProfileVariant::standard) {
   ProfileOptions o;
   o.rows = rows;
   o.cols = cols;
   o.method = method;
+  o.variant = variant;
   return convert_to_profile(m, o);
 }
+
+constexpr ProfileVariant kVariants[4] = {ProfileVariant::standard, ProfileVariant::innermost_ray,
+                                         ProfileVariant::mean_longitude, ProfileVariant::mean_latitude};
 
 /// Number of pixels where the two images differ by more than tol or in emptiness.
 int mismatches(const ImageStack& a, const ImageStack& b, int c, double tol) {
@@ -245,10 +250,77 @@ TEST(SphericalProfile, OffsetCylinderMatchesClosedForms) {
 
 TEST(SphericalProfile, SameResultForAnyThreadCount) {
   const Mesh m = make_uv_sphere(40, 80, 0.7, 0.2);
-  ImageStack one, two;
-  tbb::task_arena(1).execute([&] { one = convert(m, 64, 64, ProfileMethod::scan_conversion); });
-  tbb::task_arena(2).execute([&] { two = convert(m, 64, 64, ProfileMethod::scan_conversion); });
-  EXPECT_EQ(one.data, two.data);
+  for (ProfileVariant v : kVariants) {
+    ImageStack one, two;
+    tbb::task_arena(1).execute([&] { one = convert(m, 64, 64, ProfileMethod::scan_conversion, v); });
+    tbb::task_arena(2).execute([&] { two = convert(m, 64, 64, ProfileMethod::scan_conversion, v); });
+    EXPECT_EQ(one.data, two.data) << profile_variant_name(v);
+  }
+}
+
+// The ablation variants (paper Table 5 rows 1-3): scan conversion == brute force, square (one
+// shared pass for P_r and P_s) and not.
+TEST(ProfileVariants, FastEqualsReference) {
+  Mesh sphere = make_uv_sphere(12, 17, 0.5, 0.2);
+  for (Vec3& v : sphere.vertices) v += Vec3(0.05, -0.03, 0.1);
+  const Mesh soup = test::random_triangle_soup(60, 5);
+  const Mesh* meshes[] = {&sphere, &soup};
+  for (ProfileVariant v : kVariants)
+    for (const Mesh* m : meshes)
+      for (const SizeCase size : {SizeCase{32, 32}, SizeCase{40, 24}}) {
+        const ImageStack fast = convert(*m, size.rows, size.cols, ProfileMethod::scan_conversion, v);
+        const ImageStack ref = convert(*m, size.rows, size.cols, ProfileMethod::brute_force, v);
+        for (int c = 0; c < 3; ++c)
+          EXPECT_EQ(mismatches(fast, ref, c, 1e-6), 0) << profile_variant_name(v) << ", channel " << c;
+      }
+}
+
+TEST(ProfileVariants, InnermostRayOfTwoConcentricSpheres) {
+  Mesh m = make_icosphere(5, Vec3::Zero(), 0.8);  // chord error ~ 1e-4 R
+  append_mesh(m, make_icosphere(5, Vec3::Zero(), 0.4));
+  const ImageStack outer = convert(m, 32, 32, ProfileMethod::scan_conversion);
+  const ImageStack inner = convert(m, 32, 32, ProfileMethod::scan_conversion, ProfileVariant::innermost_ray);
+  for (int i = 0; i < 32; ++i)
+    for (int j = 0; j < 32; ++j) {
+      EXPECT_NEAR(outer.at(0, i, j), 0.8, 1e-3);
+      EXPECT_NEAR(inner.at(0, i, j), 0.4, 1e-3);
+    }
+  // the other channels are the standard ones
+  for (int c = 1; c < 3; ++c) EXPECT_EQ(mismatches(outer, inner, c, 0.0), 0);
+}
+
+// An icosphere is symmetric under y -> -y and z -> -z; centred on the x axis, every latitude
+// circle meets it at phi and 2 pi - phi, every longitude semicircle at theta and pi - theta:
+// the means are exactly pi and pi/2, where the nearest-to-the-middle values are not.
+TEST(ProfileVariants, MeansOfASymmetricSphereAreTheMiddle) {
+  const Mesh m = make_icosphere(4, Vec3(0.3, 0, 0), 0.5);
+  const int n = 48;
+  const ImageStack standard = convert(m, n, n, ProfileMethod::scan_conversion);
+  const ImageStack lon = convert(m, n, n, ProfileMethod::scan_conversion, ProfileVariant::mean_longitude);
+  const ImageStack lat = convert(m, n, n, ProfileMethod::scan_conversion, ProfileVariant::mean_latitude);
+  EXPECT_EQ(mismatches(standard, lon, 0, 0.0), 0);
+  EXPECT_EQ(mismatches(standard, lat, 1, 0.0), 0);
+  int checked[2] = {0, 0}, differ[2] = {0, 0};
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < 2; ++k) {
+        const int c = k + 1;
+        const float mean = (k == 0 ? lon : lat).at(c, i, j), kept = standard.at(c, i, j);
+        EXPECT_EQ(mean == 0, kept == 0) << c << ": " << i << "," << j;
+        if (mean == 0) continue;
+        EXPECT_NEAR(mean, 0.5, 1e-5) << c << ": " << i << "," << j;
+        ++checked[k];
+        if (std::abs(kept - 0.5) > 0.05) ++differ[k];
+      }
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_GT(checked[k], 300);
+    EXPECT_GT(differ[k], 100);
+  }
+}
+
+TEST(ProfileVariants, NamesRoundTripAndUnknownNamesAreRefused) {
+  for (ProfileVariant v : kVariants) EXPECT_EQ(parse_profile_variant(profile_variant_name(v)), v);
+  EXPECT_THROW(parse_profile_variant("outermost"), InvalidArgument);
 }
 
 TEST(SphericalProfile, RejectsBadOptionsAndIndices) {

@@ -74,6 +74,27 @@ TEST(TrainingSample, JointsTargetsHoldOneJointPerGroupInLayoutOrder) {
   }
 }
 
+// The ablation variants change one input channel each and nothing else of a sample.
+TEST(TrainingSample, ProfileVariantsChangeTheirOwnChannelOnly) {
+  const ShapeSource source(Category::body, kMakeHuman, 1.0);
+  const CategoryLayout layout = category_layout(Category::body);
+  const NetSample standard = make_net_sample(Module::joints, &source, layout, 5);
+  const std::pair<ProfileVariant, int> variants[] = {
+      {ProfileVariant::innermost_ray, 0}, {ProfileVariant::mean_longitude, 1}, {ProfileVariant::mean_latitude, 2}};
+  for (const auto& [variant, changed] : variants) {
+    SampleOptions o;
+    o.profile = variant;
+    const NetSample s = make_net_sample(Module::joints, &source, layout, 5, o);
+    EXPECT_EQ(s.target.data, standard.target.data);
+    for (int c = 0; c < 3; ++c) {
+      double diff = 0;
+      for (int i = 0; i < s.input.rows * s.input.cols; ++i) diff += std::abs(s.input.channel(c)[i] - standard.input.channel(c)[i]);
+      if (c == changed) EXPECT_GT(diff, 1.0) << profile_variant_name(variant);
+      else EXPECT_EQ(diff, 0.0) << profile_variant_name(variant) << ", channel " << c;
+    }
+  }
+}
+
 TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   if (!std::filesystem::exists(kMakeHuman / "base.obj")) GTEST_SKIP() << "MakeHuman data not present";
   TrainOptions o;
@@ -98,6 +119,14 @@ TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   std::filesystem::remove(o.output / "locnet.opt.pt");  // as shipped: weights without Adam state
   o.steps = 48;
   EXPECT_EQ(train(o).steps, 48);
+  // a resume with other targets or other inputs than the checkpoint's is refused
+  TrainOptions other = o;
+  other.steps = 50;
+  other.sigma = 3;
+  EXPECT_THROW(train(other), InputError);
+  other.sigma = o.sigma;
+  other.profile = ProfileVariant::mean_latitude;
+  EXPECT_THROW(train(other), InputError);
   // a joints module warm-started from that LocNet: the backbone's layers are copied
   TrainOptions j = o;
   j.module = "joints";
