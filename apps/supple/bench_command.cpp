@@ -126,7 +126,7 @@ void run_bench_generate(const GenerateBenchArgs& a) {
   tbb::task_arena arena(1);
   for (const std::string& name : a.categories) {
     const Category c = parse_category(name);
-    const ShapeSource source(c, a.makehuman, 1.0);
+    const ShapeSource source(c, a.makehuman);
     const CategoryLayout layout = category_layout(c);
     const int n = layout.num_joints();
     std::vector<std::vector<double>> ratio(n), angle(n);

@@ -22,13 +22,13 @@ struct GenerateArgs {
   std::string category = "body", out_dir, sheet, makehuman = "../shared/makehuman", augment;
   std::size_t count = 10, points = 0;
   std::uint64_t seed = 1;
-  double pose_strength = 1.0;
+  ShapeSourceOptions shapes;
   bool quiet = false;
 };
 
 void run_generate(const GenerateArgs& a) {
   const Category category = parse_category(a.category);
-  const ShapeSource source(category, a.makehuman, a.pose_strength);
+  const ShapeSource source(category, a.makehuman, a.shapes);
   const AugmentOptions aug = parse_augment_options(a.augment);
   const CategoryLayout layout = category_layout(category);
   std::vector<int> branch_of(layout.num_joints(), -1);
@@ -71,7 +71,13 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->out_dir, "output directory")->required();
   cmd->add_option("--sheet", args->sheet, "contact sheet PNG of the first shapes (front and side views)");
   cmd->add_option("--makehuman", args->makehuman, "MakeHuman data directory");
-  cmd->add_option("--pose-strength", args->pose_strength, "scale of joint ranges (0: rest pose)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--pose-strength", args->shapes.pose_strength, "scale of joint ranges (0: rest pose)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--stylised-share", args->shapes.stylised_share,
+                  "bodies: share of stylised game characters (large head, short limbs)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--chibi-share", args->shapes.chibi_share,
+                  "bodies: share of chibi characters (bind pose, very large head, short thick limbs)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--augment", args->augment,
                   "surface augmentations, e.g. subdivide=1,decimate=0.01,normal_offset=0.002,delete_vertices=0.05,"
                   "holes=0.1,extra_components=3,partial_scan,rigid");

@@ -25,6 +25,8 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--sigma", o->sigma, "target Gaussians' standard deviation, heatmap pixels (128^2)")->check(CLI::Range(0.25, 16.0));
   cmd->add_option("--profile", *profile,
                   "SUPPLE variant of the inputs (ablations): standard | innermost-ray | mean-longitude | mean-latitude");
+  cmd->add_option("--chibi-share", o->chibi_share, "bodies: share of chibi training shapes (large head, short thick limbs)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--validate-every", o->validate_every, "steps between validations")->check(CLI::PositiveNumber);
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")->check(CLI::PositiveNumber);
   cmd->add_option("--validation-shapes", o->validation_shapes, "size of the fixed validation set")->check(CLI::Range(1, 10000));

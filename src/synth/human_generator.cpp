@@ -1,7 +1,9 @@
 #include "synth/human_generator.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "core/errors.h"
@@ -77,6 +79,16 @@ HumanGenerator::HumanGenerator(const MakeHumanModel& model, HumanGeneratorOption
     if (below_head[k]) head_bones.push_back(int(k));
   }
   head_weight_ = model_.weight_of(head_bones);
+  for (const char* side : {".L", ".R"})
+    for (const bool arm : {true, false}) {
+      Limb l;
+      l.arm = arm;
+      for (const char* n : arm ? std::vector<const char*>{"upperarm01", "upperarm02", "lowerarm01", "lowerarm02"}
+                               : std::vector<const char*>{"upperleg01", "upperleg02", "lowerleg01", "lowerleg02"})
+        l.bones.push_back(b(std::string(n) + side));
+      l.weight = model_.weight_of(l.bones);
+      limbs_.push_back(std::move(l));
+    }
   const MakeHumanBone& head = model_.bones()[b("head")];
   const std::vector<Vec3> rest = model_.shape({});
   const std::vector<Vec3> joints = model_.joint_positions(rest);
@@ -93,12 +105,40 @@ std::vector<double> HumanGenerator::bone_stretch(Random& rng, const std::vector<
   return s;
 }
 
+void HumanGenerator::thicken_limbs(std::vector<Vec3>& posed, const std::vector<Affine>& tr,
+                                   const std::vector<Vec3>& joints, double arms, double legs) const {
+  for (const Limb& l : limbs_) {
+    const double grow = (l.arm ? arms : legs) - 1;
+    std::vector<std::pair<Vec3, Vec3>> segments;
+    for (int b : l.bones) {
+      const MakeHumanBone& bone = model_.bones()[b];
+      segments.push_back({tr[b](joints[bone.head]), tr[b](joints[bone.tail])});
+    }
+    for (std::size_t v = 0; v < posed.size(); ++v) {
+      if (l.weight[v] <= 0) continue;
+      Vec3 nearest = segments[0].first;
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& [a, c] : segments) {
+        const Vec3 e = c - a;
+        const double t = std::clamp((posed[v] - a).dot(e) / std::max(e.squaredNorm(), 1e-12), 0.0, 1.0);
+        const Vec3 q = a + t * e;
+        if ((posed[v] - q).squaredNorm() < best) best = (posed[v] - q).squaredNorm(), nearest = q;
+      }
+      posed[v] += grow * l.weight[v] * (posed[v] - nearest);
+    }
+  }
+}
+
 GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   Random rng(seed);
+  // chibi proportions come from a stream of their own: every other body stays as it was
+  Random chibi_rng(seed ^ 0x6368696269ull);
+  const bool chibi = options_.chibi_share > 0 && chibi_rng.uniform() < options_.chibi_share;
   const std::vector<Vec3> rest = model_.shape(sample_macro(rng));
   const std::vector<Vec3> joints = model_.joint_positions(rest);
   std::vector<Mat3> rot(model_.bones().size(), Mat3::Identity());
-  const double mode = rng.uniform();
+  const double drawn_mode = rng.uniform();
+  const double mode = chibi ? 0.75 : drawn_mode;  // chibi: the bind pose of rigged assets
   const double k = options_.pose_strength;
   for (const JointLimit& l : body_limits_) {
     double lo[3] = {l.x[0], l.y[0], l.z[0]}, hi[3] = {l.x[1], l.y[1], l.z[1]};
@@ -130,11 +170,16 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
       bone_stretch(rng, {"upperleg", "lowerleg", "foot", "upperarm", "lowerarm", "neck", "spine", "clavicle"});
   // stylised game characters: the head grows about the level of its lowest point (so it stays
   // on the shoulders); legs and arms shorten (the upper bone's stretch carries down the limb)
-  const bool stylised = rng.uniform() < options_.stylised_share;
+  const bool stylised = rng.uniform() < options_.stylised_share || chibi;
   double head_growth = 0;
   if (stylised) {
     head_growth = rng.uniform(0.1, std::max(0.1, options_.max_head_scale - 1));
-    const double lo = std::min(1.0, options_.min_limb_scale), legs = rng.uniform(lo, 1.0), arms = rng.uniform(lo, 1.0);
+    const double lo = std::min(1.0, options_.min_limb_scale);
+    double legs = rng.uniform(lo, 1.0), arms = rng.uniform(lo, 1.0);
+    if (chibi) {
+      head_growth = chibi_rng.uniform(1.5, 3.5);
+      legs = chibi_rng.uniform(0.4, 0.7), arms = chibi_rng.uniform(0.4, 0.7);
+    }
     for (std::size_t b = 0; b < stretch.size(); ++b) {
       const std::string& name = model_.bones()[b].name;
       if (name.rfind("upperleg01", 0) == 0) stretch[b] *= legs;
@@ -143,13 +188,29 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   }
   const auto tr = model_.bone_transforms(joints, rot, stretch);
   std::vector<Vec3> posed = model_.skin(rest, tr);
+  if (chibi) {
+    const double arms = chibi_rng.uniform(1.2, 1.8), legs = chibi_rng.uniform(1.2, 1.8);
+    thicken_limbs(posed, tr, joints, arms, legs);
+  }
   if (stylised) {
     const int head_bone = model_.bone("head");
     const MakeHumanBone& head = model_.bones()[head_bone];
     const Affine& ht = tr[head_bone];
     const Vec3 base = ht(joints[head.head]), up = (ht(joints[head.tail]) - base).normalized();
     const Vec3 anchor = base - chin_drop_ * up;
-    for (std::size_t v = 0; v < posed.size(); ++v) posed[v] += head_growth * head_weight_[v] * (posed[v] - anchor);
+    // a chibi head grows by far more, and a skin weight below 1 would shear it into a funnel:
+    // its growth saturates from a weight of 0.6 up and fades out over the lowest quarter of the
+    // head, so the head stays round and the neck a neck
+    const double head_height = (ht(joints[head.tail]) - base).norm() + chin_drop_;
+    const auto smooth = [](double t) {
+      t = std::clamp(t, 0.0, 1.0);
+      return t * t * (3 - 2 * t);
+    };
+    for (std::size_t v = 0; v < posed.size(); ++v) {
+      double w = head_weight_[v];
+      if (chibi) w = smooth((w - 0.2) / 0.4) * smooth((posed[v] - anchor).dot(up) / (head_height / 4));
+      posed[v] += head_growth * w * (posed[v] - anchor);
+    }
   }
 
   GeneratedShape s;

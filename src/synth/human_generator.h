@@ -22,6 +22,10 @@ struct HumanGeneratorOptions {
   double stylised_share = 0.3;      ///< fraction of stylised bodies: larger head, shorter limbs
   double max_head_scale = 3.0;      ///< their head scale, uniform in [1.1, this]
   double min_limb_scale = 0.6;      ///< their arms' and legs' lengths, each uniform in [this, 1]
+  /// Fraction of chibi bodies (drawn apart from the rest, so the other bodies do not change):
+  /// bind pose, head 2.5-4.5 times, arms and legs 0.4-0.7 times as long and 1.2-1.8 times as
+  /// thick. 0 by default: the generated test sets hold none.
+  double chibi_share = 0;
 };
 
 class HumanGenerator {
@@ -42,6 +46,16 @@ class HumanGenerator {
   std::vector<JointLimit> body_limits_;
   std::vector<int> smpl_bones_;   // bone whose head is each SMPL joint (-1: special)
   std::vector<int> hand_bones_;   // bones of the left hand (wrist, metacarpals, fingers)
+  struct Limb {
+    std::vector<int> bones;       // upper to lower
+    std::vector<double> weight;   // per vertex: skin weight of those bones
+    bool arm = false;
+  };
+  /// Thickens each limb of the posed vertices about its bones: the offset from the nearest
+  /// point of the limb's bones grows by the limb's factor, blended by skin weight.
+  void thicken_limbs(std::vector<Vec3>& posed, const std::vector<Affine>& tr, const std::vector<Vec3>& joints,
+                     double arms, double legs) const;
+  std::vector<Limb> limbs_;          // left arm, right arm, left leg, right leg
   std::vector<double> head_weight_;  // per vertex: skin weight of the head and the bones below it
   double chin_drop_ = 0;             // rest depth of the lowest head vertex below the head joint, along the head bone
 };

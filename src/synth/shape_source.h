@@ -10,16 +10,25 @@
 
 namespace supple {
 
+struct ShapeSourceOptions {
+  double pose_strength = 1.0;  ///< scale of every joint range (0: rest pose)
+  double stylised_share = HumanGeneratorOptions{}.stylised_share;  ///< bodies: share of stylised game characters
+  double chibi_share = HumanGeneratorOptions{}.chibi_share;        ///< bodies: share of chibi characters
+};
+
 class ShapeSource {
  public:
-  ShapeSource(Category category, const std::filesystem::path& makehuman, double pose_strength) : category_(category) {
-    quadruped_.pose_strength = pose_strength;
+  explicit ShapeSource(Category category, const std::filesystem::path& makehuman, const ShapeSourceOptions& options = {})
+      : category_(category) {
+    quadruped_.pose_strength = options.pose_strength;
     if (category == Category::quadruped) return;
     if (!std::filesystem::exists(makehuman / "base.obj"))
       throw InputError(makehuman.string(), "MakeHuman data not found (set --makehuman DIR)");
     model_ = std::make_unique<MakeHumanModel>(MakeHumanModel::load(makehuman));
     HumanGeneratorOptions o;
-    o.pose_strength = pose_strength;
+    o.pose_strength = options.pose_strength;
+    o.stylised_share = options.stylised_share;
+    o.chibi_share = options.chibi_share;
     humans_ = std::make_unique<HumanGenerator>(*model_, o);
   }
   GeneratedShape operator()(std::uint64_t seed) const {

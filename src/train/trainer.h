@@ -34,6 +34,7 @@ struct TrainOptions {
   bool progress = true;
   std::filesystem::path output;        ///< directory: <module>.safetensors, <module>.opt.pt, <module>.json, <module>_log.csv
   std::filesystem::path makehuman = "../shared/makehuman";
+  double chibi_share = 0;              ///< bodies: share of chibi training shapes (synth/human_generator.h)
 };
 
 struct TrainSummary {

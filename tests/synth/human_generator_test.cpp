@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 
 #include <Eigen/Geometry>
 
@@ -162,6 +163,46 @@ TEST(HumanGenerator, StylisedBodiesHaveShorterLimbs) {
     }
   }
   EXPECT_LT(shortest, 0.85);
+}
+
+// Chibi bodies come from their own random stream: with chibi_share 0.5 the other bodies are
+// exactly the plain generator's; the chibi ones have clearly shorter arms and legs (0.4-0.7
+// of the first bone's length, carried down the limb) and a head at least twice as tall.
+TEST(HumanGenerator, ChibiBodiesAreDrawnApartWithBigHeadsAndShortLimbs) {
+  REQUIRE_MAKEHUMAN();
+  HumanGeneratorOptions plain, chibi;
+  plain.stylised_share = chibi.stylised_share = 0;
+  chibi.chibi_share = 0.5;
+  const HumanGenerator a(model(), plain), b(model(), chibi);
+  int same = 0, chibis = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const GeneratedShape s0 = a.body(seed), s1 = b.body(seed);
+    ASSERT_EQ(s0.mesh.num_vertices(), s1.mesh.num_vertices());
+    if (s0.mesh.vertices == s1.mesh.vertices) {
+      ++same;
+      continue;
+    }
+    ++chibis;
+    // limb lengths along the bones (the poses differ: chibi bodies stand in the bind pose)
+    for (const auto& [top, mid, end] : std::vector<std::array<int, 3>>{{1, 4, 7}, {2, 5, 8}, {16, 18, 20}, {17, 19, 21}}) {
+      const auto length = [&, top = top, mid = mid, end = end](const GeneratedShape& s) {
+        const auto& j = s.skeleton.joints;
+        return (j[mid].pos - j[top].pos).norm() + (j[end].pos - j[mid].pos).norm();
+      };
+      const double r = length(s1) / length(s0);
+      EXPECT_GT(r, 0.4 - 0.02) << seed << " " << top;
+      EXPECT_LT(r, 0.9) << seed << " " << top;
+    }
+    const auto head_top = [](const GeneratedShape& s) {
+      const Vec3 head = s.skeleton.joints[15].pos, up = (head - s.skeleton.joints[12].pos).normalized();
+      double top = -1e9;
+      for (const Vec3& v : s.mesh.vertices) top = std::max(top, (v - head).dot(up));
+      return top;
+    };
+    EXPECT_GT(head_top(s1), 2 * head_top(s0)) << seed;
+  }
+  EXPECT_GE(same, 2);
+  EXPECT_GE(chibis, 2);
 }
 
 // Most hand scans and assets include some forearm: 60 % of the generated hands keep it up to

@@ -20,7 +20,7 @@ ImageStack group(const ImageStack& s, int g) {
 }
 
 TEST(TrainingSample, LocNetTargetsHoldRootAndBranchJoints) {
-  const ShapeSource source(Category::quadruped, kMakeHuman, 1.0);
+  const ShapeSource source(Category::quadruped, kMakeHuman);
   const CategoryLayout layout = category_layout(Category::quadruped);
   const NetSample s = make_net_sample(Module::locnet, &source, layout, 5);
   EXPECT_EQ(s.input.channels, 3);
@@ -36,7 +36,7 @@ TEST(TrainingSample, LocNetTargetsHoldRootAndBranchJoints) {
 }
 
 TEST(TrainingSample, AssemblyModulesHaveTheirChannelsAndTargets) {
-  const ShapeSource source(Category::quadruped, kMakeHuman, 1.0);
+  const ShapeSource source(Category::quadruped, kMakeHuman);
   const CategoryLayout layout = category_layout(Category::quadruped);
   int zero_targets = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
@@ -60,7 +60,7 @@ TEST(TrainingSample, AssemblyModulesHaveTheirChannelsAndTargets) {
 }
 
 TEST(TrainingSample, JointsTargetsHoldOneJointPerGroupInLayoutOrder) {
-  const ShapeSource source(Category::body, kMakeHuman, 1.0);
+  const ShapeSource source(Category::body, kMakeHuman);
   const CategoryLayout layout = category_layout(Category::body);
   const NetSample s = make_net_sample(Module::joints, &source, layout, 5);
   EXPECT_EQ(s.input.channels, 3);
@@ -76,7 +76,7 @@ TEST(TrainingSample, JointsTargetsHoldOneJointPerGroupInLayoutOrder) {
 
 // The ablation variants change one input channel each and nothing else of a sample.
 TEST(TrainingSample, ProfileVariantsChangeTheirOwnChannelOnly) {
-  const ShapeSource source(Category::body, kMakeHuman, 1.0);
+  const ShapeSource source(Category::body, kMakeHuman);
   const CategoryLayout layout = category_layout(Category::body);
   const NetSample standard = make_net_sample(Module::joints, &source, layout, 5);
   const std::pair<ProfileVariant, int> variants[] = {
