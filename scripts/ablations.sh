@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Ablations at one training budget (paper Table 5 in kind, on this project's data): the body
+# Ablations at one training budget (paper Table 5 in kind, on this project's data: the heatmap
+# width and the SUPPLE variants P'_r / P'_s / P'_c): the body
 # joints module trained from scratch per variant, with the same shapes (run seed 1), options and
 # number of steps, then evaluated on 40 generated bodies (run seed 2024) and the real bodies.
 # Writes docs/ABLATIONS.md. A budget far below the shipped model's (10,000 steps); say so when
@@ -34,7 +35,10 @@ out=docs/ABLATIONS.md.tmp
   echo "thread), the same shapes in the same order; the shipped body model had 10,000 steps, so these"
   echo "figures compare the variants with each other at a small budget, not with the shipped model."
   echo "Generated: 40 bodies of run seed 2024; real: the 5 bodies of \`../shared/realdata/\`, both"
-  echo "through \`supple eval\` (default extraction). CDJ and the validation joint error (mean distance of"
+  echo "through \`supple eval\` (default extraction). The P' rows change one input channel each (paper"
+  echo "Table 5 rows 1-3; \`supple train --profile\`, recorded with the model): extraction converts the"
+  echo "input the same way and keeps the joints under the outer surface from the standard ray channel."
+  echo "CDJ and the validation joint error (mean distance of"
   echo "each parsed joint to the true one on the 32 validation shapes) in canonical units × 100. The"
   echo "validation loss is each variant's MSE against its own targets: not comparable across σ. Train"
   echo "seconds are wall time on a machine shared with other jobs."
