@@ -322,11 +322,12 @@ void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
           if (zlo > 1 || zhi < -1) continue;
           int i0, i1;
           latitude_rows.range(zlo, zhi, i0, i1);
+          Lat* column = acc.data() + std::size_t(j) * rows;  // laid out by column: the rows are adjacent
           for (int i = i0; i <= i1; ++i) {
             // every point of the triangle, and of its cut, has x >= the smallest corner's or the
             // cut's smaller end's (to rounding, far below the margin): nothing here can beat a
             // kept x below them
-            Lat& kept = acc[std::size_t(i) * cols + j];
+            Lat& kept = column[i];
             if (!kept.may_improve(xmin)) continue;
             const double radius = rho * st[i];
             Vec2 p, q;
@@ -343,7 +344,8 @@ void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
         }
       },
       [](Lat& a, const Lat& b) { a.merge(b); });
-  for (std::size_t k = 0; k < best.size(); ++k) out[k] = best[k].value();
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) out[std::size_t(i) * cols + j] = best[std::size_t(j) * rows + i].value();
 }
 
 /// P_r and/or P_s (either output may be null) with the variant's keepers.
