@@ -12,14 +12,17 @@ supple=${SUPPLE:-./build/supple}
 steps=${STEPS:-800}
 dir=${ABLATION_DIR:-build/ablations}
 shared=../shared
-# name | train options | what changes
+# name | modules trained | train options | what changes. The joints module is the one-pass
+# method (P_rsc-e2e); locnet + filter + mounter with the shipped universal eraser is the
+# recurrent branch method (P_rsc + B), each module with the same number of steps.
 variants=(
-  "sigma2|--sigma 2|σ = 2 px (the shipped models' setting)"
-  "sigma1|--sigma 1|σ = 1 px"
-  "sigma4|--sigma 4|σ = 4 px"
-  "ray_inner|--profile innermost-ray|P'_r: innermost hit on each ray"
-  "lon_mean|--profile mean-longitude|P'_s: mean θ on each semicircle"
-  "lat_mean|--profile mean-latitude|P'_c: mean φ on each circle"
+  "sigma2|joints|--sigma 2|σ = 2 px (the shipped models' setting)"
+  "sigma1|joints|--sigma 1|σ = 1 px"
+  "sigma4|joints|--sigma 4|σ = 4 px"
+  "ray_inner|joints|--profile innermost-ray|P'_r: innermost hit on each ray"
+  "lon_mean|joints|--profile mean-longitude|P'_s: mean θ on each semicircle"
+  "lat_mean|joints|--profile mean-latitude|P'_c: mean φ on each circle"
+  "branches|locnet filter mounter|--sigma 2|P_rsc + B: recurrent branch method (3 modules)"
 )
 mkdir -p "$dir"
 rm -rf "$dir/real" && mkdir -p "$dir/real"
@@ -41,26 +44,42 @@ out=docs/ABLATIONS.md.tmp
   echo "CDJ and the validation joint error (mean distance of"
   echo "each parsed joint to the true one on the 32 validation shapes) in canonical units × 100. The"
   echo "validation loss is each variant's MSE against its own targets: not comparable across σ. Train"
-  echo "seconds are wall time on a machine shared with other jobs."
+  echo "seconds are wall time on a machine shared with other jobs. The branch method's row trains"
+  echo "LocNet, DiffFilter and DiffMounter for that many steps each (train seconds summed; no single"
+  echo "validation figure) and uses the shipped universal DiffEraser (\`models/eraser\`, trained on"
+  echo "random points in the unit ball, no shapes); it is evaluated with \`--method branches\`."
   echo
   echo "| variant | steps | train s | val loss | val joint error | generated CDJ | CDJ-d | IoU % | real CDJ | real IoU % |"
   echo "|---|---|---|---|---|---|---|---|---|---|"
   for v in "${variants[@]}"; do
-    IFS='|' read -r name opts label <<< "$v"
+    IFS='|' read -r name modules opts label <<< "$v"
     m="$dir/$name/body"
     mkdir -p "$m"
-    # shellcheck disable=SC2086
-    "$supple" train --category body --module joints --steps "$steps" --seed 1 --lr 1e-3 --foreground-weight 20 \
-      --net-threads 1 --resume -q $opts -o "$m" > "$dir/$name.log" 2>&1
-    g=$("$supple" eval --category body --data "$dir/gen" --models "$dir/$name" --json 2>/dev/null | tail -n 1)
-    r=$("$supple" eval --category body --data "$dir/real" --models "$dir/$name" --json 2>/dev/null | tail -n 1)
-    python3 - "$label" "$m/joints.json" "$m/joints_log.csv" "$g" "$r" <<'PY'
+    for module in $modules; do
+      # shellcheck disable=SC2086
+      "$supple" train --category body --module "$module" --steps "$steps" --seed 1 --lr 1e-3 --foreground-weight 20 \
+        --net-threads 1 --resume -q $opts -o "$m" > "$dir/$name.$module.log" 2>&1
+    done
+    method=joints
+    if [ "$modules" != joints ]; then
+      method=branches
+      rm -rf "$dir/$name/eraser" && cp -r models/eraser "$dir/$name/eraser"
+    fi
+    g=$("$supple" eval --category body --data "$dir/gen" --models "$dir/$name" --method "$method" --json 2>/dev/null | tail -n 1)
+    r=$("$supple" eval --category body --data "$dir/real" --models "$dir/$name" --method "$method" --json 2>/dev/null | tail -n 1)
+    python3 - "$label" "$m" "$modules" "$g" "$r" <<'PY'
 import csv, json, sys
-label, state, log, g, r = sys.argv[1], json.load(open(sys.argv[2])), sys.argv[3], json.loads(sys.argv[4]), json.loads(sys.argv[5])
-val = [row for row in csv.DictReader(open(log)) if row["val_loss"]][-1]
-print(f"| {label} | {state['step']} | {state['wall_seconds']:.0f} | {float(val['val_loss']):.3e} | "
-      f"{float(val['val_joint_error']):.2f} | {g['cdj_mean']:.2f} | {g['cdj_d_mean']:.2f} | {g['iou_mean']:.1f} | "
-      f"{r['cdj_mean']:.2f} | {r['iou_mean']:.1f} |")
+label, m, modules, g, r = sys.argv[1], sys.argv[2], sys.argv[3].split(), json.loads(sys.argv[4]), json.loads(sys.argv[5])
+states = [json.load(open(f"{m}/{k}.json")) for k in modules]
+steps = " × ".join([str(states[0]["step"])] + ([str(len(modules))] if len(modules) > 1 else []))
+wall = sum(s["wall_seconds"] for s in states)
+if len(modules) == 1:
+    val = [row for row in csv.DictReader(open(f"{m}/{modules[0]}_log.csv")) if row["val_loss"]][-1]
+    loss, err = f"{float(val['val_loss']):.3e}", f"{float(val['val_joint_error']):.2f}"
+else:
+    loss, err = "–", "–"
+print(f"| {label} | {steps} | {wall:.0f} | {loss} | {err} | {g['cdj_mean']:.2f} | {g['cdj_d_mean']:.2f} | "
+      f"{g['iou_mean']:.1f} | {r['cdj_mean']:.2f} | {r['iou_mean']:.1f} |")
 PY
   done
 } > "$out"
