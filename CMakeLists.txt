@@ -98,7 +98,7 @@ target_link_libraries(supple_synth PUBLIC supple_category supple_geometry
   PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader OpenVDB::openvdb)
 
 add_library(supple_skinning src/skinning/skin_weights.cpp)
-target_link_libraries(supple_skinning PUBLIC supple_core PRIVATE TBB::tbb)
+target_link_libraries(supple_skinning PUBLIC supple_core PRIVATE supple_geometry TBB::tbb)
 
 add_library(supple_visual src/visual/colormap.cpp src/visual/drawing.cpp src/visual/profile_picture.cpp src/visual/mesh_render.cpp)
 target_link_libraries(supple_visual PUBLIC supple_core)

@@ -78,6 +78,8 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--chibi-share", args->shapes.chibi_share,
                   "bodies: share of chibi characters (bind pose, very large head, short thick limbs)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--bushy-tail-share", args->shapes.bushy_tail_share, "quadrupeds: share of animals with a bushy tail (a fox's brush)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--augment", args->augment,
                   "surface augmentations, e.g. subdivide=1,decimate=0.01,normal_offset=0.002,delete_vertices=0.05,"
                   "holes=0.1,extra_components=3,partial_scan,rigid");

@@ -7,6 +7,12 @@
 namespace supple {
 
 // Ericson, Real-Time Collision Detection, 5.1.5: Voronoi regions of the triangle.
+double closest_segment_parameter(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double len2 = d.squaredNorm();
+  return len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+}
+
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
@@ -38,10 +44,7 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
     double bd = (p - a).squaredNorm();
     const Vec3 e[3][2] = {{a, b}, {b, c}, {c, a}};
     for (const auto& s : e) {
-      const Vec3 d = s[1] - s[0];
-      const double len2 = d.squaredNorm();
-      const double t = len2 > 0 ? std::clamp((p - s[0]).dot(d) / len2, 0.0, 1.0) : 0.0;
-      const Vec3 q = s[0] + t * d;
+      const Vec3 q = closest_point_on_segment(p, s[0], s[1]);
       if ((p - q).squaredNorm() < bd) bd = (p - q).squaredNorm(), best = q;
     }
     return best;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/mesh.h"
+#include "profile/spherical_profile.h"
 
 namespace supple::detail {
 
@@ -154,5 +155,26 @@ struct LatitudeMean {
   void merge(const LatitudeMean& o) { mean.merge(o.mean); }
   float value() const { return mean.value(); }
 };
+
+/// The keepers of the three channels under one SUPPLE variant.
+template <class Ray, class Longitude, class Latitude>
+struct Keepers {
+  using ray = Ray;
+  using longitude = Longitude;
+  using latitude = Latitude;
+};
+
+/// Calls f(Keepers<...>{}) with the keepers of the variant: the one place a variant's meaning
+/// is written, for the scan conversion and the brute force alike.
+template <class F>
+void with_keepers(ProfileVariant variant, F&& f) {
+  switch (variant) {
+    case ProfileVariant::innermost_ray: return f(Keepers<RayInnermost, LongitudeBest, LatitudeBest>{});
+    case ProfileVariant::mean_longitude: return f(Keepers<RayOutermost, LongitudeMean, LatitudeBest>{});
+    case ProfileVariant::mean_latitude: return f(Keepers<RayOutermost, LongitudeBest, LatitudeMean>{});
+    case ProfileVariant::standard: break;
+  }
+  f(Keepers<RayOutermost, LongitudeBest, LatitudeBest>{});
+}
 
 }  // namespace supple::detail

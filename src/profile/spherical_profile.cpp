@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 
 #include "core/errors.h"
@@ -350,38 +351,39 @@ void latitude_channel(const Mesh& mesh, int rows, int cols, float* out) {
 
 /// P_r and/or P_s (either output may be null) with the variant's keepers.
 void azimuthal_channels(const Mesh& mesh, const ProfileOptions& o, float* ray_out, float* lon_out) {
-  using namespace detail;
-  switch (o.variant) {
-    case ProfileVariant::innermost_ray:
-      return azimuthal_channels<RayInnermost, LongitudeBest>(mesh, o.rows, o.cols, ray_out, lon_out);
-    case ProfileVariant::mean_longitude:
-      return azimuthal_channels<RayOutermost, LongitudeMean>(mesh, o.rows, o.cols, ray_out, lon_out);
-    default: return azimuthal_channels<RayOutermost, LongitudeBest>(mesh, o.rows, o.cols, ray_out, lon_out);
-  }
+  detail::with_keepers(o.variant, [&](auto k) {
+    using K = decltype(k);
+    azimuthal_channels<typename K::ray, typename K::longitude>(mesh, o.rows, o.cols, ray_out, lon_out);
+  });
 }
 
 void latitude_channel(const Mesh& mesh, const ProfileOptions& o, float* out) {
-  if (o.variant == ProfileVariant::mean_latitude) latitude_channel<detail::LatitudeMean>(mesh, o.rows, o.cols, out);
-  else latitude_channel<detail::LatitudeBest>(mesh, o.rows, o.cols, out);
+  detail::with_keepers(o.variant, [&](auto k) {
+    latitude_channel<typename decltype(k)::latitude>(mesh, o.rows, o.cols, out);
+  });
 }
+
+/// Every variant with its name, in declaration order.
+constexpr std::pair<ProfileVariant, const char*> kVariantNames[] = {{ProfileVariant::standard, "standard"},
+                                                                     {ProfileVariant::innermost_ray, "innermost-ray"},
+                                                                     {ProfileVariant::mean_longitude, "mean-longitude"},
+                                                                     {ProfileVariant::mean_latitude, "mean-latitude"}};
 
 }  // namespace
 
 ProfileVariant parse_profile_variant(const std::string& name) {
-  for (ProfileVariant v : {ProfileVariant::standard, ProfileVariant::innermost_ray, ProfileVariant::mean_longitude,
-                           ProfileVariant::mean_latitude})
-    if (name == profile_variant_name(v)) return v;
-  throw InvalidArgument("unknown profile variant '" + name +
-                        "' (expected standard, innermost-ray, mean-longitude or mean-latitude)");
+  std::string accepted;
+  for (const auto& [v, n] : kVariantNames) {
+    if (name == n) return v;
+    accepted += (accepted.empty() ? "" : ", ") + std::string(n);
+  }
+  throw InvalidArgument("unknown profile variant '" + name + "' (expected one of " + accepted + ")");
 }
 
 const char* profile_variant_name(ProfileVariant v) {
-  switch (v) {
-    case ProfileVariant::innermost_ray: return "innermost-ray";
-    case ProfileVariant::mean_longitude: return "mean-longitude";
-    case ProfileVariant::mean_latitude: return "mean-latitude";
-    default: return "standard";
-  }
+  for (const auto& [variant, n] : kVariantNames)
+    if (variant == v) return n;
+  return "standard";
 }
 
 void convert_channel(const Mesh& canonical, ProfileChannel channel, const ProfileOptions& options, ImageStack& out) {

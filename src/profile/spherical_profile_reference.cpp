@@ -85,31 +85,24 @@ float latitude_pixel(const Mesh& m, double theta, double rho) {
 
 void convert_channel_brute_force(const Mesh& m, ProfileChannel channel, int rows, int cols, float* out,
                                  ProfileVariant variant) {
-  const bool inner = variant == ProfileVariant::innermost_ray, lon_mean = variant == ProfileVariant::mean_longitude,
-             lat_mean = variant == ProfileVariant::mean_latitude;
-  tbb::parallel_for(0, rows, [&](int i) {
-    for (int j = 0; j < cols; ++j) {
-      float& v = out[std::size_t(i) * cols + j];
-      switch (channel) {
-        case ProfileChannel::ray: {
-          const double theta = pixel_center(j, cols, M_PI), phi = pixel_center(i, rows, 2 * M_PI);
-          v = inner ? ray_pixel<detail::RayInnermost>(m, theta, phi) : ray_pixel<detail::RayOutermost>(m, theta, phi);
-          break;
-        }
-        case ProfileChannel::longitude: {
-          const double rho = pixel_center(i, rows, 1.0), phi = pixel_center(j, cols, 2 * M_PI);
-          v = lon_mean ? longitude_pixel<detail::LongitudeMean>(m, rho, phi)
-                       : longitude_pixel<detail::LongitudeBest>(m, rho, phi);
-          break;
-        }
-        case ProfileChannel::latitude: {
-          const double theta = pixel_center(i, rows, M_PI), rho = pixel_center(j, cols, 1.0);
-          v = lat_mean ? latitude_pixel<detail::LatitudeMean>(m, theta, rho)
-                       : latitude_pixel<detail::LatitudeBest>(m, theta, rho);
-          break;
+  detail::with_keepers(variant, [&](auto k) {
+    using K = decltype(k);
+    tbb::parallel_for(0, rows, [&](int i) {
+      for (int j = 0; j < cols; ++j) {
+        float& v = out[std::size_t(i) * cols + j];
+        switch (channel) {
+          case ProfileChannel::ray:
+            v = ray_pixel<typename K::ray>(m, pixel_center(j, cols, M_PI), pixel_center(i, rows, 2 * M_PI));
+            break;
+          case ProfileChannel::longitude:
+            v = longitude_pixel<typename K::longitude>(m, pixel_center(i, rows, 1.0), pixel_center(j, cols, 2 * M_PI));
+            break;
+          case ProfileChannel::latitude:
+            v = latitude_pixel<typename K::latitude>(m, pixel_center(i, rows, M_PI), pixel_center(j, cols, 1.0));
+            break;
         }
       }
-    }
+    });
   });
 }
 

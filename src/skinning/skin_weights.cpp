@@ -9,6 +9,7 @@
 #include <queue>
 
 #include "core/errors.h"
+#include "geometry/triangle_distance.h"
 
 namespace supple {
 
@@ -20,12 +21,7 @@ struct Segment {
   Vec3 a, b;
 };
 
-double segment_distance(const Vec3& p, const Segment& s) {
-  const Vec3 d = s.b - s.a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (s.a + t * d)).norm();
-}
+double segment_distance(const Vec3& p, const Segment& s) { return (p - closest_point_on_segment(p, s.a, s.b)).norm(); }
 
 /// The bone segments of every joint (see the header).
 std::vector<std::vector<Segment>> joint_bones(const Skeleton& sk) {
@@ -178,7 +174,10 @@ SkinWeights compute_skin_weights(const Mesh& mesh, const Skeleton& sk, const Ski
   // joints marked unweighted (helpers, IK targets) get no influence, unless no joint is weighted
   std::vector<char> bound(J, 0);
   bool any = false;
-  for (int j = 0; j < J; ++j) any |= bool(bound[j] = sk.joints[j].weighted);
+  for (int j = 0; j < J; ++j) {
+    bound[j] = sk.joints[j].weighted;
+    any = any || sk.joints[j].weighted;
+  }
   if (!any) std::fill(bound.begin(), bound.end(), 1);
   std::vector<std::vector<double>> dist(J);
   tbb::parallel_for(0, J, [&](int j) { dist[j] = bound[j] ? grid.distances(bones[j]) : std::vector<double>(); });

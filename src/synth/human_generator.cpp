@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/errors.h"
+#include "geometry/triangle_distance.h"
 #include "core/random.h"
 #include "geometry/primitive_shapes.h"
 
@@ -119,9 +120,7 @@ void HumanGenerator::thicken_limbs(std::vector<Vec3>& posed, const std::vector<A
       Vec3 nearest = segments[0].first;
       double best = std::numeric_limits<double>::infinity();
       for (const auto& [a, c] : segments) {
-        const Vec3 e = c - a;
-        const double t = std::clamp((posed[v] - a).dot(e) / std::max(e.squaredNorm(), 1e-12), 0.0, 1.0);
-        const Vec3 q = a + t * e;
+        const Vec3 q = closest_point_on_segment(posed[v], a, c);
         if ((posed[v] - q).squaredNorm() < best) best = (posed[v] - q).squaredNorm(), nearest = q;
       }
       posed[v] += grow * l.weight[v] * (posed[v] - nearest);

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "geometry/triangle_distance.h"
 
 namespace supple {
 
@@ -19,10 +20,8 @@ double primitive_distance(const ImplicitPrimitive& q, const Vec3& p) {
     const double rmin = std::min({q.axes.col(0).norm(), q.axes.col(1).norm(), q.axes.col(2).norm()});
     return (local.norm() - 1.0) * rmin;
   }
-  const Vec3 ab = q.b - q.a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - q.a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (q.a + t * ab)).norm() - (q.ra + t * (q.rb - q.ra));
+  const double t = closest_segment_parameter(p, q.a, q.b);
+  return (p - (q.a + t * (q.b - q.a))).norm() - (q.ra + t * (q.rb - q.ra));
 }
 
 /// Polynomial smooth minimum (blend radius k).

@@ -1,6 +1,7 @@
 #include "synth/quadruped_generator.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "core/affine.h"
@@ -45,7 +46,11 @@ Breed sample_breed(Random& rng) {
 
 GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOptions& o) {
   Random rng(seed ^ 0x71756164ull);
-  const Breed br = sample_breed(rng);
+  Breed br = sample_breed(rng);
+  Random brush_rng(seed ^ 0x6272757368ull);
+  const bool bushy = brush_rng.uniform() < o.bushy_tail_share;
+  const double brush_peak = bushy ? brush_rng.uniform(0.5, 1.0) : 0.0;  // torso radii
+  if (bushy) br.tail = std::max(br.tail, 0.5) * brush_rng.uniform(1.0, 1.4);
   const CategoryLayout layout = category_layout(Category::quadruped);
   const int nj = layout.num_joints();
   const auto J = [&](const std::string& name) { return layout.joint(name); };
@@ -190,7 +195,10 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   }
   prev = J("pelvis");
   const double tr = 2.0 * br.tail_r * R;
-  const auto tail_r = [&](int k) { return tr * (1.2 - 0.15 * k) + 0.02 * R; };  // joint k (0: pelvis)
+  const auto tail_r = [&](int k) {  // at joint k (0: pelvis); a brush swells in the middle, round at the tip
+    const double plain = tr * (1.2 - 0.15 * k) + 0.02 * R;
+    return std::max(plain, brush_peak * R * std::sin(M_PI * (0.1 + 0.8 * k / 6.0)));
+  };
   for (int k = 1; k <= 6; ++k) {
     const int cur = J("tail" + std::to_string(k));
     capsule(prev, cur, tail_r(k - 1), tail_r(k));

@@ -15,6 +15,10 @@ namespace supple {
 struct QuadrupedGeneratorOptions {
   double pose_strength = 1.0;       ///< scales every joint range (0: standing rest pose)
   double cells_per_length = 70;    ///< marching-cubes resolution: cells along the body length
+  /// Fraction of animals with a bushy tail (a fox's brush: 1-1.4 times as long, swelling to
+  /// 0.5-1.0 torso radii in its middle). Drawn from a random stream of their own, so the other
+  /// animals do not change; 0 by default: the generated test sets hold none.
+  double bushy_tail_share = 0;
 };
 
 GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOptions& options = {});

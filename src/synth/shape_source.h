@@ -14,6 +14,7 @@ struct ShapeSourceOptions {
   double pose_strength = 1.0;  ///< scale of every joint range (0: rest pose)
   double stylised_share = HumanGeneratorOptions{}.stylised_share;  ///< bodies: share of stylised game characters
   double chibi_share = HumanGeneratorOptions{}.chibi_share;        ///< bodies: share of chibi characters
+  double bushy_tail_share = QuadrupedGeneratorOptions{}.bushy_tail_share;  ///< quadrupeds: share of bushy tails
 };
 
 class ShapeSource {
@@ -21,6 +22,7 @@ class ShapeSource {
   explicit ShapeSource(Category category, const std::filesystem::path& makehuman, const ShapeSourceOptions& options = {})
       : category_(category) {
     quadruped_.pose_strength = options.pose_strength;
+    quadruped_.bushy_tail_share = options.bushy_tail_share;
     if (category == Category::quadruped) return;
     if (!std::filesystem::exists(makehuman / "base.obj"))
       throw InputError(makehuman.string(), "MakeHuman data not found (set --makehuman DIR)");

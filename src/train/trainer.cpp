@@ -206,7 +206,7 @@ TrainSummary train(const TrainOptions& o) {
   const std::vector<int> mirror = mirror_groups(module, layout);
   // the eraser is universal: random points in the unit ball, no shapes
   std::unique_ptr<ShapeSource> source;
-  if (module != Module::eraser) source = std::make_unique<ShapeSource>(o.category, o.makehuman, ShapeSourceOptions{1.0, HumanGeneratorOptions{}.stylised_share, o.chibi_share});
+  if (module != Module::eraser) source = std::make_unique<ShapeSource>(o.category, o.makehuman, o.shapes);
   SampleOptions so;
   so.heatmap.sigma = o.sigma;
   so.profile = o.profile;
@@ -267,7 +267,8 @@ TrainSummary train(const TrainOptions& o) {
                          {"batch", o.batch}, {"learning_rate", o.learning_rate}, {"foreground_weight", o.foreground_weight}, {"seed", o.seed},
                          {"widths", bo.widths}, {"in_channels", bo.in_channels}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
                          {"heatmap_size", so.heatmap.rows}, {"profile_size", so.profile_size}, {"sigma", so.heatmap.sigma},
-                         {"profile", profile_variant_name(so.profile)}, {"chibi_share", o.chibi_share}};
+                         {"profile", profile_variant_name(so.profile)}, {"chibi_share", o.shapes.chibi_share},
+                         {"bushy_tail_share", o.shapes.bushy_tail_share}};
     if (!init_from.empty()) st["init"] = init_from;
     std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";
     std::filesystem::rename(state_path.string() + ".tmp", state_path);

@@ -11,6 +11,7 @@
 #include "category/category_layout.h"
 #include "heatmap/joint_heatmap.h"
 #include "profile/spherical_profile.h"
+#include "synth/shape_source.h"
 
 namespace supple {
 
@@ -34,7 +35,7 @@ struct TrainOptions {
   bool progress = true;
   std::filesystem::path output;        ///< directory: <module>.safetensors, <module>.opt.pt, <module>.json, <module>_log.csv
   std::filesystem::path makehuman = "../shared/makehuman";
-  double chibi_share = 0;              ///< bodies: share of chibi training shapes (synth/human_generator.h)
+  ShapeSourceOptions shapes;           ///< generator options of the training and validation shapes (chibi bodies, bushy tails)
 };
 
 struct TrainSummary {

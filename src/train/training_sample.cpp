@@ -30,6 +30,7 @@ CanonicalShape canonical_shape(const ShapeSource& source, std::uint64_t seed, co
     else if (r < 0.4) a.partial_scan = true;
     else if (r < 0.5) a.extra_components = int(rng.index(4)) + 1;
     else if (r < 0.6) a.delete_vertices = rng.uniform(0.02, 0.1);
+    else if (r < 0.7) a.decimate = rng.uniform(0.008, 0.025);  // low-poly assets: ~5K down to ~1K vertices
     augment_shape(shape.mesh, shape.skeleton, a, seed);
   }
   const CanonicalFrame frame = estimate_canonical_frame(shape.mesh);

@@ -25,6 +25,17 @@ TEST(TriangleDistance, ClosestPointMatchesDenseBarycentricSearch) {
   }
 }
 
+// Closed form on the segment from (0,0,0) to (2,0,0): inside, beyond either end, and a segment
+// of zero length.
+TEST(TriangleDistance, ClosestPointOnSegment) {
+  const Vec3 a(0, 0, 0), b(2, 0, 0);
+  EXPECT_DOUBLE_EQ(closest_segment_parameter(Vec3(0.5, 3, -1), a, b), 0.25);
+  EXPECT_DOUBLE_EQ(closest_segment_parameter(Vec3(-4, 1, 0), a, b), 0.0);
+  EXPECT_DOUBLE_EQ(closest_segment_parameter(Vec3(9, 0, 1), a, b), 1.0);
+  EXPECT_EQ(closest_point_on_segment(Vec3(1.5, -2, 7), a, b), Vec3(1.5, 0, 0));
+  EXPECT_EQ(closest_point_on_segment(Vec3(1, 1, 1), b, b), b);
+}
+
 TEST(TriangleDistance, DegenerateTriangles) {
   const Vec3 p(0, 1, 0);
   EXPECT_NEAR((closest_point_on_triangle(p, Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 0)) - Vec3(0, 0, 0)).norm(), 0, 1e-12);

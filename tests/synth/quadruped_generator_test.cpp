@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "../test_geometry.h"
 
 namespace supple {
@@ -47,6 +49,43 @@ TEST(QuadrupedGenerator, SomeAnimalsStandSquareLikeRiggedAssets) {
   }
   EXPECT_GE(square, n / 6);
   EXPECT_LE(square, n / 2);
+}
+
+// Bushy tails come from their own random stream: with bushy_tail_share 0.5 the other animals are
+// exactly the plain generator's; a bushy tail is at least as long, and its middle lies deeper
+// under the surface (nearest vertex) than the plain tail's, by at least half.
+TEST(QuadrupedGenerator, BushyTailsAreDrawnApartLongerAndThicker) {
+  const CategoryLayout l = category_layout(Category::quadruped);
+  QuadrupedGeneratorOptions bushy;
+  bushy.bushy_tail_share = 0.5;
+  const auto depth = [&](const GeneratedShape& s, const char* joint) {
+    const Vec3 p = s.skeleton.joints[l.joint(joint)].pos;
+    double d = 1e9;
+    for (const Vec3& v : s.mesh.vertices) d = std::min(d, (v - p).norm());
+    return d;
+  };
+  const auto tail_length = [&](const GeneratedShape& s) {
+    double len = 0;
+    for (int k = 1; k <= 6; ++k) {
+      const int j = l.joint("tail" + std::to_string(k));
+      len += (s.skeleton.joints[j].pos - s.skeleton.joints[l.parents[j]].pos).norm();
+    }
+    return len;
+  };
+  int same = 0, brushes = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const GeneratedShape a = generate_quadruped(seed), b = generate_quadruped(seed, bushy);
+    if (a.mesh.vertices == b.mesh.vertices) {
+      ++same;
+      continue;
+    }
+    ++brushes;
+    EXPECT_GE(tail_length(b), 0.999 * tail_length(a)) << "seed " << seed;
+    EXPECT_GT(depth(b, "tail3"), 1.5 * depth(a, "tail3")) << "seed " << seed;
+    for (const Joint& j : b.skeleton.joints) EXPECT_TRUE(test::inside_by_ray_parity(b.mesh, j.pos)) << j.name << " seed " << seed;
+  }
+  EXPECT_GE(same, 2);
+  EXPECT_GE(brushes, 2);
 }
 
 }  // namespace
