@@ -77,11 +77,21 @@ CategoryLayout quadruped_layout() {
   }
   parent = "pelvis";
   for (int k = 1; k <= 6; ++k) b.joint("tail" + std::to_string(k), parent), parent = "tail" + std::to_string(k);
+  // ears last, so the joints above keep their indices (and a model's output channels)
+  for (const char* side : {"left", "right"}) {
+    parent = "head";
+    for (int k = 1; k <= 3; ++k) {
+      const std::string j = std::string(side) + "_ear" + std::to_string(k);
+      b.joint(j, parent), parent = j;
+    }
+  }
   b.branch("torso", "pelvis", {"spine1", "spine2", "spine3", "spine4", "spine5", "spine6"})
       .branch("head", "spine6", {"neck1", "neck2", "head", "jaw"});
   for (const auto& [leg, at] : legs)
     b.branch(leg + "_leg", at, {leg + "_upper", leg + "_lower", leg + "_ankle", leg + "_paw"});
-  b.branch("tail", "pelvis", {"tail1", "tail2", "tail3", "tail4", "tail5", "tail6"});
+  b.branch("tail", "pelvis", {"tail1", "tail2", "tail3", "tail4", "tail5", "tail6"})
+      .branch("left_ear", "head", {"left_ear1", "left_ear2", "left_ear3"})
+      .branch("right_ear", "head", {"right_ear1", "right_ear2", "right_ear3"});
   return b.layout;
 }
 

@@ -1,5 +1,6 @@
 #include "nn/module_weights.h"
 
+#include <algorithm>
 #include <map>
 
 #include "core/errors.h"
@@ -53,13 +54,23 @@ void load_module_weights(torch::nn::Module& module, const std::filesystem::path&
   for (auto& [name, t] : tensors) copy_into(t, *by_name.at(name));
 }
 
-int copy_matching_weights(torch::nn::Module& module, const std::filesystem::path& path) {
+int copy_matching_weights(torch::nn::Module& module, const std::filesystem::path& path, bool grow_outputs) {
   std::map<std::string, torch::Tensor> tensors = named_tensors(module);
   int copied = 0;
   for (const NamedArray& a : read_weight_file(path)) {
     const auto it = tensors.find(a.name);
-    if (it == tensors.end() || it->second.sizes() != torch::IntArrayRef(a.shape)) continue;
-    copy_into(it->second, a);
+    if (it == tensors.end()) continue;
+    const auto sizes = it->second.sizes();
+    if (sizes == torch::IntArrayRef(a.shape)) {
+      copy_into(it->second, a);
+      ++copied;
+      continue;
+    }
+    const bool prefix = grow_outputs && !a.shape.empty() && a.shape.size() == sizes.size() && a.shape[0] < sizes[0] &&
+                        std::equal(a.shape.begin() + 1, a.shape.end(), sizes.begin() + 1);
+    if (!prefix) continue;
+    torch::Tensor rows = it->second.narrow(0, 0, a.shape[0]);
+    copy_into(rows, a);
     ++copied;
   }
   return copied;

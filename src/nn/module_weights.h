@@ -16,7 +16,10 @@ void save_module_weights(const torch::nn::Module& module, const std::filesystem:
 void load_module_weights(torch::nn::Module& module, const std::filesystem::path& path);
 
 /// Copies each tensor of the file whose name and shape match one of the module's parameters;
-/// returns how many. Throws InputError naming an unreadable file.
-int copy_matching_weights(torch::nn::Module& module, const std::filesystem::path& path);
+/// returns how many. With grow_outputs, a tensor that is shorter than the module's along its
+/// first dimension only (the output channels of a layout that gained joints at its end) fills
+/// the first rows, and the rest keeps its initialisation. Throws InputError naming an
+/// unreadable file.
+int copy_matching_weights(torch::nn::Module& module, const std::filesystem::path& path, bool grow_outputs = false);
 
 }  // namespace supple::nn

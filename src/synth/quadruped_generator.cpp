@@ -81,6 +81,17 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
     rest[J(n + "_ankle")] = rest[J(n + "_lower")] + Vec3(0, -0.40 * l, front ? 0.0 : -0.12 * l);
     rest[J(n + "_paw")] = rest[J(n + "_ankle")] + Vec3(0, -0.22 * l + 0.03 * L, front ? 0.04 * l : 0.03 * l);
   }
+  // ears: three joints up each ear's axis, from its base on the skull to near its tip
+  Vec3 ear_tip[2];
+  for (int e = 0; e < 2; ++e) {
+    const double side = e == 0 ? 1.0 : -1.0;
+    const Vec3 base = rest[J("head")] + Vec3(side * 0.2 * hl, 0.25 * hl, -0.05 * hl);
+    ear_tip[e] = base + Vec3(side * 0.08 * hl, 0.45 * hl * br.ear, -0.05 * hl);
+    const std::string n = e == 0 ? "left_ear" : "right_ear";
+    rest[J(n + "1")] = base;
+    rest[J(n + "2")] = base + 0.45 * (ear_tip[e] - base);
+    rest[J(n + "3")] = base + 0.75 * (ear_tip[e] - base);
+  }
   const double tl = br.tail * L;
   for (int k = 1; k <= 6; ++k)
     rest[J("tail" + std::to_string(k))] = rest[J("pelvis")] + Vec3(0, 0.10 * tl * k / 6.0, -0.03 * L - tl * (k - 1) / 5.0);
@@ -98,6 +109,15 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   rot[J("neck1")] = ry(-25, 25) * rx(-30, 25);
   rot[J("neck2")] = ry(-15, 15) * rx(-20, 20);
   rot[J("head")] = rz(-15, 15) * ry(-30, 30) * rx(-30, 30);
+  // ears turn out, forward or back at their base; from a random stream of their own, so the
+  // rest of the animal is drawn as before
+  Random ear_rng(seed ^ 0x65617273ull);
+  for (const char* ear : {"left_ear1", "right_ear1"}) {
+    const double side = ear[0] == 'l' ? 1.0 : -1.0;
+    rot[J(ear)] = (Eigen::AngleAxisd(-s * side * ear_rng.uniform(-10, 25) * kDeg, Vec3::UnitZ()) *
+                   Eigen::AngleAxisd(s * ear_rng.uniform(-25, 20) * kDeg, Vec3::UnitX()))
+                      .toRotationMatrix();
+  }
   const bool curled = rng.uniform() < 0.3;
   for (int k = 1; k <= 6; ++k)
     rot[J("tail" + std::to_string(k))] = curled ? ry(-10, 10) * rx(-55, -35) : ry(-25, 25) * rx(-35, 25);
@@ -132,10 +152,12 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
     posed[j] = parent(rest[j]);
     g[j] = parent * Affine::rotation_about(rest[j], rot[j]);
   }
+  for (int e = 0; e < 2; ++e) ear_tip[e] = g[J(e == 0 ? "left_ear3" : "right_ear3")](ear_tip[e]);  // posed
   if (lying) {  // lower the body so the folded legs rest under it
     double ymin = 1e9;
     for (const Vec3& p : posed) ymin = std::min(ymin, p.y());
     for (Vec3& p : posed) p.y() -= ymin;
+    for (Vec3& p : ear_tip) p.y() -= ymin;
   }
 
   // --- surface: capsules along bones, ellipsoids for chest, belly, head, muzzle, ears
@@ -175,15 +197,13 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   const Vec3 head = posed[J("head")], jaw = posed[J("jaw")];
   ellipsoid(head, frame_of(jaw - head, 0.32 * hl, 0.34 * hl, 0.36 * hl));
   capsule(J("head"), J("jaw"), 0.24 * hl, 0.14 * hl);
-  if (br.ear > 0.3)
-    for (double side : {1.0, -1.0}) {
-      const Mat3 A = g[J("head")].A;
-      const Vec3 base = head + A * Vec3(side * 0.2 * hl, 0.25 * hl, -0.05 * hl);
-      ImplicitPrimitive q;
-      q.a = base, q.b = base + A * Vec3(side * 0.08 * hl, 0.45 * hl * br.ear, -0.05 * hl);
-      q.ra = 0.09 * hl, q.rb = 0.02 * hl;
-      prims.push_back(q);
-    }
+  for (int e = 0; e < 2; ++e) {
+    const int base = J(e == 0 ? "left_ear1" : "right_ear1");
+    ImplicitPrimitive q;
+    q.a = posed[base], q.b = ear_tip[e];
+    q.ra = 0.09 * hl, q.rb = 0.03 * hl;
+    prims.push_back(q);
+  }
   const double lr = br.leg_r * R;
   for (const char* leg : {"front_left", "front_right", "hind_left", "hind_right"}) {
     const std::string n(leg);

@@ -188,9 +188,20 @@ Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& 
 }
 
 /// Copies every parameter of a saved model whose name and shape match; the rest keeps its fresh
-/// initialisation.
-void warm_start(nn::Backbone& model, const std::filesystem::path& from) {
-  if (nn::copy_matching_weights(*model, from) == 0) throw InputError(from.string(), "no parameter fits the model being trained");
+/// initialisation. A model of the same category and module (its <module>.json beside it says
+/// so) also fills the first output channels of a layout that has since gained joints at its
+/// end (category/category_layout.h keeps new joints last for this).
+void warm_start(nn::Backbone& model, const std::filesystem::path& from, const TrainOptions& o) {
+  bool same_layout_family = false;
+  std::filesystem::path record = from;
+  record.replace_extension(".json");
+  if (std::ifstream in{record}) {
+    const nlohmann::json st = nlohmann::json::parse(in, nullptr, false);
+    same_layout_family = st.is_object() && st.value("category", "") == category_name(o.category) &&
+                         st.value("module", "") == o.module;
+  }
+  if (nn::copy_matching_weights(*model, from, same_layout_family) == 0)
+    throw InputError(from.string(), "no parameter fits the model being trained");
 }
 
 }  // namespace
@@ -223,7 +234,7 @@ TrainSummary train(const TrainOptions& o) {
   double wall = 0;
   const bool resuming = o.resume && std::filesystem::exists(weights);
   std::string init_from = resuming ? "" : o.init.string();
-  if (!resuming && !o.init.empty()) warm_start(model, o.init);
+  if (!resuming && !o.init.empty()) warm_start(model, o.init, o);
   if (resuming) {
     try {
       nn::load_module_weights(*model, weights);

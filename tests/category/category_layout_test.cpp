@@ -22,8 +22,10 @@ TEST(CategoryLayout, SizesRootsAndBranches) {
   EXPECT_EQ(hand.num_branches(), 5);
 
   const CategoryLayout quad = category_layout(Category::quadruped);
-  EXPECT_EQ(quad.num_joints(), 33);
-  EXPECT_EQ(quad.num_branches(), 7);
+  EXPECT_EQ(quad.num_joints(), 39);
+  EXPECT_EQ(quad.num_branches(), 9);
+  EXPECT_EQ(quad.joint("tail6"), 32);  // the ears come last: the first 33 joints keep their places
+  EXPECT_EQ(quad.parents[quad.joint("left_ear1")], quad.joint("head"));
 }
 
 TEST(CategoryLayout, BranchesCoverEveryJointExactlyOnce) {
@@ -61,6 +63,7 @@ TEST(CategoryLayout, MirrorJointsSwapLeftAndRight) {
   for (int j = 0; j < body.num_joints(); ++j) EXPECT_EQ(m[m[j]], j);  // an involution
   const CategoryLayout q = category_layout(Category::quadruped);
   EXPECT_EQ(mirror_joints(q)[q.joint("hind_left_paw")], q.joint("hind_right_paw"));
+  EXPECT_EQ(mirror_joints(q)[q.joint("left_ear3")], q.joint("right_ear3"));
   const CategoryLayout h = category_layout(Category::hand);
   const std::vector<int> mh = mirror_joints(h);
   for (int j = 0; j < h.num_joints(); ++j) EXPECT_EQ(mh[j], j);  // a hand has no mirror joints
@@ -76,8 +79,11 @@ TEST(CategoryLayout, ParentsFirstListsEveryJointOnceAfterItsParent) {
       ASSERT_EQ(position[order[k]], -1) << "twice: " << l.joint_names[order[k]];
       position[order[k]] = int(k);
     }
-    for (int j = 0; j < l.num_joints(); ++j)
-      if (l.parents[j] >= 0) EXPECT_LT(position[l.parents[j]], position[j]) << l.joint_names[j];
+    for (int j = 0; j < l.num_joints(); ++j) {
+      if (l.parents[j] >= 0) {
+        EXPECT_LT(position[l.parents[j]], position[j]) << l.joint_names[j];
+      }
+    }
   }
 }
 

@@ -53,5 +53,32 @@ TEST(ModuleWeights, RejectsWeightsOfAnotherArchitecture) {
   EXPECT_LT(fitting, int(full.size()));
 }
 
+// A layout that gained joints at its end: with grow_outputs the output layers' first channels
+// come from the smaller model and the new ones keep their initialisation; without it they are
+// left alone, as a shape mismatch.
+TEST(ModuleWeights, GrowingOutputsFillTheFirstChannels) {
+  test::TempDir dir;
+  nn::BackboneOptions small_o, big_o;
+  small_o.out_channels = 6;
+  big_o.out_channels = 9;
+  torch::manual_seed(3);
+  nn::Backbone small(small_o), big(big_o), plain(big_o);
+  const auto path = dir.path() / "small.safetensors";
+  nn::save_module_weights(*small, path);
+  const int same = nn::copy_matching_weights(*plain, path);
+  const torch::Tensor before = big->named_parameters(true)["head_b.weight"].clone();
+  EXPECT_GT(nn::copy_matching_weights(*big, path, true), same);
+  int grown = 0;
+  for (const auto& p : small->named_parameters(true)) {
+    const torch::Tensor& b = big->named_parameters(true)[p.key()];
+    if (b.sizes() == p.value().sizes()) continue;
+    ++grown;
+    EXPECT_TRUE(torch::equal(b.narrow(0, 0, p.value().size(0)), p.value())) << p.key();
+  }
+  EXPECT_GE(grown, 2);  // full- and half-resolution outputs: weights and biases
+  const torch::Tensor after = big->named_parameters(true)["head_b.weight"];
+  EXPECT_TRUE(torch::equal(after.narrow(0, 6, 3), before.narrow(0, 6, 3)));
+}
+
 }  // namespace
 }  // namespace supple
