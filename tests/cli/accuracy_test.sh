@@ -9,8 +9,8 @@ root=$2
 source "$(dirname "$0")/check.sh"
 
 # category, shapes, CDJ bound. The bounds sit ~20 % above what the shipped models measured on
-# these sets (body 4.27, hand 5.96, quadruped 3.32 with the 10000/7400/7500-step models), so a broken
-# model, parser, loader or coordinate mapping fails.
+# these sets (body 4.27, hand 5.96 with the 10000- and 7400-step models; quadruped 2.68 with the
+# eared 39-joint model), so a broken model, parser, loader or coordinate mapping fails.
 while read -r category count bound; do
   data="$tmp/$category"
   "$supple" generate --category "$category" --count "$count" --seed 4242 -o "$data" \
@@ -25,6 +25,6 @@ while read -r category count bound; do
 done <<'EOF'
 body 16 5.1
 hand 16 7.2
-quadruped 16 4.0
+quadruped 16 3.3
 EOF
 finish
