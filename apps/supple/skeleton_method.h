@@ -46,7 +46,7 @@ inline ShapeInput read_shape_input(const std::filesystem::path& path, const Inpu
   return in;
 }
 
-/// Loaded networks: the estimator that owns them and the SUPPLE variant they take.
+/// Loaded networks: the estimator that owns them and the input images they take.
 struct Estimator {
   SkeletonEstimator estimate;
   ProfileVariant profile = ProfileVariant::standard;
@@ -66,8 +66,9 @@ inline Estimator load_estimator(const MethodArgs& a, const CategoryLayout& layou
   const std::filesystem::path dir = std::filesystem::path(a.models) / category_name(layout.category);
   if (a.method == "joints") {
     auto net = std::make_shared<nn::TorchJointNetwork>(dir, layout);
-    return {[net, layout](const ImageStack& profile, AssemblyTrace* trace) {
-              return skeleton_from_joint_maps(net->joint_maps(profile), layout, trace);
+    const HeatmapFrame frame = heatmap_frame(net->profile_variant());
+    return {[net, layout, frame](const ImageStack& profile, AssemblyTrace* trace) {
+              return skeleton_from_joint_maps(net->joint_maps(profile), layout, trace, frame);
             },
             net->profile_variant()};
   }
@@ -75,10 +76,11 @@ inline Estimator load_estimator(const MethodArgs& a, const CategoryLayout& layou
   AssemblyOptions options;
   options.counts = parse_joint_count_rule(a.counts);
   auto nets = std::make_shared<nn::TorchAssemblyNetworks>(dir, std::filesystem::path(a.models) / "eraser", layout);
+  options.frame = heatmap_frame(nets->profile_variant());
   return {[nets, layout, options](const ImageStack& profile, AssemblyTrace* trace) {
             return assemble_skeleton(profile, layout, *nets, options, trace);
           },
-          ProfileVariant::standard};
+          nets->profile_variant()};
 }
 
 }  // namespace supple::cli

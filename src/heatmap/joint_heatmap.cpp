@@ -1,6 +1,7 @@
 #include "heatmap/joint_heatmap.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -10,21 +11,44 @@ namespace supple {
 
 namespace {
 
-struct ChannelAxes {
-  // which spherical coordinate runs along rows / cols, its range, and whether it wraps
-  int row_coord, col_coord;  // 0 rho, 1 theta, 2 phi
-};
-constexpr ChannelAxes kAxes[3] = {{2, 1}, {0, 2}, {1, 0}};
-constexpr double kRange[3] = {1.0, M_PI, 2 * M_PI};
+/// A point's three coordinates in a frame: (rho, theta, phi) or (x, y, z).
+using Coords = std::array<double, 3>;
 
-double coord(const Spherical& s, int c) { return c == 0 ? s.rho : c == 1 ? s.theta : s.phi; }
+struct ChannelAxes {
+  int row_coord, col_coord;  // which coordinate runs along rows / cols
+};
+
+/// The pixel grids of a frame: per channel its two coordinates, per coordinate its range
+/// [lo, lo + range] and whether it wraps.
+struct FrameAxes {
+  ChannelAxes axes[3];
+  double lo[3], range[3];
+  bool wrap[3];
+};
+constexpr FrameAxes kSpherical{{{2, 1}, {0, 2}, {1, 0}}, {0, 0, 0}, {1.0, M_PI, 2 * M_PI}, {false, false, true}};
+constexpr FrameAxes kCartesian{{{1, 2}, {2, 0}, {0, 1}}, {-1, -1, -1}, {2, 2, 2}, {false, false, false}};
+
+const FrameAxes& axes_of(HeatmapFrame f) { return f == HeatmapFrame::cartesian ? kCartesian : kSpherical; }
+
+Coords coords_of(const Spherical& s, HeatmapFrame f) {
+  if (f == HeatmapFrame::spherical) return {s.rho, s.theta, s.phi};
+  const Vec3 p = to_cartesian(s);
+  return {p.x(), p.y(), p.z()};
+}
+Spherical spherical_of(const Coords& c, HeatmapFrame f) {
+  if (f == HeatmapFrame::spherical) return {c[0], c[1], c[2]};
+  return to_spherical(Vec3(c[0], c[1], c[2]));
+}
+Vec3 point_of(const Coords& c, HeatmapFrame f) {
+  return f == HeatmapFrame::cartesian ? Vec3(c[0], c[1], c[2]) : to_cartesian(Spherical{c[0], c[1], c[2]});
+}
 
 /// Continuous pixel position of coordinate value x along an axis of n pixels.
-double to_pixel(double x, int c, int n) { return x / kRange[c] * n - 0.5; }
-double from_pixel(double p, int c, int n) {
-  double x = (p + 0.5) / n * kRange[c];
-  if (c == 2) x = std::fmod(std::fmod(x, 2 * M_PI) + 2 * M_PI, 2 * M_PI);
-  return x;
+double to_pixel(const FrameAxes& a, double x, int c, int n) { return (x - a.lo[c]) / a.range[c] * n - 0.5; }
+double from_pixel(const FrameAxes& a, double p, int c, int n) {
+  double x = (p + 0.5) / n * a.range[c];
+  if (a.wrap[c]) x = std::fmod(std::fmod(x, a.range[c]) + a.range[c], a.range[c]);
+  return x + a.lo[c];
 }
 
 /// Signed offset i - u, wrapped to the nearest copy when the axis is periodic.
@@ -51,7 +75,8 @@ struct ChannelPeak {
 struct ChannelView {
   const ImageStack& h;
   int c;
-  bool wrap_r = kAxes[c].row_coord == 2, wrap_c = kAxes[c].col_coord == 2;
+  const FrameAxes& a;
+  bool wrap_r = a.wrap[a.axes[c].row_coord], wrap_c = a.wrap[a.axes[c].col_coord];
   const float* d = h.channel(c);
 
   double at(int rr, int cc) const {
@@ -71,69 +96,80 @@ struct ChannelView {
   }
 };
 
-ChannelPeak channel_peak(const ImageStack& h, int c) {
+ChannelPeak channel_peak(const ImageStack& h, int c, const FrameAxes& a) {
   const float* d = h.channel(c);
   const std::size_t n = std::size_t(h.rows) * h.cols;
   const std::size_t k = std::size_t(std::max_element(d, d + n) - d);
-  return ChannelView{h, c}.refined_peak(int(k / h.cols), int(k % h.cols));
+  return ChannelView{h, c, a}.refined_peak(int(k / h.cols), int(k % h.cols));
 }
 
 }  // namespace
 
 ImageStack joint_heatmap(const std::vector<Spherical>& joints, const HeatmapOptions& o) {
   SUPPLE_CHECK(o.rows > 0 && o.cols > 0 && o.sigma > 0, "joint_heatmap: bad options");
+  const FrameAxes& a = axes_of(o.frame);
   ImageStack h(3, o.rows, o.cols);
   const double inv = 1.0 / (2 * o.sigma * o.sigma);
   const int reach = int(std::ceil(4 * o.sigma));
-  for (const Spherical& j : joints)
+  for (const Spherical& s : joints) {
+    const Coords j = coords_of(s, o.frame);
     for (int c = 0; c < 3; ++c) {
-      const int rc = kAxes[c].row_coord, cc = kAxes[c].col_coord;
-      const double u = to_pixel(coord(j, rc), rc, o.rows), v = to_pixel(coord(j, cc), cc, o.cols);
+      const int rc = a.axes[c].row_coord, cc = a.axes[c].col_coord;
+      const bool wr = a.wrap[rc], wc = a.wrap[cc];
+      const double u = to_pixel(a, j[rc], rc, o.rows), v = to_pixel(a, j[cc], cc, o.cols);
       float* d = h.channel(c);
       for (int di = -reach; di <= reach; ++di) {
         int i = int(std::round(u)) + di;
-        if (rc == 2) i = (i % o.rows + o.rows) % o.rows;
+        if (wr) i = (i % o.rows + o.rows) % o.rows;
         else if (i < 0 || i >= o.rows) continue;
-        const double du = offset(i, u, o.rows, rc == 2);
+        const double du = offset(i, u, o.rows, wr);
         for (int dj = -reach; dj <= reach; ++dj) {
           int k = int(std::round(v)) + dj;
-          if (cc == 2) k = (k % o.cols + o.cols) % o.cols;
+          if (wc) k = (k % o.cols + o.cols) % o.cols;
           else if (k < 0 || k >= o.cols) continue;
-          const double dv = offset(k, v, o.cols, cc == 2);
+          const double dv = offset(k, v, o.cols, wc);
           float& x = d[std::size_t(i) * o.cols + k];
           x = std::max(x, float(std::exp(-(du * du + dv * dv) * inv)));
         }
       }
     }
+  }
   return h;
 }
 
 namespace {
 
-/// Heatmap value of channel c at the pixel nearest to the point s (0 outside the image).
-double value_at(const ImageStack& h, int c, const Spherical& s) {
-  const auto pixel = [](double x, int axis, int n) {
-    int i = int(std::lround(to_pixel(x, axis, n)));
-    if (axis == 2) return (i % n + n) % n;
-    return std::clamp(i, 0, n - 1);
-  };
-  const int r = pixel(coord(s, kAxes[c].row_coord), kAxes[c].row_coord, h.rows);
-  const int q = pixel(coord(s, kAxes[c].col_coord), kAxes[c].col_coord, h.cols);
-  return h.channel(c)[std::size_t(r) * h.cols + q];
-}
+/// The frame's grids with the heatmap being parsed.
+struct FrameMaps {
+  const ImageStack& h;
+  HeatmapFrame frame;
+  const FrameAxes& a = axes_of(frame);
 
-double score_of(const ImageStack& h, const Spherical& s) {
-  return value_at(h, 0, s) + value_at(h, 1, s) + value_at(h, 2, s);
-}
+  /// Heatmap value of channel c at the pixel nearest to the point x (clamped to the image).
+  double value_at(int c, const Coords& x) const {
+    const auto pixel = [&](int axis, int n) {
+      const int i = int(std::lround(to_pixel(a, x[axis], axis, n)));
+      return a.wrap[axis] ? (i % n + n) % n : std::clamp(i, 0, n - 1);
+    };
+    const int r = pixel(a.axes[c].row_coord, h.rows), q = pixel(a.axes[c].col_coord, h.cols);
+    return h.channel(c)[std::size_t(r) * h.cols + q];
+  }
+  double score_of(const Coords& x) const { return value_at(0, x) + value_at(1, x) + value_at(2, x); }
 
-void set_coord(Spherical& s, int axis, double x) { (axis == 0 ? s.rho : axis == 1 ? s.theta : s.phi) = x; }
+  /// The point with every non-periodic coordinate clamped to its range.
+  Coords clamped(Coords x) const {
+    for (int k = 0; k < 3; ++k)
+      if (!a.wrap[k]) x[k] = std::clamp(x[k], a.lo[k], a.lo[k] + a.range[k]);
+    return x;
+  }
+};
 
 /// Local maxima (3 x 3, wrap-aware) of channel c of at least `floor`, strongest first, at most k.
-std::vector<ChannelPeak> local_peaks(const ImageStack& h, int c, double floor, std::size_t k) {
-  const ChannelView view{h, c};
+std::vector<ChannelPeak> local_peaks(const FrameMaps& m, int c, double floor, std::size_t k) {
+  const ChannelView view{m.h, c, m.a};
   std::vector<ChannelPeak> peaks;
-  for (int i = 0; i < h.rows; ++i)
-    for (int j = 0; j < h.cols; ++j) {
+  for (int i = 0; i < m.h.rows; ++i)
+    for (int j = 0; j < m.h.cols; ++j) {
       const double v = view.at(i, j);
       if (v < floor) continue;
       bool is_max = true;
@@ -147,33 +183,32 @@ std::vector<ChannelPeak> local_peaks(const ImageStack& h, int c, double floor, s
   return peaks;
 }
 
-bool excluded(const Spherical& s, const ExcludedRegion* region) {
-  return region && (to_cartesian(s) - region->centre).norm() < region->radius;
+bool excluded(const FrameMaps& m, const Coords& x, const ExcludedRegion* region) {
+  return region && (point_of(x, m.frame) - region->centre).norm() < region->radius;
 }
-
-Spherical clamped(const Spherical& s) { return {std::clamp(s.rho, 0.0, 1.0), std::clamp(s.theta, 0.0, M_PI), s.phi}; }
 
 /// The point through a peak of channel c whose third coordinate maximises the sum of the two
 /// other channels there (outside `region` when given); nullopt when every such point is excluded.
-std::optional<Spherical> complete_peak(const ImageStack& h, int c, const ChannelPeak& peak, const ExcludedRegion* region) {
-  const int rc = kAxes[c].row_coord, cc = kAxes[c].col_coord, t = 3 - rc - cc;
-  Spherical s;
-  set_coord(s, rc, from_pixel(peak.row, rc, h.rows));
-  set_coord(s, cc, from_pixel(peak.col, cc, h.cols));
+std::optional<Coords> complete_peak(const FrameMaps& m, int c, const ChannelPeak& peak, const ExcludedRegion* region) {
+  const FrameAxes& a = m.a;
+  const int rc = a.axes[c].row_coord, cc = a.axes[c].col_coord, t = 3 - rc - cc;
+  Coords x{};
+  x[rc] = from_pixel(a, peak.row, rc, m.h.rows);
+  x[cc] = from_pixel(a, peak.col, cc, m.h.cols);
   const int others[2] = {(c + 1) % 3, (c + 2) % 3};
-  const int n = kAxes[others[0]].row_coord == t ? h.rows : h.cols;
+  const int n = a.axes[others[0]].row_coord == t ? m.h.rows : m.h.cols;
   std::vector<double> sum(n);
   for (int i = 0; i < n; ++i) {
-    set_coord(s, t, from_pixel(i, t, n));
-    sum[i] = excluded(clamped(s), region) ? -1.0 : value_at(h, others[0], s) + value_at(h, others[1], s);
+    x[t] = from_pixel(a, i, t, n);
+    sum[i] = excluded(m, m.clamped(x), region) ? -1.0 : m.value_at(others[0], x) + m.value_at(others[1], x);
   }
   const int best = int(std::max_element(sum.begin(), sum.end()) - sum.begin());
   if (sum[best] < 0) return std::nullopt;
-  const bool wrap = t == 2;
+  const bool wrap = a.wrap[t];
   const auto at = [&](int i) { return wrap ? sum[(i % n + n) % n] : (i < 0 || i >= n ? 0.0 : sum[i]); };
   const double off = (wrap || (best > 0 && best + 1 < n)) ? refine(at(best - 1), sum[best], at(best + 1)) : 0.0;
-  set_coord(s, t, from_pixel(best + off, t, n));
-  return clamped(s);
+  x[t] = from_pixel(a, best + off, t, n);
+  return m.clamped(x);
 }
 
 /// How far parse_joint looks beyond Eqn. 8's point.
@@ -185,34 +220,37 @@ struct CandidateSearch {
 
 /// Eqn. 8's point (unless excluded), replaced by the best-supported candidate through the
 /// channels' strongest local maxima when one scores higher.
-std::optional<ParsedJoint> best_supported(const ImageStack& h, const CandidateSearch& search) {
+std::optional<ParsedJoint> best_supported(const FrameMaps& m, const CandidateSearch& search) {
+  const ImageStack& h = m.h;
+  const FrameAxes& a = m.a;
   SUPPLE_CHECK(h.channels == 3 && h.rows > 0 && h.cols > 0, "parse_joint: expected a [3, H, W] heatmap");
   ChannelPeak p[3];
-  for (int c = 0; c < 3; ++c) p[c] = channel_peak(h, c);
+  for (int c = 0; c < 3; ++c) p[c] = channel_peak(h, c, a);
   // candidates for each coordinate: (channel, along rows?)
-  double value[3] = {0, 0, 0}, best[3] = {-1, -1, -1};
+  Coords value{};
+  double best[3] = {-1, -1, -1};
   for (int c = 0; c < 3; ++c) {
-    const int rc = kAxes[c].row_coord, cc = kAxes[c].col_coord;
-    if (p[c].value > best[rc]) best[rc] = p[c].value, value[rc] = from_pixel(p[c].row, rc, h.rows);
-    if (p[c].value > best[cc]) best[cc] = p[c].value, value[cc] = from_pixel(p[c].col, cc, h.cols);
+    const int rc = a.axes[c].row_coord, cc = a.axes[c].col_coord;
+    if (p[c].value > best[rc]) best[rc] = p[c].value, value[rc] = from_pixel(a, p[c].row, rc, h.rows);
+    if (p[c].value > best[cc]) best[cc] = p[c].value, value[cc] = from_pixel(a, p[c].col, cc, h.cols);
   }
   std::optional<ParsedJoint> out;
   double top = -1;
-  const Spherical eqn8 = clamped({value[0], value[1], value[2]});
-  if (!excluded(eqn8, search.region)) {
-    out = ParsedJoint{eqn8, (best[0] + best[1] + best[2]) / 3.0};
-    top = score_of(h, eqn8);
+  const Coords eqn8 = m.clamped(value);
+  if (!excluded(m, eqn8, search.region)) {
+    out = ParsedJoint{spherical_of(eqn8, m.frame), (best[0] + best[1] + best[2]) / 3.0};
+    top = m.score_of(eqn8);
   }
   // Eqn. 8 mixes coordinates of different blobs when the channels disagree; then a point that
   // all three channels support better, through one of the strongest peaks, replaces it.
   for (int c = 0; c < 3; ++c)
-    for (const ChannelPeak& peak : local_peaks(h, c, search.floor * p[c].value, search.peaks)) {
-      const std::optional<Spherical> s = complete_peak(h, c, peak, search.region);
-      if (!s) continue;
-      const double score = score_of(h, *s);
+    for (const ChannelPeak& peak : local_peaks(m, c, search.floor * p[c].value, search.peaks)) {
+      const std::optional<Coords> x = complete_peak(m, c, peak, search.region);
+      if (!x) continue;
+      const double score = m.score_of(*x);
       if (score > top + 1e-6) {
         top = score;
-        out = ParsedJoint{*s, score / 3.0};
+        out = ParsedJoint{spherical_of(*x, m.frame), score / 3.0};
       }
     }
   return out;
@@ -220,16 +258,17 @@ std::optional<ParsedJoint> best_supported(const ImageStack& h, const CandidateSe
 
 }  // namespace
 
-ParsedJoint parse_joint(const ImageStack& h) { return *best_supported(h, {}); }
+ParsedJoint parse_joint(const ImageStack& h, HeatmapFrame frame) { return *best_supported({h, frame}, {}); }
 
-std::optional<ParsedJoint> parse_joint_outside(const ImageStack& h, const ExcludedRegion& region) {
-  return best_supported(h, {0.1, 6, &region});
+std::optional<ParsedJoint> parse_joint_outside(const ImageStack& h, const ExcludedRegion& region, HeatmapFrame frame) {
+  return best_supported({h, frame}, {0.1, 6, &region});
 }
 
-int count_peaks(const ImageStack& h, const PeakOptions& o) {
+int count_peaks(const ImageStack& h, const PeakOptions& o, HeatmapFrame frame) {
+  const FrameAxes& ax = axes_of(frame);
   int most = 0;
   for (int c = 0; c < 3; ++c) {
-    const bool wrap_r = kAxes[c].row_coord == 2, wrap_c = kAxes[c].col_coord == 2;
+    const bool wrap_r = ax.wrap[ax.axes[c].row_coord], wrap_c = ax.wrap[ax.axes[c].col_coord];
     const float* d = h.channel(c);
     int n = 0;
     for (int i = 0; i < h.rows; ++i)

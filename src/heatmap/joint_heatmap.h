@@ -1,21 +1,36 @@
 #pragma once
 // Joint SUPPLE heatmaps and their parsing (DESIGN 6, paper 3.3, Eqns. 6-8). Joints are given in
-// canonical spherical coordinates; heatmaps are [3, rows, cols] with the channel layout of
-// profile/profile_grid.h (ray: rows phi / cols theta; longitude: rows rho / cols phi; latitude:
-// rows theta / cols rho). A coordinate c of range R maps to the continuous pixel position
-// c / R * n - 0.5 (pixel i's centre is at i). Gaussians wrap around in phi.
+// canonical spherical coordinates; heatmaps are [3, rows, cols] laid out like the network's input
+// images. Spherical frame (SUPPLE, profile/profile_grid.h): ray rows phi / cols theta, longitude
+// rows rho / cols phi, latitude rows theta / cols rho; Gaussians wrap around in phi. Cartesian
+// frame (the P_xyz baseline, profile/cartesian_profile.h): channel k rows axis (k+1) % 3, cols
+// axis (k+2) % 3, each over [-1, 1]. In both, channel k lacks coordinate k and every coordinate
+// appears in two channels; a coordinate c of range [lo, lo + R] maps to the continuous pixel
+// position (c - lo) / R * n - 0.5 (pixel i's centre is at i).
 #include <optional>
 #include <vector>
 
 #include "core/image_stack.h"
 #include "profile/profile_grid.h"
+#include "profile/spherical_profile.h"
 
 namespace supple {
+
+/// Which images the heatmaps are aligned with.
+enum class HeatmapFrame {
+  spherical,  ///< SUPPLE images (every SUPPLE variant)
+  cartesian,  ///< P_xyz orthographic depth images
+};
+/// The frame of the images a network takes: Cartesian for ProfileVariant::cartesian.
+inline HeatmapFrame heatmap_frame(ProfileVariant v) {
+  return v == ProfileVariant::cartesian ? HeatmapFrame::cartesian : HeatmapFrame::spherical;
+}
 
 struct HeatmapOptions {
   int rows = 128;       ///< Hb
   int cols = 128;       ///< Wb
   double sigma = 2.0;   ///< Gaussian standard deviation, pixels
+  HeatmapFrame frame = HeatmapFrame::spherical;
 };
 
 /// Eqn. 7: pixel-wise maximum of the joints' Gaussians (Eqn. 6). No joints: all zero.
@@ -32,8 +47,8 @@ struct ParsedJoint {
 /// (their arg-maxes belong to different blobs, so Eqn. 8 mixes coordinates of two places), the
 /// point with the largest sum of the three channels among those through one of each channel's
 /// four strongest local maxima (third coordinate: the best along its axis) replaces it; for a
-/// single blob the result is Eqn. 8's.
-ParsedJoint parse_joint(const ImageStack& heatmap);
+/// single blob the result is Eqn. 8's. Cartesian points come back as their spherical coordinates.
+ParsedJoint parse_joint(const ImageStack& heatmap, HeatmapFrame frame = HeatmapFrame::spherical);
 
 /// Points a parse must not return: those within `radius` of `centre` (canonical Cartesian).
 struct ExcludedRegion {
@@ -46,7 +61,8 @@ struct ExcludedRegion {
 /// maxima of at least a tenth of its peak (third coordinate: the best outside the region).
 /// nullopt when every candidate lies inside. For the second of two joints whose maps hold the
 /// same two blobs (mirror images: a left and a right knee).
-std::optional<ParsedJoint> parse_joint_outside(const ImageStack& heatmap, const ExcludedRegion& region);
+std::optional<ParsedJoint> parse_joint_outside(const ImageStack& heatmap, const ExcludedRegion& region,
+                                               HeatmapFrame frame = HeatmapFrame::spherical);
 
 struct PeakOptions {
   double threshold = 0.3;  ///< a peak must exceed this value
@@ -54,6 +70,6 @@ struct PeakOptions {
 };
 
 /// Number of local maxima per channel; the largest of the three is the joint count (n_p).
-int count_peaks(const ImageStack& heatmap, const PeakOptions& options = {});
+int count_peaks(const ImageStack& heatmap, const PeakOptions& options = {}, HeatmapFrame frame = HeatmapFrame::spherical);
 
 }  // namespace supple

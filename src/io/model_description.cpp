@@ -41,9 +41,10 @@ ModelDescription parse_model_description(const std::string& text, const std::str
       throw InputError(name, "\"step\" must be a non-negative integer");
     d.step = j["step"].get<std::int64_t>();
   }
-  if (j.contains("profile")) {
-    if (!j["profile"].is_string()) throw InputError(name, "\"profile\" must be a string");
-    d.profile = j["profile"].get<std::string>();
+  for (const auto& [key, field] : {std::pair{"profile", &d.profile}, {"category", &d.category}, {"module", &d.module}}) {
+    if (!j.contains(key)) continue;
+    if (!j[key].is_string()) throw InputError(name, std::string("\"") + key + "\" must be a string");
+    *field = j[key].get<std::string>();
   }
   return d;
 }

@@ -18,6 +18,8 @@ struct ModelDescription {
   /// The SUPPLE variant the inputs were converted with (profile/spherical_profile.h,
   /// profile_variant_name); "standard" when absent.
   std::string profile = "standard";
+  std::string category;  ///< the category trained for (category_name); empty when absent
+  std::string module;    ///< locnet | eraser | filter | mounter | joints; empty when absent
 };
 
 constexpr int kMaxModelWidth = 1024;     ///< widest layer a model file may ask for
@@ -25,7 +27,8 @@ constexpr int kMaxModelChannels = 4096;  ///< most input or output channels
 
 /// Throws InputError naming the file for: a missing file, invalid JSON, missing or mistyped
 /// fields, widths that are not 6 integers in [1, kMaxModelWidth], channels outside
-/// [1, kMaxModelChannels], a negative step, a "profile" that is not a string.
+/// [1, kMaxModelChannels], a negative step, a "profile", "category" or "module" that is not a
+/// string.
 ModelDescription read_model_description(const std::filesystem::path& path);
 
 /// The same from JSON text; `name` is used in error messages.

@@ -78,28 +78,33 @@ struct ModuleRunner {
 
 struct TorchAssemblyNetworks::Impl : ModuleRunner {
   Backbone locnet{nullptr}, eraser{nullptr}, filter{nullptr}, mounter{nullptr};
+  ProfileVariant profile = ProfileVariant::standard;
 };
 
 TorchAssemblyNetworks::TorchAssemblyNetworks(const std::filesystem::path& dir, const std::filesystem::path& eraser_dir,
                                              const CategoryLayout& layout)
     : impl_(std::make_unique<Impl>()) {
   const int B = layout.num_branches();
-  const auto load = [](const std::filesystem::path& d, const std::string& name, int in, int out) {
+  // every module must take the images of the same variant: the eraser's decides
+  impl_->eraser = load_module(eraser_dir, "eraser", 6, 3, impl_->profile);
+  const auto load = [this](const std::filesystem::path& d, const std::string& name, int in, int out) {
     ProfileVariant profile;
     Backbone m = load_module(d, name, in, out, profile);
-    if (profile != ProfileVariant::standard)
+    if (profile != impl_->profile)
       throw InputError((d / (name + ".json")).string(), std::string("trained on the ") + profile_variant_name(profile) +
-                                                            " SUPPLE variant; the branch method takes standard images only");
+                                                            " variant, the eraser on the " + profile_variant_name(impl_->profile) +
+                                                            " one; the branch method needs one variant throughout");
     return m;
   };
   impl_->locnet = load(dir, "locnet", 3, 3 * B);
   impl_->filter = load(dir, "filter", 9, 3);
   impl_->mounter = load(dir, "mounter", 3 * B, 3);
-  impl_->eraser = load(eraser_dir, "eraser", 6, 3);
   for (Backbone* m : {&impl_->locnet, &impl_->filter, &impl_->mounter, &impl_->eraser}) (*m)->to(impl_->device);
 }
 
 TorchAssemblyNetworks::~TorchAssemblyNetworks() = default;
+
+ProfileVariant TorchAssemblyNetworks::profile_variant() const { return impl_->profile; }
 
 ImageStack TorchAssemblyNetworks::locate(const ImageStack& profile) { return impl_->run(impl_->locnet, {{&profile}})[0]; }
 

@@ -14,8 +14,8 @@ namespace supple::nn {
 class TorchAssemblyNetworks : public AssemblyNetworks {
  public:
   /// category_dir holds locnet, filter and mounter; eraser_dir holds the universal eraser.
-  /// Throws InputError naming the first missing or unreadable model file, or one trained on a
-  /// SUPPLE variant other than the standard one.
+  /// Throws InputError naming the first missing or unreadable model file, or one trained on
+  /// other input images than the eraser (ProfileVariant).
   TorchAssemblyNetworks(const std::filesystem::path& category_dir, const std::filesystem::path& eraser_dir,
                         const CategoryLayout& layout);
   ~TorchAssemblyNetworks() override;
@@ -25,6 +25,8 @@ class TorchAssemblyNetworks : public AssemblyNetworks {
   std::vector<ImageStack> filter(const std::vector<ImageStack>& previous, const std::vector<ImageStack>& remaining,
                                  const ImageStack& profile) override;
   ImageStack mount(int branch, const ImageStack& branch_map_plus_profile, const std::vector<ImageStack>& others) override;
+  /// The input images the modules were trained on: inputs must be converted the same way.
+  ProfileVariant profile_variant() const;
 
  private:
   struct Impl;
@@ -38,7 +40,7 @@ class TorchJointNetwork {
   TorchJointNetwork(const std::filesystem::path& category_dir, const CategoryLayout& layout);
   ~TorchJointNetwork();
   ImageStack joint_maps(const ImageStack& profile);
-  /// The SUPPLE variant the module was trained on: its inputs must be converted the same way.
+  /// The input images the module was trained on: its inputs must be converted the same way.
   ProfileVariant profile_variant() const;
 
  private:

@@ -7,6 +7,7 @@
 
 #include "core/image_stack.h"
 #include "core/mesh.h"
+#include "profile/profile_grid.h"
 
 namespace supple {
 
@@ -16,6 +17,12 @@ struct CartesianOptions {
 
 /// [3, rows, cols] depth images. Exact line-triangle intersections by scan conversion.
 ImageStack convert_to_cartesian(const Mesh& canonical, const CartesianOptions& options = {});
+
+/// Continuous position of a canonical point in channel k: {x = column, y = row}, pixel i's
+/// centre at i.
+inline PixelPosition cartesian_pixel(int k, const Vec3& p, int rows, int cols) {
+  return {(p[(k + 2) % 3] + 1) / 2 * cols - 0.5, (p[(k + 1) % 3] + 1) / 2 * rows - 0.5};
+}
 
 /// Canonical points of the non-empty pixels of channel k (0..2).
 std::vector<Vec3> cartesian_points(const ImageStack& depth, int channel);

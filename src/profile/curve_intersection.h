@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/errors.h"
 #include "core/mesh.h"
 #include "profile/spherical_profile.h"
 
@@ -173,6 +174,7 @@ void with_keepers(ProfileVariant variant, F&& f) {
     case ProfileVariant::mean_longitude: return f(Keepers<RayOutermost, LongitudeMean, LatitudeBest>{});
     case ProfileVariant::mean_latitude: return f(Keepers<RayOutermost, LongitudeBest, LatitudeMean>{});
     case ProfileVariant::standard: break;
+    case ProfileVariant::cartesian: throw InvalidArgument("the cartesian variant has no SUPPLE channels");
   }
   f(Keepers<RayOutermost, LongitudeBest, LatitudeBest>{});
 }

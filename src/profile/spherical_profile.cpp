@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "geometry/triangle_distance.h"
+#include "profile/cartesian_profile.h"
 #include "profile/curve_intersection.h"
 #include "profile/spherical_profile_reference.h"
 
@@ -367,7 +368,8 @@ void latitude_channel(const Mesh& mesh, const ProfileOptions& o, float* out) {
 constexpr std::pair<ProfileVariant, const char*> kVariantNames[] = {{ProfileVariant::standard, "standard"},
                                                                      {ProfileVariant::innermost_ray, "innermost-ray"},
                                                                      {ProfileVariant::mean_longitude, "mean-longitude"},
-                                                                     {ProfileVariant::mean_latitude, "mean-latitude"}};
+                                                                     {ProfileVariant::mean_latitude, "mean-latitude"},
+                                                                     {ProfileVariant::cartesian, "cartesian"}};
 
 }  // namespace
 
@@ -406,6 +408,7 @@ void convert_channel(const Mesh& canonical, ProfileChannel channel, const Profil
 }
 
 ImageStack convert_to_profile(const Mesh& canonical, const ProfileOptions& options) {
+  if (options.variant == ProfileVariant::cartesian) return convert_to_cartesian(canonical, {options.rows, options.cols});
   ImageStack out(3, options.rows, options.cols);
   if (options.method == ProfileMethod::scan_conversion && options.rows == options.cols) {
     // P_r and P_s in one pass over the azimuth half-planes, then P_c

@@ -20,16 +20,18 @@ enum class ProfileMethod {
   brute_force,      ///< every pixel against every triangle (reference for tests and benchmarks)
 };
 
-/// What a pixel records (paper 5.4, Table 5 rows 1-3): the SUPPLE definition, or one channel
-/// changed for the ablations. Every other channel stays as defined.
+/// What the input images record (paper 5.4, Tables 4 and 5): the SUPPLE definition, SUPPLE
+/// with one channel changed, or the Cartesian baseline instead of SUPPLE (ablations). Every
+/// other channel stays as defined.
 enum class ProfileVariant {
   standard,        ///< P_r outermost rho, P_s theta nearest pi/2, P_c phi nearest pi
   innermost_ray,   ///< P'_r: rho of the innermost hit on the ray
   mean_longitude,  ///< P'_s: mean theta / pi of all intersections on the semicircle
   mean_latitude,   ///< P'_c: mean phi / (2 pi) of all intersections on the circle
+  cartesian,       ///< P_xyz: the three depth images of profile/cartesian_profile.h, no SUPPLE
 };
-/// "standard" | "innermost-ray" | "mean-longitude" | "mean-latitude"; throws InvalidArgument
-/// naming the accepted values.
+/// "standard" | "innermost-ray" | "mean-longitude" | "mean-latitude" | "cartesian"; throws
+/// InvalidArgument naming the accepted values.
 ProfileVariant parse_profile_variant(const std::string& name);
 const char* profile_variant_name(ProfileVariant v);
 
@@ -40,10 +42,12 @@ struct ProfileOptions {
   ProfileVariant variant = ProfileVariant::standard;
 };
 
-/// All three channels. Multi-threaded with TBB (uses the calling arena's threads).
+/// All three channels. Multi-threaded with TBB (uses the calling arena's threads). With
+/// ProfileVariant::cartesian: convert_to_cartesian's depth images (scan conversion) instead.
 ImageStack convert_to_profile(const Mesh& canonical, const ProfileOptions& options = {});
 
-/// One channel, written into out (which must be [3, rows, cols]).
+/// One channel, written into out (which must be [3, rows, cols]). Throws InvalidArgument for
+/// ProfileVariant::cartesian (its channels are not SUPPLE channels).
 void convert_channel(const Mesh& canonical, ProfileChannel channel, const ProfileOptions& options,
                      ImageStack& out);
 

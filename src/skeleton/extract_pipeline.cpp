@@ -80,12 +80,13 @@ ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estima
   const auto t0 = Clock::now();
   ExtractResult r;
   r.frame = estimate_canonical_frame(mesh);
+  r.images = options.profile;
   Mesh canonical = to_canonical(mesh, r.frame);
   ProfileOptions po;
   po.variant = options.profile;
   const ImageStack full = convert_to_profile(canonical, po);
-  ImageStack outer;  // the innermost-ray variant replaces the ray channel the joints are kept under
-  if (po.variant == ProfileVariant::innermost_ray) {
+  ImageStack outer;  // when the input images lack the standard ray channel the joints are kept under
+  if (po.variant == ProfileVariant::innermost_ray || po.variant == ProfileVariant::cartesian) {
     outer = ImageStack(3, po.rows, po.cols);
     convert_channel(canonical, ProfileChannel::ray, ProfileOptions{}, outer);
   }

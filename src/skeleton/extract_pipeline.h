@@ -20,7 +20,8 @@ struct ExtractResult {
   Skeleton skeleton;        ///< input coordinates
   Skeleton canonical;       ///< the same skeleton in the canonical frame
   CanonicalFrame frame;     ///< the mesh's canonical frame
-  ImageStack profile;       ///< the networks' input: pooled P_rsc, [3, Hb, Wb]
+  ImageStack profile;       ///< the networks' input: pooled P_rsc (or P_xyz), [3, Hb, Wb]
+  ProfileVariant images = ProfileVariant::standard;  ///< what `profile` holds
   AssemblyTrace trace;      ///< LocNet maps, joint counts, branch of each joint
   double convert_ms = 0;    ///< canonicalization and conversion
   double embed_ms = 0;      ///< networks and assembly

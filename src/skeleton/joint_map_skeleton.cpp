@@ -49,7 +49,8 @@ void mirror_more_confident(const PairSides& s, int j, int m, std::vector<ParsedJ
 
 }  // namespace
 
-void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed) {
+void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
+                           HeatmapFrame frame) {
   const std::vector<int> mirror = mirror_joints(layout);
   const auto at = [&](int j) { return position(parsed, j); };
   std::vector<bool> lone(layout.num_joints(), false);  // the pair's maps hold one blob between them
@@ -57,7 +58,7 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
     const int m = mirror[j];
     if (m <= j || (at(j) - at(m)).norm() >= kMirrorSeparation) continue;
     const int keep = parsed[j].confidence >= parsed[m].confidence ? j : m, redo = keep == j ? m : j;
-    const auto q = parse_joint_outside(channel_group(maps, redo), {at(keep), kMirrorSeparation});
+    const auto q = parse_joint_outside(channel_group(maps, redo), {at(keep), kMirrorSeparation}, frame);
     if (q && q->confidence >= kLoneBlob * parsed[keep].confidence)
       parsed[redo] = *q;
     else
@@ -75,12 +76,13 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
   }
 }
 
-Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& layout, AssemblyTrace* trace) {
+Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& layout, AssemblyTrace* trace,
+                                  HeatmapFrame frame) {
   const int J = layout.num_joints(), B = layout.num_branches();
   SUPPLE_CHECK(maps.channels == 3 * J, "skeleton_from_joint_maps: need 3 channels per joint");
   std::vector<ParsedJoint> parsed(J);
-  for (int j = 0; j < J; ++j) parsed[j] = parse_joint(channel_group(maps, j));
-  separate_mirror_pairs(maps, layout, parsed);
+  for (int j = 0; j < J; ++j) parsed[j] = parse_joint(channel_group(maps, j), frame);
+  separate_mirror_pairs(maps, layout, parsed, frame);
   Skeleton sk;
   sk.category = category_name(layout.category);
   for (int j = 0; j < J; ++j)

@@ -28,14 +28,18 @@ constexpr double kLoneBlob = 0.5;
 /// blob only (no re-parse of at least kLoneBlob) gets the more confident joint and its mirror
 /// image through the plane halfway between the pair's parents, normal to their offset (for a
 /// pair sharing its parent, hips and collars: through the parent, normal to the offset of the
-/// pair's children), each on the side of its parent (child). `parsed`: one per joint.
-void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed);
+/// pair's children), each on the side of its parent (child). `parsed`: one per joint; `frame`:
+/// the maps' (joint_heatmap.h).
+void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
+                           HeatmapFrame frame = HeatmapFrame::spherical);
 
 /// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs
 /// separated (separate_mirror_pairs); confidence =
 /// the parsed peak value (clamped to [0, 1]). `trace` (optional) receives per-branch maps (the
 /// pixel-wise maximum of the root's and the branch joints' maps), the layout's joint counts and
-/// each joint's branch. Throws InvalidArgument unless maps has 3 J channels.
-Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& layout, AssemblyTrace* trace = nullptr);
+/// each joint's branch. `frame`: the maps' (joint_heatmap.h). Throws InvalidArgument unless maps
+/// has 3 J channels.
+Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& layout, AssemblyTrace* trace = nullptr,
+                                  HeatmapFrame frame = HeatmapFrame::spherical);
 
 }  // namespace supple

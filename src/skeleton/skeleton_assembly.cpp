@@ -34,17 +34,17 @@ Skeleton assemble_skeleton(const ImageStack& profile, const CategoryLayout& layo
     for (std::size_t p = 0; p < sum.data.size(); ++p) sum.data[p] += branch_maps[b].data[p];
   }
   Skeleton sk;
-  const ParsedJoint root = parse_joint(sum);
+  const ParsedJoint root = parse_joint(sum, o.frame);
   sk.joints.push_back({layout.joint_names[layout.root], -1, to_cartesian(root.position), true, std::min(1.0, root.confidence / B)});
 
   // joint counts, then T rounds of erase + filter for all branches at once
   std::vector<int> count(B);
   int T = 0;
   for (int b = 0; b < B; ++b) {
-    const int n = o.counts == JointCountRule::layout ? int(layout.branches[b].joints.size()) : count_peaks(branch_maps[b], o.peaks) - 1;
+    const int n = o.counts == JointCountRule::layout ? int(layout.branches[b].joints.size()) : count_peaks(branch_maps[b], o.peaks, o.frame) - 1;
     T = std::max(T, count[b] = std::clamp(n, 0, o.max_joints_per_branch));
   }
-  const ImageStack root_map = joint_heatmap({root.position}, HeatmapOptions{H, W, 2.0});
+  const ImageStack root_map = joint_heatmap({root.position}, HeatmapOptions{H, W, 2.0, o.frame});
   const ImageStack zero(3, H, W);
   std::vector<ImageStack> previous(B, root_map), remaining = branch_maps;
   std::vector<std::vector<int>> chain(B);
@@ -58,7 +58,7 @@ Skeleton assemble_skeleton(const ImageStack& profile, const CategoryLayout& layo
       if (t >= count[b]) continue;
       remaining[b] = rest[b];
       previous[b] = next[b];
-      const ParsedJoint j = parse_joint(next[b]);
+      const ParsedJoint j = parse_joint(next[b], o.frame);
       const Branch& br = layout.branches[b];
       const bool named = count[b] == int(br.joints.size());
       Joint joint;
@@ -86,7 +86,7 @@ Skeleton assemble_skeleton(const ImageStack& profile, const CategoryLayout& layo
     std::vector<ImageStack> others;
     for (int d = 0; d < B; ++d)
       if (d != b) others.push_back(branch_maps[d]);
-    const Vec3 junction = to_cartesian(parse_joint(nets.mount(b, own, others)).position);
+    const Vec3 junction = to_cartesian(parse_joint(nets.mount(b, own, others), o.frame).position);
     Mount m{b, 0, std::numeric_limits<double>::infinity()};
     for (int j = 0; j < int(sk.joints.size()); ++j) {
       if (std::find(chain[b].begin(), chain[b].end(), j) != chain[b].end()) continue;

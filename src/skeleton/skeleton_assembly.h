@@ -18,7 +18,7 @@ namespace supple {
 class AssemblyNetworks {
  public:
   virtual ~AssemblyNetworks() = default;
-  /// profile [3, Hb, Wb] (pooled P_rsc) -> [3 B, Hb, Wb] branch-root maps.
+  /// profile [3, Hb, Wb] (pooled P_rsc, or P_xyz for Cartesian networks) -> [3 B, Hb, Wb] branch-root maps.
   virtual ImageStack locate(const ImageStack& profile) = 0;
   /// (H(j_k), H(remaining)) -> H(remaining - j_k), each [3, Hb, Wb].
   virtual std::vector<ImageStack> erase(const std::vector<ImageStack>& joint, const std::vector<ImageStack>& remaining) = 0;
@@ -41,6 +41,7 @@ struct AssemblyOptions {
   JointCountRule counts = JointCountRule::layout;
   PeakOptions peaks;               ///< for JointCountRule::peaks
   int max_joints_per_branch = 12;  ///< cap on J_b (tails may be longer than the layout's)
+  HeatmapFrame frame = HeatmapFrame::spherical;  ///< the networks' heatmaps (joint_heatmap.h)
 };
 
 /// What the assembly saw, for pictures and diagnostics.

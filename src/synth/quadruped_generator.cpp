@@ -14,6 +14,13 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+/// The two ears: their joints' name prefix and side (+1 left, -1 right along the rest frame's x).
+struct EarSide {
+  const char* prefix;
+  double side;
+};
+constexpr EarSide kEars[2] = {{"left_ear", 1.0}, {"right_ear", -1.0}};
+
 struct Breed {
   double length, leg, neck, neck_angle, head, muzzle, torso_r, leg_r, tail, tail_r, ear, chest;
 };
@@ -84,10 +91,10 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   // ears: three joints up each ear's axis, from its base on the skull to near its tip
   Vec3 ear_tip[2];
   for (int e = 0; e < 2; ++e) {
-    const double side = e == 0 ? 1.0 : -1.0;
+    const double side = kEars[e].side;
     const Vec3 base = rest[J("head")] + Vec3(side * 0.2 * hl, 0.25 * hl, -0.05 * hl);
     ear_tip[e] = base + Vec3(side * 0.08 * hl, 0.45 * hl * br.ear, -0.05 * hl);
-    const std::string n = e == 0 ? "left_ear" : "right_ear";
+    const std::string n = kEars[e].prefix;
     rest[J(n + "1")] = base;
     rest[J(n + "2")] = base + 0.45 * (ear_tip[e] - base);
     rest[J(n + "3")] = base + 0.75 * (ear_tip[e] - base);
@@ -112,9 +119,8 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   // ears turn out, forward or back at their base; from a random stream of their own, so the
   // rest of the animal is drawn as before
   Random ear_rng(seed ^ 0x65617273ull);
-  for (const char* ear : {"left_ear1", "right_ear1"}) {
-    const double side = ear[0] == 'l' ? 1.0 : -1.0;
-    rot[J(ear)] = (Eigen::AngleAxisd(-s * side * ear_rng.uniform(-10, 25) * kDeg, Vec3::UnitZ()) *
+  for (const EarSide& ear : kEars) {
+    rot[J(std::string(ear.prefix) + "1")] = (Eigen::AngleAxisd(-s * ear.side * ear_rng.uniform(-10, 25) * kDeg, Vec3::UnitZ()) *
                    Eigen::AngleAxisd(s * ear_rng.uniform(-25, 20) * kDeg, Vec3::UnitX()))
                       .toRotationMatrix();
   }
@@ -152,7 +158,7 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
     posed[j] = parent(rest[j]);
     g[j] = parent * Affine::rotation_about(rest[j], rot[j]);
   }
-  for (int e = 0; e < 2; ++e) ear_tip[e] = g[J(e == 0 ? "left_ear3" : "right_ear3")](ear_tip[e]);  // posed
+  for (int e = 0; e < 2; ++e) ear_tip[e] = g[J(std::string(kEars[e].prefix) + "3")](ear_tip[e]);  // posed
   if (lying) {  // lower the body so the folded legs rest under it
     double ymin = 1e9;
     for (const Vec3& p : posed) ymin = std::min(ymin, p.y());
@@ -198,7 +204,7 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   ellipsoid(head, frame_of(jaw - head, 0.32 * hl, 0.34 * hl, 0.36 * hl));
   capsule(J("head"), J("jaw"), 0.24 * hl, 0.14 * hl);
   for (int e = 0; e < 2; ++e) {
-    const int base = J(e == 0 ? "left_ear1" : "right_ear1");
+    const int base = J(std::string(kEars[e].prefix) + "1");
     ImplicitPrimitive q;
     q.a = posed[base], q.b = ear_tip[e];
     q.ra = 0.09 * hl, q.rb = 0.03 * hl;

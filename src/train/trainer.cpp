@@ -138,7 +138,8 @@ struct Validation {
 /// the root, parsed from the summed branch maps; filter, mounter: the single joint; joints: the
 /// mean over all joints, under its labelling or the mirrored one); and, for locnet, the share of branches whose peak count minus one
 /// gives their joint count.
-Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& device, const std::vector<int>& mirror) {
+Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& device, const std::vector<int>& mirror,
+                    HeatmapFrame frame) {
   torch::NoGradGuard guard;
   model->eval();
   Validation v;
@@ -156,7 +157,7 @@ Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& 
         for (int g = 0; g < groups; ++g) {
           ImageStack one(3, hb, wb);
           std::memcpy(one.data.data(), out[long(i)].data_ptr<float>() + std::size_t(3 * g) * hb * wb, one.data.size() * 4);
-          const Vec3 p = to_cartesian(parse_joint(one).position);
+          const Vec3 p = to_cartesian(parse_joint(one, frame).position);
           e += (p - to_cartesian(s.joints[g])).norm();
           em += (p - to_cartesian(s.joints[mirror[g]])).norm();
         }
@@ -170,12 +171,12 @@ Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& 
         std::memcpy(one.data.data(), out[long(i)].data_ptr<float>() + std::size_t(3 * g) * hb * wb, one.data.size() * 4);
         for (std::size_t p = 0; p < sum.data.size(); ++p) sum.data[p] += one.data[p];
         if (g < int(s.branch_joint_counts.size())) {
-          v.count_accuracy += count_peaks(one) - 1 == s.branch_joint_counts[g];
+          v.count_accuracy += count_peaks(one, {}, frame) - 1 == s.branch_joint_counts[g];
           ++counted;
         }
       }
       if (s.has_joint) {
-        v.joint_error += 100 * (to_cartesian(parse_joint(sum).position) - to_cartesian(s.joint)).norm();
+        v.joint_error += 100 * (to_cartesian(parse_joint(sum, frame).position) - to_cartesian(s.joint)).norm();
         ++located;
       }
     }
@@ -195,10 +196,9 @@ void warm_start(nn::Backbone& model, const std::filesystem::path& from, const Tr
   bool same_layout_family = false;
   std::filesystem::path record = from;
   record.replace_extension(".json");
-  if (std::ifstream in{record}) {
-    const nlohmann::json st = nlohmann::json::parse(in, nullptr, false);
-    same_layout_family = st.is_object() && st.value("category", "") == category_name(o.category) &&
-                         st.value("module", "") == o.module;
+  if (std::filesystem::exists(record)) {
+    const ModelDescription d = read_model_description(record);
+    same_layout_family = d.category == category_name(o.category) && d.module == o.module;
   }
   if (nn::copy_matching_weights(*model, from, same_layout_family) == 0)
     throw InputError(from.string(), "no parameter fits the model being trained");
@@ -220,6 +220,7 @@ TrainSummary train(const TrainOptions& o) {
   if (module != Module::eraser) source = std::make_unique<ShapeSource>(o.category, o.makehuman, o.shapes);
   SampleOptions so;
   so.heatmap.sigma = o.sigma;
+  so.heatmap.frame = heatmap_frame(o.profile);
   so.profile = o.profile;
 
   nn::BackboneOptions bo;
@@ -247,16 +248,16 @@ TrainSummary train(const TrainOptions& o) {
     } catch (const c10::Error& e) {
       throw InputError(opt_path.string(), "cannot resume from this optimizer state: " + std::string(e.what()).substr(0, 200));
     }
-    step = read_model_description(state_path).step;
+    const ModelDescription trained = read_model_description(state_path);
+    step = trained.step;
     std::ifstream in(state_path);
     const nlohmann::json st = nlohmann::json::parse(in, nullptr, false);
     if (!st.contains("step")) throw InputError(state_path.string(), "training state lacks \"step\"");
     if (st.contains("wall_seconds") && st["wall_seconds"].is_number()) wall = st["wall_seconds"].get<double>();
     if (st.contains("sigma") && st["sigma"].is_number() && st["sigma"].get<double>() != o.sigma)
       throw InputError(state_path.string(), "trained with sigma " + st["sigma"].dump() + "; resume with --sigma " + st["sigma"].dump());
-    const std::string profile = st.contains("profile") && st["profile"].is_string() ? st["profile"].get<std::string>() : "standard";
-    if (profile != profile_variant_name(o.profile))
-      throw InputError(state_path.string(), "trained on the " + profile + " SUPPLE variant; resume with --profile " + profile);
+    if (trained.profile != profile_variant_name(o.profile))
+      throw InputError(state_path.string(), "trained on the " + trained.profile + " input images; resume with --profile " + trained.profile);
     if (st.contains("init") && st["init"].is_string()) init_from = st["init"].get<std::string>();
   }
   model->to(device);
@@ -331,7 +332,7 @@ TrainSummary train(const TrainOptions& o) {
     const bool do_val = step % o.validate_every == 0 || step == o.steps;
     Validation v;
     if (do_val) {
-      v = validate(model, val, device, mirror_joints(layout));
+      v = validate(model, val, device, mirror_joints(layout), so.heatmap.frame);
       summary.val_loss = v.loss, summary.val_joint_error = v.joint_error, summary.val_count_accuracy = v.count_accuracy;
       if (o.progress)
         std::fprintf(stderr, "\n  step %lld: val loss %.3e, joint error %.2f, joint counts %.1f%% right\n", (long long)step,

@@ -23,7 +23,7 @@ struct TrainOptions {
   double learning_rate = 5e-4;
   double foreground_weight = 0;        ///< MSE weight 1 + w * target: stresses the Gaussians over the empty background
   double sigma = HeatmapOptions{}.sigma;  ///< target Gaussians' standard deviation, heatmap pixels
-  ProfileVariant profile = ProfileVariant::standard;  ///< SUPPLE variant of the inputs (the ablations of paper Table 5)
+  ProfileVariant profile = ProfileVariant::standard;  ///< the input images (the ablations of paper Tables 4 and 5)
   std::uint64_t seed = 1;              ///< training shapes: seeds drawn from this run seed
   std::uint64_t validation_seed = 0x56414c;  ///< a different run seed: disjoint shapes
   int validation_shapes = 32;

@@ -120,6 +120,7 @@ ImageStack branch_root_heatmaps(const std::vector<Spherical>& joints, const Cate
 
 NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLayout& layout, std::uint64_t seed,
                           const SampleOptions& o) {
+  SUPPLE_CHECK(o.heatmap.frame == heatmap_frame(o.profile), "make_net_sample: heatmap frame does not match the input images");
   Random rng(seed ^ 0x747261696eull);
   const int hb = o.heatmap.rows, wb = o.heatmap.cols;
   NetSample s;

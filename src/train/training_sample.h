@@ -29,10 +29,10 @@ const char* module_name(Module m);
 
 struct SampleOptions {
   int profile_size = 256;          ///< Ha = Wa (pooled to the heatmap size for the networks)
-  HeatmapOptions heatmap;          ///< Hb, Wb, sigma
+  HeatmapOptions heatmap;          ///< Hb, Wb, sigma; frame = heatmap_frame(profile)
   double frame_jitter_deg = 10;    ///< random rotation of the canonical frame
   bool augment = true;             ///< random surface, image and heatmap augmentations
-  ProfileVariant profile = ProfileVariant::standard;  ///< the SUPPLE variant of the inputs (ablations)
+  ProfileVariant profile = ProfileVariant::standard;  ///< the input images' variant (ablations)
 };
 
 /// Channels in and out of a module for a layout with B branches.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "profile/cartesian_profile.h"
 #include "profile/profile_grid.h"
 #include "visual/colormap.h"
 #include "visual/drawing.h"
@@ -26,7 +27,8 @@ RgbImage render_channels(const ImageStack& im, const PictureOptions& o) {
 }
 
 RgbImage render_profile_with_skeleton(const ImageStack& profile, const Skeleton& skel, const std::vector<int>& branch,
-                                      const PictureOptions& o) {
+                                      const PictureOptions& o, ProfileVariant images) {
+  const bool cartesian = images == ProfileVariant::cartesian;
   SUPPLE_CHECK(profile.channels == 3, "render_profile_with_skeleton: a SUPPLE image has 3 channels");
   RgbImage pic = render_channels(profile, o);
   const int cw = profile.cols * o.scale;
@@ -34,14 +36,15 @@ RgbImage render_profile_with_skeleton(const ImageStack& profile, const Skeleton&
   for (int c = 0; c < 3; ++c) {
     const auto channel = ProfileChannel(c);
     auto at = [&](const Vec3& p) {
-      const PixelPosition q = channel_pixel(channel, to_spherical(p), profile.rows, profile.cols);
+      const PixelPosition q = cartesian ? cartesian_pixel(c, p, profile.rows, profile.cols)
+                                        : channel_pixel(channel, to_spherical(p), profile.rows, profile.cols);
       return PixelPosition{c * (cw + o.gap) + (q.x + 0.5) * o.scale - 0.5, (q.y + 0.5) * o.scale - 0.5};
     };
     for (const Joint& j : skel.joints) {
       if (j.parent < 0) continue;
       const PixelPosition a = at(skel.joints[j.parent].pos), b = at(j.pos);
       // phi runs along rows in the ray channel and along columns in the longitude channel
-      const double phi_step = c == 0 ? std::abs(a.y - b.y) : c == 1 ? std::abs(a.x - b.x) : 0;
+      const double phi_step = cartesian ? 0 : c == 0 ? std::abs(a.y - b.y) : c == 1 ? std::abs(a.x - b.x) : 0;
       if (phi_step > 0.5 * cw) continue;
       draw_line(pic, a.x, a.y, b.x, b.y, Rgb{255, 255, 255});
     }

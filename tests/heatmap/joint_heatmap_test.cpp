@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "core/random.h"
+#include "geometry/primitive_shapes.h"
+#include "profile/cartesian_profile.h"
 
 namespace supple {
 namespace {
@@ -106,6 +108,63 @@ TEST(JointHeatmap, ParseOutsideARegionFindsTheOtherBlob) {
     EXPECT_GT(p->confidence, 0.85) << trial;
   }
   EXPECT_FALSE(parse_joint_outside(joint_heatmap({{0.5, 1.0, 1.0}}, o), {Vec3::Zero(), 2.0}).has_value());
+}
+
+// Cartesian frame (P_xyz heatmaps): every axis over [-1, 1], pixel 2 / n wide, no wrap.
+TEST(JointHeatmap, CartesianRoundTripWithinAQuarterPixel) {
+  Random rng(12);
+  HeatmapOptions o;
+  o.frame = HeatmapFrame::cartesian;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vec3 x(rng.uniform(-0.95, 0.95), rng.uniform(-0.95, 0.95), rng.uniform(-0.95, 0.95));
+    const ParsedJoint p = parse_joint(joint_heatmap({to_spherical(x)}, o), HeatmapFrame::cartesian);
+    const Vec3 y = to_cartesian(p.position);
+    for (int k = 0; k < 3; ++k) EXPECT_LT(std::abs(y[k] - x[k]) / 2 * o.rows, 0.25) << trial << " axis " << k;
+    EXPECT_GT(p.confidence, 0.85);
+  }
+}
+
+// The heatmap of a point sits where P_xyz images a small sphere around it: each channel's
+// peak pixel is within half a pixel of the centroid of that channel's non-empty pixels.
+TEST(JointHeatmap, CartesianPeaksSitWhereTheDepthImagesSeeThePoint) {
+  Random rng(6);
+  HeatmapOptions o;
+  o.rows = 64, o.cols = 48;
+  o.frame = HeatmapFrame::cartesian;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Vec3 x(rng.uniform(-0.7, 0.7), rng.uniform(-0.7, 0.7), rng.uniform(-0.7, 0.7));
+    const ImageStack images = convert_to_cartesian(make_icosphere(3, x, 0.1), {o.rows, o.cols});
+    const ImageStack h = joint_heatmap({to_spherical(x)}, o);
+    for (int c = 0; c < 3; ++c) {
+      double r = 0, q = 0, n = 0;
+      int best = 0;
+      for (int p = 0; p < h.rows * h.cols; ++p) {
+        if (images.channel(c)[p] > 0) r += p / h.cols, q += p % h.cols, ++n;
+        if (h.channel(c)[p] > h.channel(c)[best]) best = p;
+      }
+      ASSERT_GT(n, 0) << trial;
+      EXPECT_LE(std::abs(best / h.cols - r / n), 0.5 + 1e-9) << trial << " " << c;
+      EXPECT_LE(std::abs(best % h.cols - q / n), 0.5 + 1e-9) << trial << " " << c;
+    }
+  }
+}
+
+TEST(JointHeatmap, CartesianMapsDoNotWrapAndCountTheirPeaks) {
+  HeatmapOptions o;
+  o.rows = o.cols = 64;
+  o.frame = HeatmapFrame::cartesian;
+  const Vec3 edge(0.0, -0.99, 0.3);  // y at the first rows of channel 0
+  const ImageStack h = joint_heatmap({to_spherical(edge)}, o);
+  const int col = int(std::lround((edge.z() + 1) / 2 * 64 - 0.5));
+  EXPECT_GT(h.at(0, 0, col), 0.8f);
+  EXPECT_EQ(h.at(0, 63, col), 0.0f);  // a spherical phi axis would wrap here
+  const std::vector<Spherical> joints = {to_spherical(Vec3(0.5, 0.1, -0.2)), to_spherical(Vec3(-0.4, 0.6, 0.3)),
+                                         to_spherical(Vec3(0.1, -0.5, 0.7))};
+  EXPECT_EQ(count_peaks(joint_heatmap(joints, o), {}, HeatmapFrame::cartesian), 3);
+  const std::optional<ParsedJoint> p =
+      parse_joint_outside(joint_heatmap(joints, o), {to_cartesian(joints[0]), 0.05}, HeatmapFrame::cartesian);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_GT((to_cartesian(p->position) - to_cartesian(joints[0])).norm(), 0.5);
 }
 
 }  // namespace

@@ -18,6 +18,8 @@ TEST(ModelDescription, ReadsWhatTrainingWrites) {
   EXPECT_EQ(d.out_channels, 72);
   EXPECT_EQ(d.widths, (std::vector<int>{16, 24, 32, 48, 64, 96}));
   EXPECT_EQ(d.step, 2200);
+  EXPECT_EQ(d.category, "body");
+  EXPECT_EQ(d.module, "joints");
 }
 
 TEST(ModelDescription, DefaultsForOptionalFields) {
@@ -26,6 +28,8 @@ TEST(ModelDescription, DefaultsForOptionalFields) {
   EXPECT_EQ(d.out_channels, 3);
   EXPECT_EQ(d.step, 0);
   EXPECT_EQ(d.profile, "standard");
+  EXPECT_EQ(d.category, "");
+  EXPECT_EQ(d.module, "");
 }
 
 TEST(ModelDescription, BadRecordsNameTheFileAndTheField) {
@@ -42,6 +46,8 @@ TEST(ModelDescription, BadRecordsNameTheFileAndTheField) {
       {R"({"widths":[16,24,32,48,64,96],"out_channels":"72"})", "\"out_channels\""},
       {R"({"widths":[16,24,32,48,64,96],"step":-1})", "\"step\""},
       {R"({"widths":[16,24,32,48,64,96],"profile":2})", "\"profile\""},
+      {R"({"widths":[16,24,32,48,64,96],"category":["body"]})", "\"category\""},
+      {R"({"widths":[16,24,32,48,64,96],"module":null})", "\"module\""},
   };
   for (const auto& [text, why] : cases) {
     test::expect_input_error([&] { parse_model_description(text, "m.json"); }, "m.json", why);

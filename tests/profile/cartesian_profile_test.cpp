@@ -23,7 +23,9 @@ TEST(CartesianProfile, SphereDepthMatchesClosedForm) {
         const double u = -1 + 2 * (i + 0.5) / 64 - c[a], v = -1 + 2 * (j + 0.5) / 64 - c[b];
         const double r2 = u * u + v * v;
         if (r2 > 0.95 * R * R) {
-          if (r2 > 1.05 * R * R) EXPECT_EQ(d.at(k, i, j), 0.f);
+          if (r2 > 1.05 * R * R) {
+            EXPECT_EQ(d.at(k, i, j), 0.f);
+          }
           continue;
         }
         const double w = c[k] + std::sqrt(R * R - r2);

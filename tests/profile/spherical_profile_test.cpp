@@ -8,6 +8,7 @@
 #include "../test_meshes.h"
 #include "core/errors.h"
 #include "geometry/primitive_shapes.h"
+#include "profile/cartesian_profile.h"
 
 namespace supple {
 namespace {
@@ -321,6 +322,20 @@ TEST(ProfileVariants, MeansOfASymmetricSphereAreTheMiddle) {
 TEST(ProfileVariants, NamesRoundTripAndUnknownNamesAreRefused) {
   for (ProfileVariant v : kVariants) EXPECT_EQ(parse_profile_variant(profile_variant_name(v)), v);
   EXPECT_THROW(parse_profile_variant("outermost"), InvalidArgument);
+}
+
+// The Cartesian baseline (paper Table 4) goes through the same entry point as the SUPPLE variants.
+TEST(ProfileVariants, CartesianGivesTheDepthImagesAndNoSuppleChannel) {
+  const Mesh m = make_icosphere(3, Vec3(0.2, -0.1, 0.05), 0.6);
+  ProfileOptions o;
+  o.rows = 32, o.cols = 24;
+  o.variant = ProfileVariant::cartesian;
+  const ImageStack images = convert_to_profile(m, o);
+  EXPECT_EQ(images.data, convert_to_cartesian(m, {32, 24}).data);
+  EXPECT_GT(std::count_if(images.data.begin(), images.data.end(), [](float v) { return v > 0; }), 3 * 200);
+  ImageStack out(3, 32, 24);
+  EXPECT_THROW(convert_channel(m, ProfileChannel::ray, o, out), InvalidArgument);
+  EXPECT_EQ(parse_profile_variant("cartesian"), ProfileVariant::cartesian);
 }
 
 TEST(SphericalProfile, RejectsBadOptionsAndIndices) {

@@ -28,8 +28,8 @@ std::vector<Spherical> random_skeleton(const CategoryLayout& layout, Random& rng
   return s;
 }
 
-void set_map(ImageStack& maps, int j, const std::vector<Spherical>& joints) {
-  const ImageStack h = joint_heatmap(joints);
+void set_map(ImageStack& maps, int j, const std::vector<Spherical>& joints, const HeatmapOptions& o = {}) {
+  const ImageStack h = joint_heatmap(joints, o);
   std::copy(h.data.begin(), h.data.end(), maps.data.begin() + std::size_t(j) * h.data.size());
 }
 
@@ -55,6 +55,26 @@ TEST(JointMapSkeleton, ExactMapsGiveTheJointsWithLayoutNamesAndParents) {
     const ImageStack b0 = channel_group(trace.branch_maps, 0);
     EXPECT_EQ(count_peaks(b0), 1 + int(layout.branches[0].joints.size()));
   }
+}
+
+// The same with the maps of Cartesian (P_xyz) networks; a map parsed in the wrong frame misses.
+TEST(JointMapSkeleton, CartesianMapsGiveTheJointsInTheirFrame) {
+  const CategoryLayout layout = category_layout(Category::body);
+  Random rng(4);
+  const std::vector<Spherical> joints = random_skeleton(layout, rng);
+  HeatmapOptions o;
+  o.frame = HeatmapFrame::cartesian;
+  ImageStack maps(3 * layout.num_joints(), 128, 128);
+  for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]}, o);
+  const Skeleton s = skeleton_from_joint_maps(maps, layout, nullptr, HeatmapFrame::cartesian);
+  const Skeleton wrong = skeleton_from_joint_maps(maps, layout);
+  double worst = 0, wrong_mean = 0;
+  for (int j = 0; j < layout.num_joints(); ++j) {
+    worst = std::max(worst, (s.joints[j].pos - to_cartesian(joints[j])).norm());
+    wrong_mean += (wrong.joints[j].pos - to_cartesian(joints[j])).norm() / layout.num_joints();
+  }
+  EXPECT_LT(worst, 0.5 * 2 / 128);  // half a pixel of a 2-unit axis
+  EXPECT_GT(wrong_mean, 0.1);
 }
 
 // Both knees' maps hold both knees (as a mirror-invariant loss allows), and the elbows' maps

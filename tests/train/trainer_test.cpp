@@ -95,6 +95,31 @@ TEST(TrainingSample, ProfileVariantsChangeTheirOwnChannelOnly) {
   }
 }
 
+// The Cartesian baseline: the same joints, P_xyz depth images in, heatmaps in the images' frame.
+TEST(TrainingSample, CartesianSamplesPairDepthImagesWithCartesianMaps) {
+  const ShapeSource source(Category::body, kMakeHuman);
+  const CategoryLayout layout = category_layout(Category::body);
+  const NetSample standard = make_net_sample(Module::joints, &source, layout, 5);
+  SampleOptions o;
+  o.profile = ProfileVariant::cartesian;
+  o.heatmap.frame = HeatmapFrame::cartesian;
+  const NetSample s = make_net_sample(Module::joints, &source, layout, 5, o);
+  ASSERT_EQ(s.joints.size(), standard.joints.size());
+  for (int j = 0; j < layout.num_joints(); ++j) {
+    EXPECT_LT((to_cartesian(s.joints[j]) - to_cartesian(standard.joints[j])).norm(), 1e-12);
+    const Vec3 p = to_cartesian(parse_joint(group(s.target, j), HeatmapFrame::cartesian).position);
+    EXPECT_LT((p - to_cartesian(s.joints[j])).norm(), 2.0 / 128) << layout.joint_names[j];
+  }
+  EXPECT_NE(s.target.data, standard.target.data);
+  for (int c = 0; c < 3; ++c) {
+    double diff = 0;
+    for (int i = 0; i < s.input.rows * s.input.cols; ++i) diff += std::abs(s.input.channel(c)[i] - standard.input.channel(c)[i]);
+    EXPECT_GT(diff, 1.0) << "channel " << c;
+  }
+  o.heatmap.frame = HeatmapFrame::spherical;  // maps that do not match the images are refused
+  EXPECT_THROW(make_net_sample(Module::joints, &source, layout, 5, o), InvalidArgument);
+}
+
 TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   if (!std::filesystem::exists(kMakeHuman / "base.obj")) GTEST_SKIP() << "MakeHuman data not present";
   TrainOptions o;

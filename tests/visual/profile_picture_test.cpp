@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "profile/cartesian_profile.h"
 #include "profile/profile_grid.h"
 #include "visual/colormap.h"
 #include "visual/drawing.h"
@@ -47,6 +48,29 @@ TEST(ProfilePicture, SkeletonJointsLandOnTheirPixelsInEveryChannel) {
     EXPECT_EQ(p[0], want[0]) << c;
     EXPECT_EQ(p[1], want[1]) << c;
     EXPECT_EQ(p[2], want[2]) << c;
+  }
+}
+
+// On P_xyz depth images: channel k rows axis (k+1) % 3, cols axis (k+2) % 3, over [-1, 1].
+TEST(ProfilePicture, SkeletonJointsLandOnTheirPixelsOfTheDepthImages) {
+  ImageStack im(3, 16, 16);
+  const Vec3 p(0.25, -0.5, 0.75);  // x 10.5, y 3.5, z 13.5 pixels from the first centre
+  Skeleton sk;
+  sk.joints.push_back({"j", -1, p, true, 1});
+  PictureOptions o;
+  o.gap = 3;
+  const RgbImage pic = render_profile_with_skeleton(im, sk, {2}, o, ProfileVariant::cartesian);
+  const Rgb want = branch_color(2);
+  const double at[3] = {(p.x() + 1) * 8 - 0.5, (p.y() + 1) * 8 - 0.5, (p.z() + 1) * 8 - 0.5};
+  for (int c = 0; c < 3; ++c) {
+    const PixelPosition q = cartesian_pixel(c, p, 16, 16);
+    EXPECT_NEAR(q.y, at[(c + 1) % 3], 1e-12) << c;
+    EXPECT_NEAR(q.x, at[(c + 2) % 3], 1e-12) << c;
+    const int x = int(std::lround(q.x)), y = int(std::lround(q.y));
+    const std::uint8_t* px = &pic.rgb[(std::size_t(y) * pic.width + c * (16 + 3) + x) * 3];
+    EXPECT_EQ(px[0], want[0]) << c;
+    EXPECT_EQ(px[1], want[1]) << c;
+    EXPECT_EQ(px[2], want[2]) << c;
   }
 }
 
