@@ -126,6 +126,22 @@ if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/ba
   "$supple" extract "$root/examples/base_character.obj" --category hand --method branches --models "$tmp/models" -o "$tmp/branches.json" > /dev/null 2>&1
   check "extract --method branches exits 0" test $? -eq 0
   check "extract --method branches writes joints" grep -q '"joints"' "$tmp/branches.json"
+  # the Cartesian baseline (ablations): trained and extracted on P_xyz; a branch method that mixes
+  # P_xyz modules with a SUPPLE eraser is refused, naming the file, and writes nothing
+  for m in joints locnet filter mounter; do
+    "$supple" train --category hand --module $m --profile cartesian --steps 2 --batch 2 --validate-every 2 --validation-shapes 2 -q \
+      --makehuman "$root/../shared/makehuman" -o "$tmp/xyz/hand" > /dev/null 2>&1
+  done
+  check "train --profile cartesian records it" grep -q '"profile": "cartesian"' "$tmp/xyz/hand/joints.json"
+  "$supple" extract "$root/examples/base_character.obj" --category hand --models "$tmp/xyz" -o "$tmp/xyz.json" --png "$tmp/xyzpics" > /dev/null 2>&1
+  check "extract with a P_xyz model exits 0" test $? -eq 0
+  check "extract with a P_xyz model writes joints" grep -q '"joints"' "$tmp/xyz.json"
+  check "extract with a P_xyz model draws it" test -s "$tmp/xyzpics/skeleton.png"
+  cp -r "$tmp/models/eraser" "$tmp/xyz/eraser"
+  "$supple" extract "$root/examples/base_character.obj" --category hand --method branches --models "$tmp/xyz" -o "$tmp/mixed.json" 2> "$tmp/stderr"
+  check "branch method on mixed images fails" test $? -ne 0
+  check "mixed images: the file is named" grep -q "locnet.json" "$tmp/stderr"
+  check "mixed images: nothing written" test ! -e "$tmp/mixed.json"
   "$supple" extract "$root/examples/base_character.obj" --category hand --method guess --models "$tmp/models" -o "$tmp/none.json" 2> "$tmp/stderr"
   check "unknown method fails" test $? -ne 0
   check "unknown method explained" grep -q "joints or branches" "$tmp/stderr"
