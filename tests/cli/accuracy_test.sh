@@ -9,8 +9,9 @@ root=$2
 source "$(dirname "$0")/check.sh"
 
 # category, shapes, CDJ bound. The bounds sit ~20 % above what the shipped models measured on
-# these sets (body 4.27, hand 5.96 with the 10000- and 7400-step models; quadruped 2.68 with the
-# eared 39-joint model), so a broken model, parser, loader or coordinate mapping fails.
+# these sets (body 3.68 with the 14000-step model, hand 5.84 with the 7400-step one, quadruped
+# 2.68 with the eared 39-joint model), so a broken model, parser, loader or coordinate mapping
+# fails.
 while read -r category count bound; do
   data="$tmp/$category"
   "$supple" generate --category "$category" --count "$count" --seed 4242 -o "$data" \
@@ -23,7 +24,7 @@ while read -r category count bound; do
   check "$category no failures" python3 -c 'import json,sys; sys.exit(json.loads(sys.argv[1])["failures"] != 0)' "$summary"
   check "$category mean CDJ <= $bound" python3 -c 'import json,sys; sys.exit(not json.loads(sys.argv[1])["cdj_mean"] <= float(sys.argv[2]))' "$summary" "$bound"
 done <<'EOF'
-body 16 5.1
+body 16 4.4
 hand 16 7.2
 quadruped 16 3.3
 EOF
