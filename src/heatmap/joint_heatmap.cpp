@@ -79,11 +79,28 @@ struct ChannelView {
   bool wrap_r = a.wrap[a.axes[c].row_coord], wrap_c = a.wrap[a.axes[c].col_coord];
   const float* d = h.channel(c);
 
-  double at(int rr, int cc) const {
+  /// Wraps (rr, cc) along the periodic axes; false when it lies outside a non-periodic one.
+  bool wrapped(int& rr, int& cc) const {
     if (wrap_r) rr = (rr % h.rows + h.rows) % h.rows;
     if (wrap_c) cc = (cc % h.cols + h.cols) % h.cols;
-    if (rr < 0 || rr >= h.rows || cc < 0 || cc >= h.cols) return 0.0;
-    return d[std::size_t(rr) * h.cols + cc];
+    return rr >= 0 && rr < h.rows && cc >= 0 && cc < h.cols;
+  }
+
+  double at(int rr, int cc) const { return wrapped(rr, cc) ? d[std::size_t(rr) * h.cols + cc] : 0.0; }
+
+  /// Whether pixel (i, j) is a maximum of its (2 radius + 1)² window (neighbours outside the
+  /// image ignored). With `first_of_ties`, an equal neighbour earlier in row-major order (after
+  /// wrapping) is the peak instead, so a plateau counts once.
+  bool is_local_max(int i, int j, int radius, bool first_of_ties) const {
+    const double v = at(i, j);
+    for (int di = -radius; di <= radius; ++di)
+      for (int dj = -radius; dj <= radius; ++dj) {
+        int a = i + di, b = j + dj;
+        if ((!di && !dj) || !wrapped(a, b)) continue;
+        const double w = d[std::size_t(a) * h.cols + b];
+        if (w > v || (first_of_ties && w == v && (a < i || (a == i && b < j)))) return false;
+      }
+    return true;
   }
 
   /// The peak at pixel (r, q) with its sub-pixel position (log-parabola per axis).
@@ -170,13 +187,7 @@ std::vector<ChannelPeak> local_peaks(const FrameMaps& m, int c, double floor, st
   std::vector<ChannelPeak> peaks;
   for (int i = 0; i < m.h.rows; ++i)
     for (int j = 0; j < m.h.cols; ++j) {
-      const double v = view.at(i, j);
-      if (v < floor) continue;
-      bool is_max = true;
-      for (int di = -1; di <= 1 && is_max; ++di)
-        for (int dj = -1; dj <= 1; ++dj)
-          if ((di || dj) && view.at(i + di, j + dj) > v) { is_max = false; break; }
-      if (is_max) peaks.push_back(view.refined_peak(i, j));
+      if (view.at(i, j) >= floor && view.is_local_max(i, j, 1, false)) peaks.push_back(view.refined_peak(i, j));
     }
   std::stable_sort(peaks.begin(), peaks.end(), [](const ChannelPeak& a, const ChannelPeak& b) { return a.value > b.value; });
   if (peaks.size() > k) peaks.resize(k);
@@ -268,27 +279,10 @@ int count_peaks(const ImageStack& h, const PeakOptions& o, HeatmapFrame frame) {
   const FrameAxes& ax = axes_of(frame);
   int most = 0;
   for (int c = 0; c < 3; ++c) {
-    const bool wrap_r = ax.wrap[ax.axes[c].row_coord], wrap_c = ax.wrap[ax.axes[c].col_coord];
-    const float* d = h.channel(c);
+    const ChannelView view{h, c, ax};
     int n = 0;
     for (int i = 0; i < h.rows; ++i)
-      for (int j = 0; j < h.cols; ++j) {
-        const float v = d[std::size_t(i) * h.cols + j];
-        if (v <= o.threshold) continue;
-        bool is_max = true;
-        for (int di = -o.radius; di <= o.radius && is_max; ++di)
-          for (int dj = -o.radius; dj <= o.radius; ++dj) {
-            if (!di && !dj) continue;
-            int a = i + di, b = j + dj;
-            if (wrap_r) a = (a % h.rows + h.rows) % h.rows;
-            if (wrap_c) b = (b % h.cols + h.cols) % h.cols;
-            if (a < 0 || a >= h.rows || b < 0 || b >= h.cols) continue;
-            const float w = d[std::size_t(a) * h.cols + b];
-            // ties: the first pixel in row-major order (after wrapping) is the peak
-            if (w > v || (w == v && (a < i || (a == i && b < j)))) { is_max = false; break; }
-          }
-        n += is_max;
-      }
+      for (int j = 0; j < h.cols; ++j) n += view.at(i, j) > o.threshold && view.is_local_max(i, j, o.radius, true);
     most = std::max(most, n);
   }
   return most;

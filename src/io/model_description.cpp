@@ -1,8 +1,7 @@
 #include "io/model_description.h"
 
-#include <fstream>
+#include <cmath>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/errors.h"
 #include "io/file_access.h"
@@ -41,11 +40,30 @@ ModelDescription parse_model_description(const std::string& text, const std::str
       throw InputError(name, "\"step\" must be a non-negative integer");
     d.step = j["step"].get<std::int64_t>();
   }
-  for (const auto& [key, field] : {std::pair{"profile", &d.profile}, {"category", &d.category}, {"module", &d.module}}) {
+  for (const auto& [key, field] :
+       {std::pair{"profile", &d.profile}, {"category", &d.category}, {"module", &d.module}, {"init", &d.init}}) {
     if (!j.contains(key)) continue;
     if (!j[key].is_string()) throw InputError(name, std::string("\"") + key + "\" must be a string");
     *field = j[key].get<std::string>();
   }
+  if (j.contains("outputs")) {
+    const nlohmann::json& o = j["outputs"];
+    if (!o.is_array() || 3 * o.size() != std::size_t(d.out_channels))
+      throw InputError(name, "\"outputs\" must name one map per 3 output channels");
+    for (const nlohmann::json& e : o) {
+      if (!e.is_string()) throw InputError(name, "\"outputs\" entries must be strings");
+      d.outputs.push_back(e.get<std::string>());
+    }
+  }
+  const auto number = [&](const char* key, double& field, bool positive) {
+    if (!j.contains(key)) return;
+    const nlohmann::json& v = j[key];
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0 || (positive && v.get<double>() == 0))
+      throw InputError(name, std::string("\"") + key + "\" must be a " + (positive ? "positive" : "non-negative") + " number");
+    field = v.get<double>();
+  };
+  number("wall_seconds", d.wall_seconds, false);
+  number("sigma", d.sigma, true);
   return d;
 }
 

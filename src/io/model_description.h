@@ -20,6 +20,12 @@ struct ModelDescription {
   std::string profile = "standard";
   std::string category;  ///< the category trained for (category_name); empty when absent
   std::string module;    ///< locnet | eraser | filter | mounter | joints; empty when absent
+  /// What each group of 3 output channels maps, in order: the joint names for `joints`, the
+  /// branch names for `locnet` (category/category_layout.h); empty when absent.
+  std::vector<std::string> outputs;
+  double wall_seconds = 0;  ///< training wall time so far, s (0 when absent)
+  double sigma = 0;         ///< heatmap sigma trained with, heatmap pixels (0 when absent)
+  std::string init;         ///< the weights training started from (`--init`); empty when absent
 };
 
 constexpr int kMaxModelWidth = 1024;     ///< widest layer a model file may ask for
@@ -27,8 +33,9 @@ constexpr int kMaxModelChannels = 4096;  ///< most input or output channels
 
 /// Throws InputError naming the file for: a missing file, invalid JSON, missing or mistyped
 /// fields, widths that are not 6 integers in [1, kMaxModelWidth], channels outside
-/// [1, kMaxModelChannels], a negative step, a "profile", "category" or "module" that is not a
-/// string.
+/// [1, kMaxModelChannels], a negative step, a "profile", "category", "module" or "init" that is
+/// not a string, "outputs" that are not strings or not one per 3 output channels, a negative
+/// "wall_seconds", a "sigma" that is not positive.
 ModelDescription read_model_description(const std::filesystem::path& path);
 
 /// The same from JSON text; `name` is used in error messages.

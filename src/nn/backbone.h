@@ -6,6 +6,7 @@
 // outputs; circular padding everywhere (phi wraps). The only module that includes torch.
 #include <torch/torch.h>
 
+#include <string>
 #include <vector>
 
 namespace supple::nn {
@@ -23,6 +24,9 @@ class BackboneImpl : public torch::nn::Module {
   explicit BackboneImpl(const BackboneOptions& options);
   std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor x);
   const BackboneOptions& options() const { return options_; }
+  /// The parameter-name prefixes of the two output convolutions (`aux_head.`, `head_b.`): the
+  /// only layers with one row per output channel (per map).
+  static std::vector<std::string> output_layers() { return {"aux_head.", "head_b."}; }
 
  private:
   BackboneOptions options_;

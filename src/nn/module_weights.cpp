@@ -54,23 +54,33 @@ void load_module_weights(torch::nn::Module& module, const std::filesystem::path&
   for (auto& [name, t] : tensors) copy_into(t, *by_name.at(name));
 }
 
-int copy_matching_weights(torch::nn::Module& module, const std::filesystem::path& path, bool grow_outputs) {
+int copy_matching_weights(torch::nn::Module& module, const std::filesystem::path& path, const OutputRows* remap) {
   std::map<std::string, torch::Tensor> tensors = named_tensors(module);
+  const auto is_output = [&](const std::string& name) {
+    return remap && std::any_of(remap->layers.begin(), remap->layers.end(),
+                                [&](const std::string& l) { return name.rfind(l, 0) == 0; });
+  };
   int copied = 0;
   for (const NamedArray& a : read_weight_file(path)) {
     const auto it = tensors.find(a.name);
     if (it == tensors.end()) continue;
     const auto sizes = it->second.sizes();
-    if (sizes == torch::IntArrayRef(a.shape)) {
+    if (!is_output(a.name)) {
+      if (sizes != torch::IntArrayRef(a.shape)) continue;
       copy_into(it->second, a);
       ++copied;
       continue;
     }
-    const bool prefix = grow_outputs && !a.shape.empty() && a.shape.size() == sizes.size() && a.shape[0] < sizes[0] &&
-                        std::equal(a.shape.begin() + 1, a.shape.end(), sizes.begin() + 1);
-    if (!prefix) continue;
-    torch::Tensor rows = it->second.narrow(0, 0, a.shape[0]);
-    copy_into(rows, a);
+    const bool rows = !a.shape.empty() && a.shape.size() == sizes.size() &&
+                      std::int64_t(remap->rows.size()) == sizes[0] &&
+                      std::equal(a.shape.begin() + 1, a.shape.end(), sizes.begin() + 1);
+    if (!rows) continue;
+    torch::NoGradGuard guard;
+    const torch::Tensor src = torch::from_blob(const_cast<float*>(a.values.data()), a.shape, torch::kFloat32);
+    for (std::int64_t c = 0; c < sizes[0]; ++c) {
+      const int from = remap->rows[std::size_t(c)];
+      if (from >= 0 && from < a.shape[0]) it->second.narrow(0, c, 1).copy_(src.narrow(0, from, 1));
+    }
     ++copied;
   }
   return copied;

@@ -4,6 +4,8 @@
 #include <torch/torch.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace supple::nn {
 
@@ -15,11 +17,18 @@ void save_module_weights(const torch::nn::Module& module, const std::filesystem:
 /// the file holds a tensor the module lacks.
 void load_module_weights(torch::nn::Module& module, const std::filesystem::path& path);
 
+/// How the output layers of a saved model of another joint layout map onto a module's.
+struct OutputRows {
+  std::vector<std::string> layers;  ///< parameter-name prefixes of the output layers
+  std::vector<int> rows;            ///< per output channel of the module: the file's channel, or -1
+};
+
 /// Copies each tensor of the file whose name and shape match one of the module's parameters;
-/// returns how many. With grow_outputs, a tensor that is shorter than the module's along its
-/// first dimension only (the output channels of a layout that gained joints at its end) fills
-/// the first rows, and the rest keeps its initialisation. Throws InputError naming an
-/// unreadable file.
-int copy_matching_weights(torch::nn::Module& module, const std::filesystem::path& path, bool grow_outputs = false);
+/// returns how many. With `remap`, the tensors of its output layers are copied row by row
+/// instead, when they differ from the module's along their first dimension at most: the
+/// module's row c takes the file's row remap->rows[c], and keeps its initialisation where that
+/// is -1 or past the file's rows. Throws InputError naming an unreadable file.
+int copy_matching_weights(torch::nn::Module& module, const std::filesystem::path& path,
+                          const OutputRows* remap = nullptr);
 
 }  // namespace supple::nn

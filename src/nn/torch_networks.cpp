@@ -12,15 +12,19 @@ namespace supple::nn {
 namespace {
 
 /// Loads <name>.safetensors with its description; `profile` receives the SUPPLE variant it was
-/// trained on.
+/// trained on. `outputs`: the names of the maps the layout expects (one per 3 output channels),
+/// checked against the record's when it names them.
 Backbone load_module(const std::filesystem::path& dir, const std::string& name, int in, int out,
-                     ProfileVariant& profile) {
+                     ProfileVariant& profile, const std::vector<std::string>& outputs = {}) {
   const auto weights = dir / (name + ".safetensors"), arch = dir / (name + ".json");
   if (!std::filesystem::exists(weights)) throw InputError(weights.string(), "model file not found (train it with `supple train`)");
   const ModelDescription d = read_model_description(arch);
   if (d.in_channels != in || d.out_channels != out)
     throw InputError(arch.string(), "model has " + std::to_string(d.in_channels) + " -> " + std::to_string(d.out_channels) +
                                         " channels, expected " + std::to_string(in) + " -> " + std::to_string(out));
+  if (!d.outputs.empty() && !outputs.empty() && d.outputs != outputs)
+    throw InputError(arch.string(), "model maps other joints or branches than the category's layout (trained for "
+                                    "another layout: retrain it)");
   try {
     profile = parse_profile_variant(d.profile);
   } catch (const InvalidArgument& e) {
@@ -87,16 +91,19 @@ TorchAssemblyNetworks::TorchAssemblyNetworks(const std::filesystem::path& dir, c
   const int B = layout.num_branches();
   // every module must take the images of the same variant: the eraser's decides
   impl_->eraser = load_module(eraser_dir, "eraser", 6, 3, impl_->profile);
-  const auto load = [this](const std::filesystem::path& d, const std::string& name, int in, int out) {
+  const auto load = [this](const std::filesystem::path& d, const std::string& name, int in, int out,
+                           const std::vector<std::string>& outputs = {}) {
     ProfileVariant profile;
-    Backbone m = load_module(d, name, in, out, profile);
+    Backbone m = load_module(d, name, in, out, profile, outputs);
     if (profile != impl_->profile)
       throw InputError((d / (name + ".json")).string(), std::string("trained on the ") + profile_variant_name(profile) +
                                                             " variant, the eraser on the " + profile_variant_name(impl_->profile) +
                                                             " one; the branch method needs one variant throughout");
     return m;
   };
-  impl_->locnet = load(dir, "locnet", 3, 3 * B);
+  std::vector<std::string> branches;
+  for (const Branch& b : layout.branches) branches.push_back(b.name);
+  impl_->locnet = load(dir, "locnet", 3, 3 * B, branches);
   impl_->filter = load(dir, "filter", 9, 3);
   impl_->mounter = load(dir, "mounter", 3 * B, 3);
   for (Backbone* m : {&impl_->locnet, &impl_->filter, &impl_->mounter, &impl_->eraser}) (*m)->to(impl_->device);
@@ -138,7 +145,7 @@ struct TorchJointNetwork::Impl : ModuleRunner {
 
 TorchJointNetwork::TorchJointNetwork(const std::filesystem::path& dir, const CategoryLayout& layout)
     : impl_(std::make_unique<Impl>()) {
-  impl_->joints = load_module(dir, "joints", 3, 3 * layout.num_joints(), impl_->profile);
+  impl_->joints = load_module(dir, "joints", 3, 3 * layout.num_joints(), impl_->profile, layout.joint_names);
   impl_->joints->to(impl_->device);
 }
 

@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -10,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -189,22 +191,37 @@ Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& 
 }
 
 /// Copies every parameter of a saved model whose name and shape match; the rest keeps its fresh
-/// initialisation. A model of the same category and module (its <module>.json beside it says
-/// so) also fills the first output channels of a layout that has since gained joints at its
-/// end (category/category_layout.h keeps new joints last for this).
-void warm_start(nn::Backbone& model, const std::filesystem::path& from, const TrainOptions& o) {
-  bool same_layout_family = false;
+/// initialisation. For a model of the same category and module (its <module>.json beside it
+/// says so) the output layers' maps are matched by warm_start_rows.
+void warm_start(nn::Backbone& model, const std::filesystem::path& from, const TrainOptions& o,
+                const std::vector<std::string>& outputs) {
   std::filesystem::path record = from;
   record.replace_extension(".json");
+  std::optional<nn::OutputRows> remap;
   if (std::filesystem::exists(record)) {
     const ModelDescription d = read_model_description(record);
-    same_layout_family = d.category == category_name(o.category) && d.module == o.module;
+    if (d.category == category_name(o.category) && d.module == o.module)
+      remap = nn::OutputRows{nn::BackboneImpl::output_layers(), warm_start_rows(d, outputs, model->options().out_channels)};
   }
-  if (nn::copy_matching_weights(*model, from, same_layout_family) == 0)
+  if (nn::copy_matching_weights(*model, from, remap ? &*remap : nullptr) == 0)
     throw InputError(from.string(), "no parameter fits the model being trained");
 }
 
 }  // namespace
+
+std::vector<int> warm_start_rows(const ModelDescription& saved, const std::vector<std::string>& outputs, int channels) {
+  std::vector<int> rows(std::size_t(std::max(0, channels)), -1);
+  if (!saved.outputs.empty() && 3 * outputs.size() == rows.size()) {
+    for (std::size_t g = 0; g < outputs.size(); ++g) {
+      const auto at = std::find(saved.outputs.begin(), saved.outputs.end(), outputs[g]);
+      if (at == saved.outputs.end()) continue;
+      for (int k = 0; k < 3; ++k) rows[3 * g + std::size_t(k)] = 3 * int(at - saved.outputs.begin()) + k;
+    }
+  } else if (saved.outputs.empty() && saved.out_channels <= channels) {
+    for (int c = 0; c < saved.out_channels; ++c) rows[std::size_t(c)] = c;
+  }
+  return rows;
+}
 
 TrainSummary train(const TrainOptions& o) {
   const Module module = parse_module(o.module);
@@ -219,8 +236,7 @@ TrainSummary train(const TrainOptions& o) {
   std::unique_ptr<ShapeSource> source;
   if (module != Module::eraser) source = std::make_unique<ShapeSource>(o.category, o.makehuman, o.shapes);
   SampleOptions so;
-  so.heatmap.sigma = o.sigma;
-  so.heatmap.frame = heatmap_frame(o.profile);
+  so.sigma = o.sigma;
   so.profile = o.profile;
 
   nn::BackboneOptions bo;
@@ -235,7 +251,8 @@ TrainSummary train(const TrainOptions& o) {
   double wall = 0;
   const bool resuming = o.resume && std::filesystem::exists(weights);
   std::string init_from = resuming ? "" : o.init.string();
-  if (!resuming && !o.init.empty()) warm_start(model, o.init, o);
+  const std::vector<std::string> outputs = module_output_names(module, layout);
+  if (!resuming && !o.init.empty()) warm_start(model, o.init, o, outputs);
   if (resuming) {
     try {
       nn::load_module_weights(*model, weights);
@@ -250,15 +267,16 @@ TrainSummary train(const TrainOptions& o) {
     }
     const ModelDescription trained = read_model_description(state_path);
     step = trained.step;
-    std::ifstream in(state_path);
-    const nlohmann::json st = nlohmann::json::parse(in, nullptr, false);
-    if (!st.contains("step")) throw InputError(state_path.string(), "training state lacks \"step\"");
-    if (st.contains("wall_seconds") && st["wall_seconds"].is_number()) wall = st["wall_seconds"].get<double>();
-    if (st.contains("sigma") && st["sigma"].is_number() && st["sigma"].get<double>() != o.sigma)
-      throw InputError(state_path.string(), "trained with sigma " + st["sigma"].dump() + "; resume with --sigma " + st["sigma"].dump());
+    wall = trained.wall_seconds;
+    if (trained.sigma > 0 && trained.sigma != o.sigma) {
+      const std::string sigma = nlohmann::json(trained.sigma).dump();
+      throw InputError(state_path.string(), "trained with sigma " + sigma + "; resume with --sigma " + sigma);
+    }
     if (trained.profile != profile_variant_name(o.profile))
       throw InputError(state_path.string(), "trained on the " + trained.profile + " input images; resume with --profile " + trained.profile);
-    if (st.contains("init") && st["init"].is_string()) init_from = st["init"].get<std::string>();
+    if (!trained.outputs.empty() && trained.outputs != outputs)
+      throw InputError(state_path.string(), "trained for another joint layout; start a new run from it with --init");
+    init_from = trained.init;
   }
   model->to(device);
   nn::to_channels_last(*model);
@@ -278,9 +296,10 @@ TrainSummary train(const TrainOptions& o) {
     nlohmann::json st = {{"category", category_name(o.category)}, {"module", o.module}, {"step", step},
                          {"batch", o.batch}, {"learning_rate", o.learning_rate}, {"foreground_weight", o.foreground_weight}, {"seed", o.seed},
                          {"widths", bo.widths}, {"in_channels", bo.in_channels}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
-                         {"heatmap_size", so.heatmap.rows}, {"profile_size", so.profile_size}, {"sigma", so.heatmap.sigma},
+                         {"heatmap_size", so.heatmap_size}, {"profile_size", so.profile_size}, {"sigma", so.sigma},
                          {"profile", profile_variant_name(so.profile)}, {"chibi_share", o.shapes.chibi_share},
                          {"bushy_tail_share", o.shapes.bushy_tail_share}};
+    if (!outputs.empty()) st["outputs"] = outputs;
     if (!init_from.empty()) st["init"] = init_from;
     std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";
     std::filesystem::rename(state_path.string() + ".tmp", state_path);
@@ -332,7 +351,7 @@ TrainSummary train(const TrainOptions& o) {
     const bool do_val = step % o.validate_every == 0 || step == o.steps;
     Validation v;
     if (do_val) {
-      v = validate(model, val, device, mirror_joints(layout), so.heatmap.frame);
+      v = validate(model, val, device, mirror_joints(layout), sample_heatmaps(so).frame);
       summary.val_loss = v.loss, summary.val_joint_error = v.joint_error, summary.val_count_accuracy = v.count_accuracy;
       if (o.progress)
         std::fprintf(stderr, "\n  step %lld: val loss %.3e, joint error %.2f, joint counts %.1f%% right\n", (long long)step,

@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "category/category_layout.h"
 #include "heatmap/joint_heatmap.h"
+#include "io/model_description.h"
 #include "profile/spherical_profile.h"
 #include "synth/shape_source.h"
 
@@ -48,5 +50,13 @@ struct TrainSummary {
 /// Throws InvalidArgument for an unknown module, InputError for a missing data set or a
 /// checkpoint that does not fit.
 TrainSummary train(const TrainOptions& options);
+
+/// Where a warm start (`--init`) from a saved model of the same category and module takes each
+/// output channel of the new one (-1: none, it keeps its initialisation): by map name when the
+/// saved record names its maps (`saved.outputs`), so a layout that gained, lost or reordered
+/// joints keeps every map it still has; else channel for channel when the saved model has no
+/// more channels (an earlier layout that gained maps at its end), and none when it has more.
+/// `outputs`: the new model's map names, one per 3 output channels; `channels`: its count.
+std::vector<int> warm_start_rows(const ModelDescription& saved, const std::vector<std::string>& outputs, int channels);
 
 }  // namespace supple

@@ -49,7 +49,7 @@ CanonicalShape canonical_shape(const ShapeSource& source, std::uint64_t seed, co
     n.salt_pepper = rng.uniform(0, 0.01);
     add_profile_noise(profile, n, seed);
   }
-  c.profile = average_pool(profile, o.profile_size / o.heatmap.rows);
+  c.profile = average_pool(profile, o.profile_size / o.heatmap_size);
   for (const Joint& j : shape.skeleton.joints) c.joints.push_back(to_spherical(jitter * frame.to_canonical(j.pos)));
   return c;
 }
@@ -65,10 +65,11 @@ Spherical perturbed(const Spherical& s, double pixels, const HeatmapOptions& h, 
 
 /// Heatmap of joints, optionally perturbed in position and amplitude (teacher forcing).
 ImageStack noisy_heatmap(const std::vector<Spherical>& joints, const SampleOptions& o, Random& rng) {
-  if (!o.augment) return joint_heatmap(joints, o.heatmap);
+  const HeatmapOptions maps = sample_heatmaps(o);
+  if (!o.augment) return joint_heatmap(joints, maps);
   std::vector<Spherical> moved;
-  for (const Spherical& j : joints) moved.push_back(perturbed(j, rng.uniform(0, 1.0), o.heatmap, rng));
-  ImageStack h = joint_heatmap(moved, o.heatmap);
+  for (const Spherical& j : joints) moved.push_back(perturbed(j, rng.uniform(0, 1.0), maps, rng));
+  ImageStack h = joint_heatmap(moved, maps);
   const float gain = float(rng.uniform(0.7, 1.0));
   for (float& v : h.data) v *= gain;
   return h;
@@ -103,8 +104,24 @@ const char* module_name(Module m) {
 int module_input_channels(Module m, const CategoryLayout& l) {
   return m == Module::locnet || m == Module::joints ? 3 : m == Module::eraser ? 6 : m == Module::filter ? 9 : 3 * l.num_branches();
 }
+HeatmapOptions sample_heatmaps(const SampleOptions& o) {
+  HeatmapOptions h;
+  h.rows = h.cols = o.heatmap_size;
+  h.sigma = o.sigma;
+  h.frame = heatmap_frame(o.profile);
+  return h;
+}
+
 int module_output_channels(Module m, const CategoryLayout& l) {
   return m == Module::locnet ? 3 * l.num_branches() : m == Module::joints ? 3 * l.num_joints() : 3;
+}
+
+std::vector<std::string> module_output_names(Module m, const CategoryLayout& l) {
+  if (m == Module::joints) return l.joint_names;
+  std::vector<std::string> names;
+  if (m == Module::locnet)
+    for (const Branch& b : l.branches) names.push_back(b.name);
+  return names;
 }
 
 ImageStack branch_root_heatmaps(const std::vector<Spherical>& joints, const CategoryLayout& layout,
@@ -120,9 +137,9 @@ ImageStack branch_root_heatmaps(const std::vector<Spherical>& joints, const Cate
 
 NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLayout& layout, std::uint64_t seed,
                           const SampleOptions& o) {
-  SUPPLE_CHECK(o.heatmap.frame == heatmap_frame(o.profile), "make_net_sample: heatmap frame does not match the input images");
   Random rng(seed ^ 0x747261696eull);
-  const int hb = o.heatmap.rows, wb = o.heatmap.cols;
+  const HeatmapOptions maps = sample_heatmaps(o);
+  const int hb = maps.rows, wb = maps.cols;
   NetSample s;
   s.input = ImageStack(module_input_channels(m, layout), hb, wb);
   s.target = ImageStack(module_output_channels(m, layout), hb, wb);
@@ -136,7 +153,7 @@ NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLay
     rest.erase(rest.begin() + pick);
     put(s.input, 0, noisy_heatmap({pts[pick]}, o, rng));
     put(s.input, 3, noisy_heatmap(pts, o, rng));
-    put(s.target, 0, joint_heatmap(rest, o.heatmap));
+    put(s.target, 0, joint_heatmap(rest, maps));
     return s;
   }
   SUPPLE_CHECK(source != nullptr, "make_net_sample: this module needs a shape source");
@@ -144,13 +161,13 @@ NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLay
   const auto& J = c.joints;
   if (m == Module::joints) {
     put(s.input, 0, c.profile);
-    for (int j = 0; j < layout.num_joints(); ++j) put(s.target, 3 * j, joint_heatmap({J[j]}, o.heatmap));
+    for (int j = 0; j < layout.num_joints(); ++j) put(s.target, 3 * j, joint_heatmap({J[j]}, maps));
     s.joints = J;
     return s;
   }
   if (m == Module::locnet) {
     put(s.input, 0, c.profile);
-    s.target = branch_root_heatmaps(J, layout, o.heatmap);
+    s.target = branch_root_heatmaps(J, layout, maps);
     s.joint = J[layout.root];
     s.has_joint = true;
     for (const Branch& b : layout.branches) s.branch_joint_counts.push_back(int(b.joints.size()));
@@ -170,14 +187,14 @@ NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLay
     put(s.input, 3, noisy_heatmap(remaining, o, rng));
     put(s.input, 6, c.profile);
     if (k < jb) {
-      put(s.target, 0, joint_heatmap({J[br.joints[k]]}, o.heatmap));
+      put(s.target, 0, joint_heatmap({J[br.joints[k]]}, maps));
       s.joint = J[br.joints[k]];
       s.has_joint = true;
     }
     return s;
   }
   // mounter: branch b's map plus the profile, then the other branches in order
-  const ImageStack all = branch_root_heatmaps(J, layout, o.heatmap);
+  const ImageStack all = branch_root_heatmaps(J, layout, maps);
   std::vector<Spherical> mine = {J[layout.root]};
   for (int j : br.joints) mine.push_back(J[j]);
   ImageStack own = noisy_heatmap(mine, o, rng);
@@ -190,7 +207,7 @@ NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLay
     std::copy_n(all.data.begin() + std::size_t(3 * d) * hb * wb, other.data.size(), other.data.begin());
     put(s.input, 3 * slot++, other);
   }
-  put(s.target, 0, joint_heatmap({J[br.junction]}, o.heatmap));
+  put(s.target, 0, joint_heatmap({J[br.junction]}, maps));
   s.joint = J[br.junction];
   s.has_joint = true;
   return s;

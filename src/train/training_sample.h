@@ -29,15 +29,23 @@ const char* module_name(Module m);
 
 struct SampleOptions {
   int profile_size = 256;          ///< Ha = Wa (pooled to the heatmap size for the networks)
-  HeatmapOptions heatmap;          ///< Hb, Wb, sigma; frame = heatmap_frame(profile)
+  int heatmap_size = 128;          ///< Hb = Wb, the networks' resolution
+  double sigma = 2.0;              ///< the targets' Gaussian standard deviation, heatmap pixels
   double frame_jitter_deg = 10;    ///< random rotation of the canonical frame
   bool augment = true;             ///< random surface, image and heatmap augmentations
   ProfileVariant profile = ProfileVariant::standard;  ///< the input images' variant (ablations)
 };
 
+/// The targets' heatmaps: heatmap_size², sigma, in the frame of the input images' variant
+/// (heatmap_frame(profile)).
+HeatmapOptions sample_heatmaps(const SampleOptions& options);
+
 /// Channels in and out of a module for a layout with B branches.
 int module_input_channels(Module m, const CategoryLayout& layout);
 int module_output_channels(Module m, const CategoryLayout& layout);
+/// What each group of 3 output channels maps: joint names (joints), branch names (locnet);
+/// empty for the modules with one map.
+std::vector<std::string> module_output_names(Module m, const CategoryLayout& layout);
 
 struct NetSample {
   ImageStack input;                ///< [module_input_channels, Hb, Wb]

@@ -159,6 +159,14 @@ if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/ba
   check "truncated model fails" test $? -ne 0
   check "truncated model named" grep -q "joints.safetensors: weight file" "$tmp/stderr"
   check "truncated model writes nothing" test ! -e "$tmp/none.json"
+  # a model whose record maps other joints than the layout's (trained for another layout)
+  cp "$tmp/models/hand/joints.safetensors" "$tmp/badmodels/hand/"
+  sed 's/"thumb1"/"thumb0"/' "$tmp/models/hand/joints.json" > "$tmp/badmodels/hand/joints.json"
+  check "the record names the joints" grep -q '"thumb1"' "$tmp/models/hand/joints.json"
+  "$supple" extract "$root/examples/base_character.obj" --category hand --models "$tmp/badmodels" -o "$tmp/none.json" 2> "$tmp/stderr"
+  check "model of another layout fails" test $? -ne 0
+  check "model of another layout named" grep -q "joints.json: model maps other joints" "$tmp/stderr"
+  check "model of another layout writes nothing" test ! -e "$tmp/none.json"
 fi
 
 finish

@@ -12,14 +12,19 @@ namespace {
 TEST(ModelDescription, ReadsWhatTrainingWrites) {
   test::TempDir dir;
   const auto p = dir.write("joints.json", R"({"category":"body","module":"joints","step":2200,"in_channels":3,
-      "out_channels":72,"widths":[16,24,32,48,64,96],"wall_seconds":4507.4})");
+      "out_channels":6,"widths":[16,24,32,48,64,96],"wall_seconds":4507.4,"sigma":2.0,
+      "init":"body/joints.safetensors","outputs":["pelvis","spine1"]})");
   const ModelDescription d = read_model_description(p);
   EXPECT_EQ(d.in_channels, 3);
-  EXPECT_EQ(d.out_channels, 72);
+  EXPECT_EQ(d.out_channels, 6);
   EXPECT_EQ(d.widths, (std::vector<int>{16, 24, 32, 48, 64, 96}));
   EXPECT_EQ(d.step, 2200);
   EXPECT_EQ(d.category, "body");
   EXPECT_EQ(d.module, "joints");
+  EXPECT_EQ(d.outputs, (std::vector<std::string>{"pelvis", "spine1"}));
+  EXPECT_DOUBLE_EQ(d.wall_seconds, 4507.4);
+  EXPECT_DOUBLE_EQ(d.sigma, 2.0);
+  EXPECT_EQ(d.init, "body/joints.safetensors");
 }
 
 TEST(ModelDescription, DefaultsForOptionalFields) {
@@ -30,6 +35,10 @@ TEST(ModelDescription, DefaultsForOptionalFields) {
   EXPECT_EQ(d.profile, "standard");
   EXPECT_EQ(d.category, "");
   EXPECT_EQ(d.module, "");
+  EXPECT_TRUE(d.outputs.empty());
+  EXPECT_EQ(d.wall_seconds, 0);
+  EXPECT_EQ(d.sigma, 0);
+  EXPECT_EQ(d.init, "");
 }
 
 TEST(ModelDescription, BadRecordsNameTheFileAndTheField) {
@@ -48,6 +57,13 @@ TEST(ModelDescription, BadRecordsNameTheFileAndTheField) {
       {R"({"widths":[16,24,32,48,64,96],"profile":2})", "\"profile\""},
       {R"({"widths":[16,24,32,48,64,96],"category":["body"]})", "\"category\""},
       {R"({"widths":[16,24,32,48,64,96],"module":null})", "\"module\""},
+      {R"({"widths":[16,24,32,48,64,96],"init":1})", "\"init\""},
+      {R"({"widths":[16,24,32,48,64,96],"out_channels":6,"outputs":["a"]})", "one map per 3 output channels"},
+      {R"({"widths":[16,24,32,48,64,96],"out_channels":6,"outputs":"ab"})", "one map per 3 output channels"},
+      {R"({"widths":[16,24,32,48,64,96],"out_channels":6,"outputs":["a",2]})", "\"outputs\" entries"},
+      {R"({"widths":[16,24,32,48,64,96],"wall_seconds":-1})", "\"wall_seconds\""},
+      {R"({"widths":[16,24,32,48,64,96],"sigma":0})", "\"sigma\" must be a positive"},
+      {R"({"widths":[16,24,32,48,64,96],"sigma":"2"})", "\"sigma\""},
   };
   for (const auto& [text, why] : cases) {
     test::expect_input_error([&] { parse_model_description(text, "m.json"); }, "m.json", why);

@@ -53,10 +53,10 @@ TEST(ModuleWeights, RejectsWeightsOfAnotherArchitecture) {
   EXPECT_LT(fitting, int(full.size()));
 }
 
-// A layout that gained joints at its end: with grow_outputs the output layers' first channels
-// come from the smaller model and the new ones keep their initialisation; without it they are
-// left alone, as a shape mismatch.
-TEST(ModuleWeights, GrowingOutputsFillTheFirstChannels) {
+// A model of another joint layout: with a row map the output layers' channels come from the
+// saved model's rows it names (here its two maps swapped, then a new one), the rest keeps its
+// initialisation; without it the output layers are left alone, as a shape mismatch.
+TEST(ModuleWeights, OutputRowsComeFromTheNamedRows) {
   test::TempDir dir;
   nn::BackboneOptions small_o, big_o;
   small_o.out_channels = 6;
@@ -67,17 +67,34 @@ TEST(ModuleWeights, GrowingOutputsFillTheFirstChannels) {
   nn::save_module_weights(*small, path);
   const int same = nn::copy_matching_weights(*plain, path);
   const torch::Tensor before = big->named_parameters(true)["head_b.weight"].clone();
-  EXPECT_GT(nn::copy_matching_weights(*big, path, true), same);
-  int grown = 0;
-  for (const auto& p : small->named_parameters(true)) {
-    const torch::Tensor& b = big->named_parameters(true)[p.key()];
-    if (b.sizes() == p.value().sizes()) continue;
-    ++grown;
-    EXPECT_TRUE(torch::equal(b.narrow(0, 0, p.value().size(0)), p.value())) << p.key();
+  // the big model's map 0 is the small one's map 1, its map 1 the small one's map 0, map 2 new
+  const nn::OutputRows remap{nn::BackboneImpl::output_layers(), {3, 4, 5, 0, 1, 2, -1, -1, -1}};
+  EXPECT_EQ(nn::copy_matching_weights(*big, path, &remap), same + 4);  // weights and biases of both outputs
+  for (const std::string layer : {"head_b.", "aux_head."}) {
+    for (const std::string t : {"weight", "bias"}) {
+      const torch::Tensor from = small->named_parameters(true)[layer + t], to = big->named_parameters(true)[layer + t];
+      EXPECT_TRUE(torch::equal(to.narrow(0, 0, 3), from.narrow(0, 3, 3))) << layer + t;
+      EXPECT_TRUE(torch::equal(to.narrow(0, 3, 3), from.narrow(0, 0, 3))) << layer + t;
+    }
   }
-  EXPECT_GE(grown, 2);  // full- and half-resolution outputs: weights and biases
   const torch::Tensor after = big->named_parameters(true)["head_b.weight"];
   EXPECT_TRUE(torch::equal(after.narrow(0, 6, 3), before.narrow(0, 6, 3)));
+  // a hidden layer of the same first size as the outputs is never remapped: only the named layers
+  nn::BackboneOptions wide = small_o;
+  wide.out_channels = small_o.widths[0];
+  nn::Backbone w1(wide), w2(wide);
+  const auto wpath = dir.path() / "wide.safetensors";
+  nn::save_module_weights(*w1, wpath);
+  std::vector<int> reversed(std::size_t(wide.out_channels));
+  for (std::size_t c = 0; c < reversed.size(); ++c) reversed[c] = int(reversed.size() - 1 - c);
+  const nn::OutputRows flip{nn::BackboneImpl::output_layers(), reversed};
+  nn::copy_matching_weights(*w2, wpath, &flip);
+  for (const auto& p : w1->named_parameters(true)) {
+    const bool output = p.key().rfind("head_b.", 0) == 0 || p.key().rfind("aux_head.", 0) == 0;
+    const torch::Tensor& q = w2->named_parameters(true)[p.key()];
+    if (output) EXPECT_TRUE(torch::equal(q, p.value().flip({0}))) << p.key();
+    else EXPECT_TRUE(torch::equal(q, p.value())) << p.key();
+  }
 }
 
 }  // namespace

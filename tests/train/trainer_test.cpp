@@ -101,8 +101,7 @@ TEST(TrainingSample, CartesianSamplesPairDepthImagesWithCartesianMaps) {
   const CategoryLayout layout = category_layout(Category::body);
   const NetSample standard = make_net_sample(Module::joints, &source, layout, 5);
   SampleOptions o;
-  o.profile = ProfileVariant::cartesian;
-  o.heatmap.frame = HeatmapFrame::cartesian;
+  o.profile = ProfileVariant::cartesian;  // the maps follow the images' frame
   const NetSample s = make_net_sample(Module::joints, &source, layout, 5, o);
   ASSERT_EQ(s.joints.size(), standard.joints.size());
   for (int j = 0; j < layout.num_joints(); ++j) {
@@ -116,8 +115,6 @@ TEST(TrainingSample, CartesianSamplesPairDepthImagesWithCartesianMaps) {
     for (int i = 0; i < s.input.rows * s.input.cols; ++i) diff += std::abs(s.input.channel(c)[i] - standard.input.channel(c)[i]);
     EXPECT_GT(diff, 1.0) << "channel " << c;
   }
-  o.heatmap.frame = HeatmapFrame::spherical;  // maps that do not match the images are refused
-  EXPECT_THROW(make_net_sample(Module::joints, &source, layout, 5, o), InvalidArgument);
 }
 
 TEST(Trainer, ShortRunLowersTheLossAndResumes) {
@@ -163,12 +160,30 @@ TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   std::ifstream state(o.output / "joints.json");
   const std::string text((std::istreambuf_iterator<char>(state)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"init\""), std::string::npos);
+  EXPECT_EQ(read_model_description(o.output / "joints.json").outputs, category_layout(Category::hand).joint_names);
+  EXPECT_EQ(read_model_description(o.output / "locnet.json").outputs.size(), 5u);  // the finger branches
   j.init = o.output / "missing.safetensors";
   std::filesystem::remove(o.output / "joints.safetensors");
   EXPECT_THROW(train(j), InputError);
   std::filesystem::remove_all(o.output);
   o.module = "dragonnet";
   EXPECT_THROW(train(o), InvalidArgument);
+}
+
+// A warm start matches the maps by name: a joint the new layout dropped gives nothing, one it
+// gained starts fresh, the others come from wherever the saved model had them.
+TEST(Trainer, WarmStartRowsFollowTheMapNames) {
+  ModelDescription saved;
+  saved.out_channels = 9;
+  saved.outputs = {"head", "jaw", "ear"};
+  EXPECT_EQ(warm_start_rows(saved, {"ear", "head"}, 6), (std::vector<int>{6, 7, 8, 0, 1, 2}));
+  EXPECT_EQ(warm_start_rows(saved, {"head", "tail"}, 6), (std::vector<int>{0, 1, 2, -1, -1, -1}));
+  // a record without names: an earlier layout that gained maps at its end
+  saved.outputs.clear();
+  saved.out_channels = 3;
+  EXPECT_EQ(warm_start_rows(saved, {"head", "tail"}, 6), (std::vector<int>{0, 1, 2, -1, -1, -1}));
+  saved.out_channels = 9;  // more maps than the new model: which ones is unknown
+  EXPECT_EQ(warm_start_rows(saved, {"head", "tail"}, 6), (std::vector<int>(6, -1)));
 }
 
 }  // namespace
