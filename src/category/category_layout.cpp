@@ -68,7 +68,7 @@ CategoryLayout quadruped_layout() {
   b.joint("pelvis", "");
   std::string parent = "pelvis";
   for (int k = 1; k <= 6; ++k) b.joint("spine" + std::to_string(k), parent), parent = "spine" + std::to_string(k);
-  b.joint("neck1", "spine6").joint("neck2", "neck1").joint("head", "neck2").joint("jaw", "head");
+  b.joint("neck1", "spine6").joint("neck2", "neck1").joint("head", "neck2");
   const std::vector<std::pair<std::string, std::string>> legs = {
       {"front_left", "spine6"}, {"front_right", "spine6"}, {"hind_left", "pelvis"}, {"hind_right", "pelvis"}};
   for (const auto& [leg, at] : legs) {
@@ -77,7 +77,7 @@ CategoryLayout quadruped_layout() {
   }
   parent = "pelvis";
   for (int k = 1; k <= 6; ++k) b.joint("tail" + std::to_string(k), parent), parent = "tail" + std::to_string(k);
-  // ears last, so the joints above keep their indices (and a model's output channels)
+  // ears last (a model's record names its output maps, so a warm start matches them by name)
   for (const char* side : {"left", "right"}) {
     parent = "head";
     for (int k = 1; k <= 3; ++k) {
@@ -86,7 +86,7 @@ CategoryLayout quadruped_layout() {
     }
   }
   b.branch("torso", "pelvis", {"spine1", "spine2", "spine3", "spine4", "spine5", "spine6"})
-      .branch("head", "spine6", {"neck1", "neck2", "head", "jaw"});
+      .branch("head", "spine6", {"neck1", "neck2", "head"});
   for (const auto& [leg, at] : legs)
     b.branch(leg + "_leg", at, {leg + "_upper", leg + "_lower", leg + "_ankle", leg + "_paw"});
   b.branch("tail", "pelvis", {"tail1", "tail2", "tail3", "tail4", "tail5", "tail6"})

@@ -3,9 +3,9 @@
 // as data in one place; the generator, heatmaps, networks, names and metrics all read it.
 //   body:      the SMPL 24-joint layout, root pelvis, 5 branches
 //   hand:      21 joints in MANO / MPII order (wrist + 4 per finger), root wrist, 5 branches
-//   quadruped: a SMAL-style 39-joint layout (spine, neck and head with jaw, 4 legs with paws,
-//              tail, two ears of 3 joints, as game rigs have them), root at the pelvis, 9
-//              branches; the tail's length is free
+//   quadruped: a SMAL-style 38-joint layout (spine, neck and head, 4 legs with paws, tail,
+//              two ears of 3 joints, as game rigs have them; no joint in the muzzle, which no
+//              rig of real animals has), root at the pelvis, 9 branches; the tail's length is free
 #include <string>
 #include <vector>
 

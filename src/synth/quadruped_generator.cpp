@@ -76,7 +76,7 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   rest[J("neck2")] = withers + 0.9 * nl * ndir;
   rest[J("head")] = withers + nl * ndir + Vec3(0, 0.05 * L, 0.02 * L);
   const double hl = br.head * L;
-  rest[J("jaw")] = rest[J("head")] + Vec3(0, -0.25 * hl, 0.55 * hl * (0.6 + br.muzzle));
+  Vec3 muzzle = rest[J("head")] + Vec3(0, -0.25 * hl, 0.55 * hl * (0.6 + br.muzzle));  // the snout's tip
   for (const char* leg : {"front_left", "front_right", "hind_left", "hind_right"}) {
     const bool front = leg[0] == 'f', left = std::string(leg).find("left") != std::string::npos;
     const double side = (left ? 1 : -1) * 0.55 * R * rng.uniform(0.95, 1.05);  // slight asymmetry
@@ -159,20 +159,23 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
     g[j] = parent * Affine::rotation_about(rest[j], rot[j]);
   }
   for (int e = 0; e < 2; ++e) ear_tip[e] = g[J(std::string(kEars[e].prefix) + "3")](ear_tip[e]);  // posed
+  muzzle = g[J("head")](muzzle);
   if (lying) {  // lower the body so the folded legs rest under it
     double ymin = 1e9;
     for (const Vec3& p : posed) ymin = std::min(ymin, p.y());
     for (Vec3& p : posed) p.y() -= ymin;
     for (Vec3& p : ear_tip) p.y() -= ymin;
+    muzzle.y() -= ymin;
   }
 
   // --- surface: capsules along bones, ellipsoids for chest, belly, head, muzzle, ears
   std::vector<ImplicitPrimitive> prims;
-  auto capsule = [&](int a, int b, double ra, double rb) {
+  auto tube = [&](const Vec3& a, const Vec3& b, double ra, double rb) {
     ImplicitPrimitive q;
-    q.a = posed[a], q.b = posed[b], q.ra = ra, q.rb = rb;
+    q.a = a, q.b = b, q.ra = ra, q.rb = rb;
     prims.push_back(q);
   };
+  auto capsule = [&](int a, int b, double ra, double rb) { tube(posed[a], posed[b], ra, rb); };
   auto ellipsoid = [&](const Vec3& c, const Mat3& axes) {
     ImplicitPrimitive q;
     q.ellipsoid = true, q.a = c, q.axes = axes;
@@ -200,16 +203,10 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   capsule(J("spine6"), J("neck1"), 0.75 * R, 0.55 * R);
   capsule(J("neck1"), J("neck2"), 0.55 * R, 0.45 * R);
   capsule(J("neck2"), J("head"), 0.45 * R, 0.45 * R);
-  const Vec3 head = posed[J("head")], jaw = posed[J("jaw")];
-  ellipsoid(head, frame_of(jaw - head, 0.32 * hl, 0.34 * hl, 0.36 * hl));
-  capsule(J("head"), J("jaw"), 0.24 * hl, 0.14 * hl);
-  for (int e = 0; e < 2; ++e) {
-    const int base = J(std::string(kEars[e].prefix) + "1");
-    ImplicitPrimitive q;
-    q.a = posed[base], q.b = ear_tip[e];
-    q.ra = 0.09 * hl, q.rb = 0.03 * hl;
-    prims.push_back(q);
-  }
+  const Vec3 head = posed[J("head")];
+  ellipsoid(head, frame_of(muzzle - head, 0.32 * hl, 0.34 * hl, 0.36 * hl));
+  tube(head, muzzle, 0.24 * hl, 0.14 * hl);
+  for (int e = 0; e < 2; ++e) tube(posed[J(std::string(kEars[e].prefix) + "1")], ear_tip[e], 0.09 * hl, 0.03 * hl);
   const double lr = br.leg_r * R;
   for (const char* leg : {"front_left", "front_right", "hind_left", "hind_right"}) {
     const std::string n(leg);

@@ -4,7 +4,7 @@
 // thickness, ears, tail length and thickness), left/right asymmetry, and a pose within joint
 // limits (the square stance of rigged assets, walking, sitting, lying, head up or down, straight
 // or curled tails). The surface is a smooth union of tapered capsules and ellipsoids around the
-// skeleton, meshed by marching cubes, so every joint lies inside it. Skeleton: the 39-joint quadruped layout (ears included).
+// skeleton, meshed by marching cubes, so every joint lies inside it. Skeleton: the 38-joint quadruped layout (ears included).
 // Frame: metres, +y up, +z forward (head), +x the animal's left. Deterministic by seed.
 #include <cstdint>
 

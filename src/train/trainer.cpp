@@ -190,6 +190,22 @@ Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& 
   return v;
 }
 
+/// to = from, parameter by parameter (two modules of the same options).
+void copy_parameters(const torch::nn::Module& from, torch::nn::Module& to) {
+  torch::NoGradGuard guard;
+  const auto src = from.parameters(true);
+  auto dst = to.parameters(true);
+  for (std::size_t k = 0; k < src.size(); ++k) dst[k].copy_(src[k]);
+}
+
+/// average = decay * average + (1 - decay) * model, parameter by parameter.
+void blend_parameters(const torch::nn::Module& model, torch::nn::Module& average, double decay) {
+  torch::NoGradGuard guard;
+  const auto src = model.parameters(true);
+  auto dst = average.parameters(true);
+  for (std::size_t k = 0; k < src.size(); ++k) dst[k].mul_(decay).add_(src[k], 1 - decay);
+}
+
 /// Copies every parameter of a saved model whose name and shape match; the rest keeps its fresh
 /// initialisation. For a model of the same category and module (its <module>.json beside it
 /// says so) the output layers' maps are matched by warm_start_rows.
@@ -227,6 +243,7 @@ TrainSummary train(const TrainOptions& o) {
   const Module module = parse_module(o.module);
   SUPPLE_CHECK(o.steps > 0 && o.batch > 0 && o.learning_rate > 0 && o.sigma > 0,
                "train: steps, batch, learning rate and sigma must be positive");
+  SUPPLE_CHECK(o.ema >= 0 && o.ema < 1, "train: the weight average's decay must lie in [0, 1)");
   torch::manual_seed(o.seed);
   torch::set_num_threads(std::max(1, o.net_threads));  // the data thread takes another core
   const torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
@@ -246,6 +263,7 @@ TrainSummary train(const TrainOptions& o) {
   std::filesystem::create_directories(o.output);
   const auto weights = o.output / (o.module + ".safetensors"), opt_path = o.output / (o.module + ".opt.pt");
   const auto state_path = o.output / (o.module + ".json"), log_path = o.output / (o.module + "_log.csv");
+  const auto raw_path = o.output / (o.module + ".raw.safetensors");
   torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(o.learning_rate));
   std::int64_t step = 0;
   double wall = 0;
@@ -255,7 +273,8 @@ TrainSummary train(const TrainOptions& o) {
   if (!resuming && !o.init.empty()) warm_start(model, o.init, o, outputs);
   if (resuming) {
     try {
-      nn::load_module_weights(*model, weights);
+      // with a weight average, the optimised weights are the raw file (when the run had one)
+      nn::load_module_weights(*model, o.ema > 0 && std::filesystem::exists(raw_path) ? raw_path : weights);
       // shipped models may come without their Adam state (to keep models/ small): Adam restarts
       if (std::filesystem::exists(opt_path)) torch::load(optimizer, opt_path.string());
       else std::fprintf(stderr, "%s: no optimizer state; Adam starts afresh\n", opt_path.string().c_str());
@@ -280,6 +299,16 @@ TrainSummary train(const TrainOptions& o) {
   }
   model->to(device);
   nn::to_channels_last(*model);
+  // the weight average starts from the saved average when resuming one, else from the model
+  nn::Backbone average{nullptr};
+  if (o.ema > 0) {
+    average = nn::Backbone(bo);
+    if (resuming && std::filesystem::exists(raw_path)) nn::load_module_weights(*average, weights);
+    else copy_parameters(*model, *average);
+    average->to(device);
+    nn::to_channels_last(*average);
+  }
+  nn::Backbone& shipped = o.ema > 0 ? average : model;
 
   Batch val;
   for (int i = 0; i < o.validation_shapes; ++i)
@@ -290,7 +319,8 @@ TrainSummary train(const TrainOptions& o) {
   if (new_log) log << "step,loss,aux_loss,samples_per_s,val_loss,val_joint_error,val_count_accuracy\n";
 
   auto save = [&] {
-    nn::save_module_weights(*model, weights);
+    nn::save_module_weights(*shipped, weights);
+    if (o.ema > 0) nn::save_module_weights(*model, raw_path);
     torch::save(optimizer, (opt_path.string() + ".tmp"));
     std::filesystem::rename(opt_path.string() + ".tmp", opt_path);
     nlohmann::json st = {{"category", category_name(o.category)}, {"module", o.module}, {"step", step},
@@ -298,7 +328,7 @@ TrainSummary train(const TrainOptions& o) {
                          {"widths", bo.widths}, {"in_channels", bo.in_channels}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
                          {"heatmap_size", so.heatmap_size}, {"profile_size", so.profile_size}, {"sigma", so.sigma},
                          {"profile", profile_variant_name(so.profile)}, {"chibi_share", o.shapes.chibi_share},
-                         {"bushy_tail_share", o.shapes.bushy_tail_share}};
+                         {"bushy_tail_share", o.shapes.bushy_tail_share}, {"ema", o.ema}};
     if (!outputs.empty()) st["outputs"] = outputs;
     if (!init_from.empty()) st["init"] = init_from;
     std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";
@@ -333,6 +363,7 @@ TrainSummary train(const TrainOptions& o) {
     optimizer.zero_grad();
     (loss + 0.5 * aux_loss).backward();
     optimizer.step();
+    if (o.ema > 0) blend_parameters(*model, *average, o.ema);
     ++step;
     const double l = loss.item<double>();
     if (step == first + 1) summary.first_loss = l;
@@ -351,7 +382,7 @@ TrainSummary train(const TrainOptions& o) {
     const bool do_val = step % o.validate_every == 0 || step == o.steps;
     Validation v;
     if (do_val) {
-      v = validate(model, val, device, mirror_joints(layout), sample_heatmaps(so).frame);
+      v = validate(shipped, val, device, mirror_joints(layout), sample_heatmaps(so).frame);
       summary.val_loss = v.loss, summary.val_joint_error = v.joint_error, summary.val_count_accuracy = v.count_accuracy;
       if (o.progress)
         std::fprintf(stderr, "\n  step %lld: val loss %.3e, joint error %.2f, joint counts %.1f%% right\n", (long long)step,

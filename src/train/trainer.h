@@ -34,8 +34,12 @@ struct TrainOptions {
   int net_threads = 1;                 ///< threads of the network's passes (the data thread comes on top)
   bool resume = false;                 ///< continue from <module>.safetensors (and <module>.opt.pt when present)
   std::filesystem::path init;          ///< a fresh run starts from this model's matching parameters (warm start)
+  /// Decay per step of an exponential moving average of the weights (0: none). With it,
+  /// <module>.safetensors and the validation hold the average, and <module>.raw.safetensors the
+  /// optimised weights a resume continues from.
+  double ema = 0;
   bool progress = true;
-  std::filesystem::path output;        ///< directory: <module>.safetensors, <module>.opt.pt, <module>.json, <module>_log.csv
+  std::filesystem::path output;        ///< directory: <module>.safetensors, <module>.opt.pt, <module>.json, <module>_log.csv (and <module>.raw.safetensors)
   std::filesystem::path makehuman = "../shared/makehuman";
   ShapeSourceOptions shapes;           ///< generator options of the training and validation shapes (chibi bodies, bushy tails)
 };

@@ -22,9 +22,9 @@ TEST(CategoryLayout, SizesRootsAndBranches) {
   EXPECT_EQ(hand.num_branches(), 5);
 
   const CategoryLayout quad = category_layout(Category::quadruped);
-  EXPECT_EQ(quad.num_joints(), 39);
+  EXPECT_EQ(quad.num_joints(), 38);
   EXPECT_EQ(quad.num_branches(), 9);
-  EXPECT_EQ(quad.joint("tail6"), 32);  // the ears come last: the first 33 joints keep their places
+  EXPECT_EQ(quad.joint("tail6"), 31);  // the ears come last
   EXPECT_EQ(quad.parents[quad.joint("left_ear1")], quad.joint("head"));
 }
 

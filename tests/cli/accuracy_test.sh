@@ -10,8 +10,7 @@ source "$(dirname "$0")/check.sh"
 
 # category, shapes, CDJ bound. The bounds sit ~20 % above what the shipped models measured on
 # these sets (body 3.68 with the 14000-step model, hand 5.84 with the 7400-step one, quadruped
-# 2.68 with the eared 39-joint model), so a broken model, parser, loader or coordinate mapping
-# fails.
+# 2.65 with the 38-joint model), so a broken model, parser, loader or coordinate mapping fails.
 while read -r category count bound; do
   data="$tmp/$category"
   "$supple" generate --category "$category" --count "$count" --seed 4242 -o "$data" \

@@ -12,7 +12,7 @@ namespace {
 TEST(QuadrupedGenerator, EveryJointInsideAndDeterministic) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const GeneratedShape s = generate_quadruped(seed);
-    ASSERT_EQ(s.skeleton.joints.size(), 39u);
+    ASSERT_EQ(s.skeleton.joints.size(), 38u);
     EXPECT_GT(s.mesh.num_vertices(), 3000u);
     EXPECT_LT(s.mesh.num_vertices(), 60000u);
     for (const Joint& j : s.skeleton.joints) EXPECT_TRUE(test::inside_by_ray_parity(s.mesh, j.pos)) << j.name << " seed " << seed;

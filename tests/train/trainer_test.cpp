@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "core/errors.h"
+#include "io/weight_file.h"
 #include "train/training_sample.h"
 
 namespace supple {
@@ -168,6 +169,40 @@ TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   std::filesystem::remove_all(o.output);
   o.module = "dragonnet";
   EXPECT_THROW(train(o), InvalidArgument);
+}
+
+// With a weight average the model file holds the average, the raw file the optimised weights,
+// and a resume continues both; without it there is no raw file.
+TEST(Trainer, WeightAverageIsSavedBesideTheRawWeights) {
+  TrainOptions o;
+  o.module = "eraser";
+  o.steps = 4;
+  o.batch = 2;
+  o.validation_shapes = 2;
+  o.validate_every = 4;
+  o.checkpoint_every = 2;
+  o.progress = false;
+  o.ema = 0.5;
+  o.output = std::filesystem::temp_directory_path() / "supple_trainer_ema_test";
+  std::filesystem::remove_all(o.output);
+  train(o);
+  const auto average = read_weight_file(o.output / "eraser.safetensors");
+  const auto raw = read_weight_file(o.output / "eraser.raw.safetensors");
+  ASSERT_EQ(average.size(), raw.size());
+  double diff = 0;
+  for (std::size_t k = 0; k < raw.size(); ++k)
+    for (std::size_t i = 0; i < raw[k].values.size(); ++i) diff += std::abs(raw[k].values[i] - average[k].values[i]);
+  EXPECT_GT(diff, 0.0);
+  o.steps = 6;
+  o.resume = true;
+  EXPECT_EQ(train(o).steps, 6);
+  std::filesystem::remove_all(o.output);
+  o.ema = 0;
+  o.resume = false;
+  o.steps = 2;
+  train(o);
+  EXPECT_FALSE(std::filesystem::exists(o.output / "eraser.raw.safetensors"));
+  std::filesystem::remove_all(o.output);
 }
 
 // A warm start matches the maps by name: a joint the new layout dropped gives nothing, one it
