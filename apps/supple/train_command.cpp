@@ -22,6 +22,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--foreground-weight", o->foreground_weight, "loss weight 1 + w * target (0: plain MSE)")
       ->check(CLI::Range(0.0, 1000.0));
   cmd->add_option("--seed", o->seed, "run seed of the training shapes");
+  cmd->add_option("--ema", o->ema,
+                  "decay per step of a moving average of the weights, saved as the model (0: none; e.g. 0.998)")
+      ->check(CLI::Range(0.0, 0.99999));
   cmd->add_option("--sigma", o->sigma, "target Gaussians' standard deviation, heatmap pixels (128^2)")->check(CLI::Range(0.25, 16.0));
   cmd->add_option("--profile", *profile,
                   "input images (ablations): standard | innermost-ray | mean-longitude | mean-latitude (SUPPLE variants) | cartesian (P_xyz)");
