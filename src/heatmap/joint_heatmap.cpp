@@ -275,6 +275,25 @@ std::optional<ParsedJoint> parse_joint_outside(const ImageStack& h, const Exclud
   return best_supported({h, frame}, {0.1, 6, &region});
 }
 
+std::vector<ParsedJoint> joint_candidates(const ImageStack& h, double floor, std::size_t peaks, double merge,
+                                          HeatmapFrame frame) {
+  SUPPLE_CHECK(h.channels == 3 && h.rows > 0 && h.cols > 0, "joint_candidates: expected a [3, H, W] heatmap");
+  const FrameMaps m{h, frame};
+  std::vector<ParsedJoint> all;
+  for (int c = 0; c < 3; ++c)
+    for (const ChannelPeak& peak : local_peaks(m, c, floor * channel_peak(h, c, m.a).value, peaks))
+      if (const std::optional<Coords> x = complete_peak(m, c, peak, nullptr))
+        all.push_back({spherical_of(*x, frame), m.score_of(*x) / 3.0});
+  std::stable_sort(all.begin(), all.end(), [](const ParsedJoint& a, const ParsedJoint& b) { return a.confidence > b.confidence; });
+  std::vector<ParsedJoint> out;
+  for (const ParsedJoint& q : all) {
+    const Vec3 x = to_cartesian(q.position);
+    if (std::none_of(out.begin(), out.end(), [&](const ParsedJoint& o) { return (to_cartesian(o.position) - x).norm() < merge; }))
+      out.push_back(q);
+  }
+  return out;
+}
+
 int count_peaks(const ImageStack& h, const PeakOptions& o, HeatmapFrame frame) {
   const FrameAxes& ax = axes_of(frame);
   int most = 0;

@@ -64,6 +64,13 @@ struct ExcludedRegion {
 std::optional<ParsedJoint> parse_joint_outside(const ImageStack& heatmap, const ExcludedRegion& region,
                                                HeatmapFrame frame = HeatmapFrame::spherical);
 
+/// Every point parse_joint considers beyond Eqn. 8's: through each of each channel's `peaks`
+/// strongest local maxima of at least `floor` times its peak, the third coordinate the best
+/// along its axis; confidence = the three channels' mean there. Strongest first; points closer
+/// than `merge` (canonical units) to a stronger one are left out.
+std::vector<ParsedJoint> joint_candidates(const ImageStack& heatmap, double floor, std::size_t peaks, double merge,
+                                          HeatmapFrame frame = HeatmapFrame::spherical);
+
 struct PeakOptions {
   double threshold = 0.3;  ///< a peak must exceed this value
   int radius = 3;          ///< and be the maximum of the (2 radius + 1)^2 window around it

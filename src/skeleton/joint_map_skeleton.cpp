@@ -49,6 +49,23 @@ void mirror_more_confident(const PairSides& s, int j, int m, std::vector<ParsedJ
 
 }  // namespace
 
+void follow_chains(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
+                   HeatmapFrame frame) {
+  for (int j : parents_first(layout)) {
+    const int p = layout.parents[j];
+    if (p < 0) continue;
+    const Vec3 parent = position(parsed, p);
+    const double reach = kChainCloser * (position(parsed, j) - parent).norm();
+    std::optional<ParsedJoint> nearest;
+    double best = reach;
+    for (const ParsedJoint& c : joint_candidates(channel_group(maps, j), 0.25, 4, kMirrorSeparation, frame)) {
+      const double d = (to_cartesian(c.position) - parent).norm();
+      if (c.confidence >= kChainRival * parsed[j].confidence && d < best && d > kMirrorSeparation) best = d, nearest = c;
+    }
+    if (nearest) parsed[j] = *nearest;
+  }
+}
+
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
                            HeatmapFrame frame) {
   const std::vector<int> mirror = mirror_joints(layout);
@@ -82,6 +99,7 @@ Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& 
   SUPPLE_CHECK(maps.channels == 3 * J, "skeleton_from_joint_maps: need 3 channels per joint");
   std::vector<ParsedJoint> parsed(J);
   for (int j = 0; j < J; ++j) parsed[j] = parse_joint(channel_group(maps, j), frame);
+  follow_chains(maps, layout, parsed, frame);
   separate_mirror_pairs(maps, layout, parsed, frame);
   Skeleton sk;
   sk.category = category_name(layout.category);

@@ -110,6 +110,36 @@ TEST(JointHeatmap, ParseOutsideARegionFindsTheOtherBlob) {
   EXPECT_FALSE(parse_joint_outside(joint_heatmap({{0.5, 1.0, 1.0}}, o), {Vec3::Zero(), 2.0}).has_value());
 }
 
+// Two blobs of different strength: both come back, the stronger first, each where it is and with
+// its peak value; a blob nearer than `merge` to a stronger one is left out.
+TEST(JointHeatmap, CandidatesAreTheBlobsStrongestFirst) {
+  Random rng(8);
+  const HeatmapOptions o;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Spherical a{rng.uniform(0.2, 0.8), rng.uniform(0.3, M_PI - 0.3), rng.uniform(0, 2 * M_PI)};
+    Spherical b = a;
+    while ((to_cartesian(b) - to_cartesian(a)).norm() < 0.2)
+      b = {rng.uniform(0.2, 0.8), rng.uniform(0.3, M_PI - 0.3), rng.uniform(0, 2 * M_PI)};
+    ImageStack h = joint_heatmap({a}, o);
+    const ImageStack hb = joint_heatmap({b}, o);
+    for (std::size_t i = 0; i < h.data.size(); ++i) h.data[i] = std::max(h.data[i], 0.6f * hb.data[i]);
+    const std::vector<ParsedJoint> c = joint_candidates(h, 0.25, 4, 0.05);
+    ASSERT_GE(c.size(), 2u) << trial;
+    EXPECT_LT((to_cartesian(c[0].position) - to_cartesian(a)).norm(), 0.02) << trial;
+    EXPECT_NEAR(c[0].confidence, 1.0, 0.05) << trial;
+    bool found = false;
+    for (std::size_t k = 1; k < c.size(); ++k)
+      if ((to_cartesian(c[k].position) - to_cartesian(b)).norm() < 0.02) {
+        found = true;
+        EXPECT_NEAR(c[k].confidence, 0.6, 0.05) << trial;
+      }
+    EXPECT_TRUE(found) << trial;
+    for (std::size_t k = 1; k < c.size(); ++k) EXPECT_LE(c[k].confidence, c[k - 1].confidence);
+    for (const ParsedJoint& q : joint_candidates(h, 0.25, 4, 2.0))  // one merge radius over all
+      EXPECT_LT((to_cartesian(q.position) - to_cartesian(a)).norm(), 0.02) << trial;
+  }
+}
+
 // Cartesian frame (P_xyz heatmaps): every axis over [-1, 1], pixel 2 / n wide, no wrap.
 TEST(JointHeatmap, CartesianRoundTripWithinAQuarterPixel) {
   Random rng(12);

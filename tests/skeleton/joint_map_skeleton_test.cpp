@@ -128,6 +128,37 @@ TEST(JointMapSkeleton, APairWithOneBlobGetsItsMirrorImage) {
   }
 }
 
+// A joint's map holding a stronger blob far away (a like joint elsewhere) and its own near its
+// parent: the joint takes the near blob when it is at least kChainRival as strong, and keeps
+// the strong one when the near blob is weaker than that or sits on the parent itself.
+TEST(JointMapSkeleton, AJointTakesTheBlobOfItsMapNearItsParent) {
+  const CategoryLayout layout = category_layout(Category::hand);  // no mirror pairs
+  const int tip = layout.joint("index4"), parent = layout.joint("index3");
+  const auto with_decoy = [&](ImageStack& maps, const Spherical& own, double own_value, const Spherical& decoy) {
+    ImageStack near = joint_heatmap({own}), far = joint_heatmap({decoy});
+    for (std::size_t i = 0; i < near.data.size(); ++i) near.data[i] = std::max(float(own_value) * near.data[i], far.data[i]);
+    std::copy(near.data.begin(), near.data.end(), maps.data.begin() + std::size_t(tip) * near.data.size());
+  };
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Random rng(seed);
+    const std::vector<Spherical> joints = random_skeleton(layout, rng);
+    ImageStack maps(3 * layout.num_joints(), 128, 128);
+    for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
+    const Vec3 own = to_cartesian(joints[tip]), decoy = -2.0 * own;
+    with_decoy(maps, joints[tip], 0.8, to_spherical(decoy));
+    Skeleton s = skeleton_from_joint_maps(maps, layout);
+    EXPECT_LT((s.joints[tip].pos - own).norm(), 0.5 / 128) << "seed " << seed;
+    for (int j = 0; j < layout.num_joints(); ++j)
+      EXPECT_LT((s.joints[j].pos - to_cartesian(joints[j])).norm(), 0.5 / 128) << layout.joint_names[j];
+    with_decoy(maps, joints[tip], 0.3, to_spherical(decoy));  // too weak: the strong blob stays
+    s = skeleton_from_joint_maps(maps, layout);
+    EXPECT_LT((s.joints[tip].pos - decoy).norm(), 0.5 / 128) << "seed " << seed;
+    with_decoy(maps, joints[parent], 0.8, to_spherical(decoy));  // on the parent: not a bone
+    s = skeleton_from_joint_maps(maps, layout);
+    EXPECT_LT((s.joints[tip].pos - decoy).norm(), 0.5 / 128) << "seed " << seed;
+  }
+}
+
 TEST(JointMapSkeleton, RejectsMapsOfTheWrongSize) {
   EXPECT_THROW(skeleton_from_joint_maps(ImageStack(9, 8, 8), category_layout(Category::hand)), InvalidArgument);
 }
