@@ -273,8 +273,8 @@ TrainSummary train(const TrainOptions& o) {
   if (!resuming && !o.init.empty()) warm_start(model, o.init, o, outputs);
   if (resuming) {
     try {
-      // with a weight average, the optimised weights are the raw file (when the run had one)
-      nn::load_module_weights(*model, o.ema > 0 && std::filesystem::exists(raw_path) ? raw_path : weights);
+      // a run with a weight average saved the optimised weights in the raw file
+      nn::load_module_weights(*model, std::filesystem::exists(raw_path) ? raw_path : weights);
       // shipped models may come without their Adam state (to keep models/ small): Adam restarts
       if (std::filesystem::exists(opt_path)) torch::load(optimizer, opt_path.string());
       else std::fprintf(stderr, "%s: no optimizer state; Adam starts afresh\n", opt_path.string().c_str());
@@ -321,6 +321,7 @@ TrainSummary train(const TrainOptions& o) {
   auto save = [&] {
     nn::save_module_weights(*shipped, weights);
     if (o.ema > 0) nn::save_module_weights(*model, raw_path);
+    else std::filesystem::remove(raw_path);  // a resumed run without the average: none is stale
     torch::save(optimizer, (opt_path.string() + ".tmp"));
     std::filesystem::rename(opt_path.string() + ".tmp", opt_path);
     nlohmann::json st = {{"category", category_name(o.category)}, {"module", o.module}, {"step", step},

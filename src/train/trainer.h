@@ -36,7 +36,7 @@ struct TrainOptions {
   std::filesystem::path init;          ///< a fresh run starts from this model's matching parameters (warm start)
   /// Decay per step of an exponential moving average of the weights (0: none). With it,
   /// <module>.safetensors and the validation hold the average, and <module>.raw.safetensors the
-  /// optimised weights a resume continues from.
+  /// optimised weights a resume continues from (with or without the average).
   double ema = 0;
   bool progress = true;
   std::filesystem::path output;        ///< directory: <module>.safetensors, <module>.opt.pt, <module>.json, <module>_log.csv (and <module>.raw.safetensors)

@@ -196,8 +196,12 @@ TEST(Trainer, WeightAverageIsSavedBesideTheRawWeights) {
   o.steps = 6;
   o.resume = true;
   EXPECT_EQ(train(o).steps, 6);
-  std::filesystem::remove_all(o.output);
+  // resumed without the average: the optimised weights go on, and no stale raw file is left
   o.ema = 0;
+  o.steps = 7;
+  EXPECT_EQ(train(o).steps, 7);
+  EXPECT_FALSE(std::filesystem::exists(o.output / "eraser.raw.safetensors"));
+  std::filesystem::remove_all(o.output);  // a fresh run without the average writes none
   o.resume = false;
   o.steps = 2;
   train(o);
