@@ -229,14 +229,37 @@ struct CandidateSearch {
   const ExcludedRegion* region = nullptr;
 };
 
+/// A point through one of a channel's strongest local maxima, with its three channels' sum.
+struct Completion {
+  Coords x;
+  double score;
+};
+
+/// The points through each channel's `search.peaks` strongest local maxima of at least
+/// `search.floor` times its peak, completed along the third axis outside `search.region`;
+/// channel by channel, strongest peak first. `p`: the channels' peaks.
+std::vector<Completion> peak_completions(const FrameMaps& m, const ChannelPeak (&p)[3], const CandidateSearch& search) {
+  std::vector<Completion> out;
+  for (int c = 0; c < 3; ++c)
+    for (const ChannelPeak& peak : local_peaks(m, c, search.floor * p[c].value, search.peaks))
+      if (const std::optional<Coords> x = complete_peak(m, c, peak, search.region)) out.push_back({*x, m.score_of(*x)});
+  return out;
+}
+
+/// Checks the [3, H, W] shape and returns the channels' peaks.
+void channel_peaks(const FrameMaps& m, ChannelPeak (&p)[3]) {
+  const ImageStack& h = m.h;
+  SUPPLE_CHECK(h.channels == 3 && h.rows > 0 && h.cols > 0, "parse_joint: expected a [3, H, W] heatmap");
+  for (int c = 0; c < 3; ++c) p[c] = channel_peak(h, c, m.a);
+}
+
 /// Eqn. 8's point (unless excluded), replaced by the best-supported candidate through the
 /// channels' strongest local maxima when one scores higher.
 std::optional<ParsedJoint> best_supported(const FrameMaps& m, const CandidateSearch& search) {
   const ImageStack& h = m.h;
   const FrameAxes& a = m.a;
-  SUPPLE_CHECK(h.channels == 3 && h.rows > 0 && h.cols > 0, "parse_joint: expected a [3, H, W] heatmap");
   ChannelPeak p[3];
-  for (int c = 0; c < 3; ++c) p[c] = channel_peak(h, c, a);
+  channel_peaks(m, p);
   // candidates for each coordinate: (channel, along rows?)
   Coords value{};
   double best[3] = {-1, -1, -1};
@@ -254,16 +277,12 @@ std::optional<ParsedJoint> best_supported(const FrameMaps& m, const CandidateSea
   }
   // Eqn. 8 mixes coordinates of different blobs when the channels disagree; then a point that
   // all three channels support better, through one of the strongest peaks, replaces it.
-  for (int c = 0; c < 3; ++c)
-    for (const ChannelPeak& peak : local_peaks(m, c, search.floor * p[c].value, search.peaks)) {
-      const std::optional<Coords> x = complete_peak(m, c, peak, search.region);
-      if (!x) continue;
-      const double score = m.score_of(*x);
-      if (score > top + 1e-6) {
-        top = score;
-        out = ParsedJoint{spherical_of(*x, m.frame), score / 3.0};
-      }
+  for (const Completion& q : peak_completions(m, p, search)) {
+    if (q.score > top + 1e-6) {
+      top = q.score;
+      out = ParsedJoint{spherical_of(q.x, m.frame), q.score / 3.0};
     }
+  }
   return out;
 }
 
@@ -277,13 +296,12 @@ std::optional<ParsedJoint> parse_joint_outside(const ImageStack& h, const Exclud
 
 std::vector<ParsedJoint> joint_candidates(const ImageStack& h, double floor, std::size_t peaks, double merge,
                                           HeatmapFrame frame) {
-  SUPPLE_CHECK(h.channels == 3 && h.rows > 0 && h.cols > 0, "joint_candidates: expected a [3, H, W] heatmap");
   const FrameMaps m{h, frame};
+  ChannelPeak p[3];
+  channel_peaks(m, p);
   std::vector<ParsedJoint> all;
-  for (int c = 0; c < 3; ++c)
-    for (const ChannelPeak& peak : local_peaks(m, c, floor * channel_peak(h, c, m.a).value, peaks))
-      if (const std::optional<Coords> x = complete_peak(m, c, peak, nullptr))
-        all.push_back({spherical_of(*x, frame), m.score_of(*x) / 3.0});
+  for (const Completion& q : peak_completions(m, p, {floor, peaks, nullptr}))
+    all.push_back({spherical_of(q.x, frame), q.score / 3.0});
   std::stable_sort(all.begin(), all.end(), [](const ParsedJoint& a, const ParsedJoint& b) { return a.confidence > b.confidence; });
   std::vector<ParsedJoint> out;
   for (const ParsedJoint& q : all) {
