@@ -14,6 +14,15 @@ double wrapped(double a, double b, double period) {
   return std::min(d, period - d);
 }
 
+/// Two random points away from the poles and the sphere, at least `apart` from each other.
+std::pair<Spherical, Spherical> two_points(Random& rng, double apart) {
+  const auto draw = [&] { return Spherical{rng.uniform(0.2, 0.8), rng.uniform(0.3, M_PI - 0.3), rng.uniform(0, 2 * M_PI)}; };
+  const Spherical a = draw();
+  Spherical b = a;
+  while ((to_cartesian(b) - to_cartesian(a)).norm() < apart) b = draw();
+  return {a, b};
+}
+
 TEST(JointHeatmap, RoundTripWithinAQuarterPixel) {
   Random rng(11);
   const HeatmapOptions o;  // 128 x 128, sigma 2
@@ -95,10 +104,7 @@ TEST(JointHeatmap, ParseOutsideARegionFindsTheOtherBlob) {
   Random rng(5);
   const HeatmapOptions o;
   for (int trial = 0; trial < 40; ++trial) {
-    const Spherical a{rng.uniform(0.2, 0.8), rng.uniform(0.3, M_PI - 0.3), rng.uniform(0, 2 * M_PI)};
-    Spherical b = a;
-    while ((to_cartesian(b) - to_cartesian(a)).norm() < 0.1)
-      b = {rng.uniform(0.2, 0.8), rng.uniform(0.3, M_PI - 0.3), rng.uniform(0, 2 * M_PI)};
+    const auto [a, b] = two_points(rng, 0.1);
     const ImageStack h = joint_heatmap({a, b}, o);
     const std::optional<ParsedJoint> p = parse_joint_outside(h, {to_cartesian(a), 0.05});
     ASSERT_TRUE(p.has_value()) << trial;
@@ -116,10 +122,7 @@ TEST(JointHeatmap, CandidatesAreTheBlobsStrongestFirst) {
   Random rng(8);
   const HeatmapOptions o;
   for (int trial = 0; trial < 20; ++trial) {
-    const Spherical a{rng.uniform(0.2, 0.8), rng.uniform(0.3, M_PI - 0.3), rng.uniform(0, 2 * M_PI)};
-    Spherical b = a;
-    while ((to_cartesian(b) - to_cartesian(a)).norm() < 0.2)
-      b = {rng.uniform(0.2, 0.8), rng.uniform(0.3, M_PI - 0.3), rng.uniform(0, 2 * M_PI)};
+    const auto [a, b] = two_points(rng, 0.2);
     ImageStack h = joint_heatmap({a}, o);
     const ImageStack hb = joint_heatmap({b}, o);
     for (std::size_t i = 0; i < h.data.size(); ++i) h.data[i] = std::max(h.data[i], 0.6f * hb.data[i]);
