@@ -162,6 +162,12 @@ void validate_layout(const CategoryLayout& l) {
     SUPPLE_CHECK(seen[j] == (j == l.root ? 0 : 1), "layout: joint '" + l.joint_names[j] + "' not in exactly one branch");
 }
 
+std::vector<std::string> CategoryLayout::branch_names() const {
+  std::vector<std::string> names;
+  for (const Branch& b : branches) names.push_back(b.name);
+  return names;
+}
+
 std::vector<int> parents_first(const CategoryLayout& layout) {
   std::vector<int> order = {layout.root};
   for (std::size_t k = 0; k < order.size(); ++k)

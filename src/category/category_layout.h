@@ -29,6 +29,8 @@ struct CategoryLayout {
 
   int num_joints() const { return int(joint_names.size()); }
   int num_branches() const { return int(branches.size()); }
+  /// The branches' names in layout order (the channel groups of a LocNet's maps).
+  std::vector<std::string> branch_names() const;
   /// Index of a joint by name; throws InvalidArgument if absent.
   int joint(const std::string& name) const;
 };

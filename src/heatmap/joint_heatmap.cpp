@@ -253,13 +253,12 @@ void channel_peaks(const FrameMaps& m, ChannelPeak (&p)[3]) {
   for (int c = 0; c < 3; ++c) p[c] = channel_peak(h, c, m.a);
 }
 
-/// Eqn. 8's point (unless excluded), replaced by the best-supported candidate through the
-/// channels' strongest local maxima when one scores higher.
-std::optional<ParsedJoint> best_supported(const FrameMaps& m, const CandidateSearch& search) {
+/// Eqn. 8's point from the channels' peaks `p` (unless inside `region`), replaced by the
+/// best-supported of `completions` when one scores higher.
+std::optional<ParsedJoint> best_supported(const FrameMaps& m, const ChannelPeak (&p)[3],
+                                          const std::vector<Completion>& completions, const ExcludedRegion* region) {
   const ImageStack& h = m.h;
   const FrameAxes& a = m.a;
-  ChannelPeak p[3];
-  channel_peaks(m, p);
   // candidates for each coordinate: (channel, along rows?)
   Coords value{};
   double best[3] = {-1, -1, -1};
@@ -271,17 +270,37 @@ std::optional<ParsedJoint> best_supported(const FrameMaps& m, const CandidateSea
   std::optional<ParsedJoint> out;
   double top = -1;
   const Coords eqn8 = m.clamped(value);
-  if (!excluded(m, eqn8, search.region)) {
+  if (!excluded(m, eqn8, region)) {
     out = ParsedJoint{spherical_of(eqn8, m.frame), (best[0] + best[1] + best[2]) / 3.0};
     top = m.score_of(eqn8);
   }
   // Eqn. 8 mixes coordinates of different blobs when the channels disagree; then a point that
   // all three channels support better, through one of the strongest peaks, replaces it.
-  for (const Completion& q : peak_completions(m, p, search)) {
+  for (const Completion& q : completions) {
     if (q.score > top + 1e-6) {
       top = q.score;
       out = ParsedJoint{spherical_of(q.x, m.frame), q.score / 3.0};
     }
+  }
+  return out;
+}
+
+std::optional<ParsedJoint> best_supported(const FrameMaps& m, const CandidateSearch& search) {
+  ChannelPeak p[3];
+  channel_peaks(m, p);
+  return best_supported(m, p, peak_completions(m, p, search), search.region);
+}
+
+/// The completions as joints, strongest first, each farther than `merge` from every stronger one.
+std::vector<ParsedJoint> distinct_candidates(const std::vector<Completion>& completions, double merge, HeatmapFrame frame) {
+  std::vector<ParsedJoint> all;
+  for (const Completion& q : completions) all.push_back({spherical_of(q.x, frame), q.score / 3.0});
+  std::stable_sort(all.begin(), all.end(), [](const ParsedJoint& a, const ParsedJoint& b) { return a.confidence > b.confidence; });
+  std::vector<ParsedJoint> out;
+  for (const ParsedJoint& q : all) {
+    const Vec3 x = to_cartesian(q.position);
+    if (std::none_of(out.begin(), out.end(), [&](const ParsedJoint& o) { return (to_cartesian(o.position) - x).norm() < merge; }))
+      out.push_back(q);
   }
   return out;
 }
@@ -299,17 +318,15 @@ std::vector<ParsedJoint> joint_candidates(const ImageStack& h, double floor, std
   const FrameMaps m{h, frame};
   ChannelPeak p[3];
   channel_peaks(m, p);
-  std::vector<ParsedJoint> all;
-  for (const Completion& q : peak_completions(m, p, {floor, peaks, nullptr}))
-    all.push_back({spherical_of(q.x, frame), q.score / 3.0});
-  std::stable_sort(all.begin(), all.end(), [](const ParsedJoint& a, const ParsedJoint& b) { return a.confidence > b.confidence; });
-  std::vector<ParsedJoint> out;
-  for (const ParsedJoint& q : all) {
-    const Vec3 x = to_cartesian(q.position);
-    if (std::none_of(out.begin(), out.end(), [&](const ParsedJoint& o) { return (to_cartesian(o.position) - x).norm() < merge; }))
-      out.push_back(q);
-  }
-  return out;
+  return distinct_candidates(peak_completions(m, p, {floor, peaks, nullptr}), merge, frame);
+}
+
+JointParse parse_joint_with_candidates(const ImageStack& h, double merge, HeatmapFrame frame) {
+  const FrameMaps m{h, frame};
+  ChannelPeak p[3];
+  channel_peaks(m, p);
+  const std::vector<Completion> completions = peak_completions(m, p, {});
+  return {*best_supported(m, p, completions, nullptr), distinct_candidates(completions, merge, frame)};
 }
 
 int count_peaks(const ImageStack& h, const PeakOptions& o, HeatmapFrame frame) {

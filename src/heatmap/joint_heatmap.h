@@ -71,6 +71,15 @@ std::optional<ParsedJoint> parse_joint_outside(const ImageStack& heatmap, const 
 std::vector<ParsedJoint> joint_candidates(const ImageStack& heatmap, double floor, std::size_t peaks, double merge,
                                           HeatmapFrame frame = HeatmapFrame::spherical);
 
+/// A joint's parse and its map's other blobs.
+struct JointParse {
+  ParsedJoint joint;                    ///< parse_joint's point
+  std::vector<ParsedJoint> candidates;  ///< joint_candidates(heatmap, 0.25, 4, merge): parse_joint's floor and peaks
+};
+
+/// parse_joint and joint_candidates from one search of the maps (the same points as the two calls).
+JointParse parse_joint_with_candidates(const ImageStack& heatmap, double merge, HeatmapFrame frame = HeatmapFrame::spherical);
+
 struct PeakOptions {
   double threshold = 0.3;  ///< a peak must exceed this value
   int radius = 3;          ///< and be the maximum of the (2 radius + 1)^2 window around it

@@ -101,9 +101,7 @@ TorchAssemblyNetworks::TorchAssemblyNetworks(const std::filesystem::path& dir, c
                                                             " one; the branch method needs one variant throughout");
     return m;
   };
-  std::vector<std::string> branches;
-  for (const Branch& b : layout.branches) branches.push_back(b.name);
-  impl_->locnet = load(dir, "locnet", 3, 3 * B, branches);
+  impl_->locnet = load(dir, "locnet", 3, 3 * B, layout.branch_names());
   impl_->filter = load(dir, "filter", 9, 3);
   impl_->mounter = load(dir, "mounter", 3 * B, 3);
   for (Backbone* m : {&impl_->locnet, &impl_->filter, &impl_->mounter, &impl_->eraser}) (*m)->to(impl_->device);

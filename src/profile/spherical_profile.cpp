@@ -82,8 +82,10 @@ struct AzimuthRange {
 inline AzimuthRange azimuth_range(double p0, double p1, double p2, bool on_axis) {
   AzimuthRange r;
   if (on_axis) return r;
-  double a[3] = {p0, p1, p2};
-  std::sort(a, a + 3);
+  // sorted by a three-element network (std::sort's call costs more than the comparisons)
+  double a[3] = {std::min(p0, p1), std::max(p0, p1), p2};
+  if (a[2] < a[1]) std::swap(a[1], a[2]);
+  if (a[1] < a[0]) std::swap(a[0], a[1]);
   const double gaps[3] = {a[1] - a[0], a[2] - a[1], a[0] + kTwoPi - a[2]};
   const int g = int(std::max_element(gaps, gaps + 3) - gaps);
   // Every gap below pi: the triangle's projection surrounds the z axis; all half-planes cut it.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <utility>
 
 #include "core/errors.h"
 #include "geometry/mirror_geometry.h"
@@ -49,8 +50,8 @@ void mirror_more_confident(const PairSides& s, int j, int m, std::vector<ParsedJ
 
 }  // namespace
 
-void follow_chains(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
-                   HeatmapFrame frame) {
+void follow_chains(const CategoryLayout& layout, const std::vector<std::vector<ParsedJoint>>& candidates,
+                   std::vector<ParsedJoint>& parsed) {
   for (int j : parents_first(layout)) {
     const int p = layout.parents[j];
     if (p < 0) continue;
@@ -58,7 +59,7 @@ void follow_chains(const ImageStack& maps, const CategoryLayout& layout, std::ve
     const double reach = kChainCloser * (position(parsed, j) - parent).norm();
     std::optional<ParsedJoint> nearest;
     double best = reach;
-    for (const ParsedJoint& c : joint_candidates(channel_group(maps, j), 0.25, 4, kMirrorSeparation, frame)) {
+    for (const ParsedJoint& c : candidates[j]) {
       const double d = (to_cartesian(c.position) - parent).norm();
       if (c.confidence >= kChainRival * parsed[j].confidence && d < best && d > kMirrorSeparation) best = d, nearest = c;
     }
@@ -98,8 +99,13 @@ Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& 
   const int J = layout.num_joints(), B = layout.num_branches();
   SUPPLE_CHECK(maps.channels == 3 * J, "skeleton_from_joint_maps: need 3 channels per joint");
   std::vector<ParsedJoint> parsed(J);
-  for (int j = 0; j < J; ++j) parsed[j] = parse_joint(channel_group(maps, j), frame);
-  follow_chains(maps, layout, parsed, frame);
+  std::vector<std::vector<ParsedJoint>> candidates(J);
+  for (int j = 0; j < J; ++j) {
+    JointParse q = parse_joint_with_candidates(channel_group(maps, j), kMirrorSeparation, frame);
+    parsed[j] = q.joint;
+    candidates[j] = std::move(q.candidates);
+  }
+  follow_chains(layout, candidates, parsed);
   separate_mirror_pairs(maps, layout, parsed, frame);
   Skeleton sk;
   sk.category = category_name(layout.category);

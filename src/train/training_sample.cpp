@@ -118,10 +118,8 @@ int module_output_channels(Module m, const CategoryLayout& l) {
 
 std::vector<std::string> module_output_names(Module m, const CategoryLayout& l) {
   if (m == Module::joints) return l.joint_names;
-  std::vector<std::string> names;
-  if (m == Module::locnet)
-    for (const Branch& b : l.branches) names.push_back(b.name);
-  return names;
+  if (m == Module::locnet) return l.branch_names();
+  return {};
 }
 
 ImageStack branch_root_heatmaps(const std::vector<Spherical>& joints, const CategoryLayout& layout,

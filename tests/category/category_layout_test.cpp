@@ -14,6 +14,7 @@ TEST(CategoryLayout, SizesRootsAndBranches) {
   EXPECT_EQ(body.num_branches(), 5);
   EXPECT_EQ(body.joint("left_wrist"), 20);  // SMPL order
   EXPECT_EQ(body.parents[body.joint("head")], body.joint("neck"));
+  EXPECT_EQ(body.branch_names(), (std::vector<std::string>{"left_leg", "right_leg", "spine", "left_arm", "right_arm"}));
 
   const CategoryLayout hand = category_layout(Category::hand);
   EXPECT_EQ(hand.num_joints(), 21);

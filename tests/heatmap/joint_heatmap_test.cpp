@@ -143,6 +143,36 @@ TEST(JointHeatmap, CandidatesAreTheBlobsStrongestFirst) {
   }
 }
 
+// One search gives exactly what the two separate calls give, on maps of one, two and three blobs.
+TEST(JointHeatmap, ParseWithCandidatesEqualsTheTwoCalls) {
+  Random rng(9);
+  const HeatmapOptions o;
+  for (int trial = 0; trial < 10; ++trial) {
+    const auto [a, b] = two_points(rng, 0.2);
+    const Spherical c{rng.uniform(0.3, 0.9), rng.uniform(0.3, 2.8), rng.uniform(0.1, 6.2)};
+    for (int blobs = 1; blobs <= 3; ++blobs) {
+      std::vector<Spherical> set = {a, b, c};
+      set.resize(blobs);
+      ImageStack h = joint_heatmap(set, o);
+      for (std::size_t i = 0; i < h.data.size(); i += 7) h.data[i] *= 0.9f;  // unequal blobs
+      const JointParse both = parse_joint_with_candidates(h, 0.05);
+      const ParsedJoint one = parse_joint(h);
+      const std::vector<ParsedJoint> cands = joint_candidates(h, 0.25, 4, 0.05);
+      EXPECT_EQ(both.joint.position.rho, one.position.rho);
+      EXPECT_EQ(both.joint.position.theta, one.position.theta);
+      EXPECT_EQ(both.joint.position.phi, one.position.phi);
+      EXPECT_EQ(both.joint.confidence, one.confidence);
+      ASSERT_EQ(both.candidates.size(), cands.size()) << trial;
+      for (std::size_t k = 0; k < cands.size(); ++k) {
+        EXPECT_EQ(both.candidates[k].position.rho, cands[k].position.rho);
+        EXPECT_EQ(both.candidates[k].position.theta, cands[k].position.theta);
+        EXPECT_EQ(both.candidates[k].position.phi, cands[k].position.phi);
+        EXPECT_EQ(both.candidates[k].confidence, cands[k].confidence);
+      }
+    }
+  }
+}
+
 // Cartesian frame (P_xyz heatmaps): every axis over [-1, 1], pixel 2 / n wide, no wrap.
 TEST(JointHeatmap, CartesianRoundTripWithinAQuarterPixel) {
   Random rng(12);
