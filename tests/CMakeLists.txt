@@ -29,6 +29,7 @@ add_executable(supple_tests
   skeleton/mirror_pass_test.cpp
   skeleton/joint_containment_test.cpp
   synth/human_generator_test.cpp
+  synth/makehuman_clothes_test.cpp
   synth/implicit_surface_test.cpp
   synth/quadruped_generator_test.cpp
   synth/mesh_augment_test.cpp

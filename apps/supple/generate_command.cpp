@@ -75,6 +75,9 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--stylised-share", args->shapes.stylised_share,
                   "bodies: share of stylised game characters (large head, short limbs)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--clothed-share", args->shapes.clothed_share,
+                  "bodies: share wearing MakeHuman clothes (suit, shoes, hat)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--chibi-share", args->shapes.chibi_share,
                   "bodies: share of chibi characters (bind pose, very large head, short thick limbs)")
       ->check(CLI::Range(0.0, 1.0));

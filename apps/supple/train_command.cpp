@@ -28,6 +28,8 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--sigma", o->sigma, "target Gaussians' standard deviation, heatmap pixels (128^2)")->check(CLI::Range(0.25, 16.0));
   cmd->add_option("--profile", *profile,
                   "input images (ablations): standard | innermost-ray | mean-longitude | mean-latitude (SUPPLE variants) | cartesian (P_xyz)");
+  cmd->add_option("--clothed-share", o->shapes.clothed_share, "bodies: share of training shapes wearing MakeHuman clothes")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--chibi-share", o->shapes.chibi_share, "bodies: share of chibi training shapes (large head, short thick limbs)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--bushy-tail-share", o->shapes.bushy_tail_share, "quadrupeds: share of training animals with a bushy tail")

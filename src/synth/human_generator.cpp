@@ -39,6 +39,7 @@ MacroShape sample_macro(Random& rng) {
 
 HumanGenerator::HumanGenerator(const MakeHumanModel& model, HumanGeneratorOptions options)
     : model_(model), options_(options) {
+  if (options_.clothed_share > 0) clothes_ = load_clothes(model_.directory() / "clothes", model_.num_vertices());
   const auto b = [&](const std::string& n) { return model_.bone(n); };
   // Left-side ranges in degrees about the rest frame (x: flexion, y: twist, z: abduction);
   // right-side ranges are mirrored (y and z negated).
@@ -128,6 +129,33 @@ void HumanGenerator::thicken_limbs(std::vector<Vec3>& posed, const std::vector<A
   }
 }
 
+void HumanGenerator::dress(Random& rng, const std::vector<Vec3>& rest, std::vector<Vec3>& vertices,
+                           std::vector<Triangle>& faces) const {
+  const auto pick = [&](const std::string& kind, double share) -> const ClothesProxy* {
+    std::vector<const ClothesProxy*> of;
+    for (const ClothesProxy& c : clothes_)
+      if (c.kind == kind) of.push_back(&c);
+    const double u = rng.uniform();
+    const std::size_t k = rng.index(std::max<std::size_t>(of.size(), 1));
+    return of.empty() || u >= share ? nullptr : of[k];
+  };
+  std::vector<const ClothesProxy*> worn;
+  for (const auto& [kind, share] : {std::pair<const char*, double>{"suit", 0.85}, {"shoes", 0.7}, {"hat", 0.25}})
+    if (const ClothesProxy* c = pick(kind, share)) worn.push_back(c);
+  const std::vector<Vec3> body(vertices.begin(), vertices.begin() + std::ptrdiff_t(rest.size()));
+  std::vector<char> hidden(rest.size(), 0);
+  for (const ClothesProxy* c : worn) {
+    for (int v : c->hidden) hidden[v] = 1;
+    const int base = int(vertices.size());
+    for (const Vec3& x : fit_clothes(*c, rest, body)) vertices.push_back(x);
+    for (const Triangle& t : c->faces) faces.push_back({base + t[0], base + t[1], base + t[2]});
+  }
+  std::vector<Triangle> kept;
+  for (const Triangle& t : faces)
+    if (std::size_t(t[0]) >= rest.size() || !(hidden[t[0]] || hidden[t[1]] || hidden[t[2]])) kept.push_back(t);
+  faces = std::move(kept);
+}
+
 GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   Random rng(seed);
   // chibi proportions come from a stream of their own: every other body stays as it was
@@ -214,7 +242,12 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
 
   GeneratedShape s;
   s.category = Category::body;
-  s.mesh = compact_mesh(posed, model_.body_faces());
+  Random clothes_rng(seed ^ 0x636c6f746865ull);
+  std::vector<Triangle> faces = model_.body_faces();
+  if (options_.clothed_share > 0 && clothes_rng.uniform() < options_.clothed_share) {
+    dress(clothes_rng, rest, posed, faces);
+  }
+  s.mesh = compact_mesh(posed, faces);
   for (Vec3& v : s.mesh.vertices) v *= kDecimetre;
   const CategoryLayout layout = category_layout(Category::body);
   for (int j = 0; j < layout.num_joints(); ++j) {

@@ -12,6 +12,7 @@
 #include "core/random.h"
 
 #include "synth/generated_shape.h"
+#include "synth/makehuman_clothes.h"
 #include "synth/makehuman_model.h"
 
 namespace supple {
@@ -26,6 +27,10 @@ struct HumanGeneratorOptions {
   /// bind pose, head 2.5-4.5 times, arms and legs 0.4-0.7 times as long and 1.2-1.8 times as
   /// thick. 0 by default: the generated test sets hold none.
   double chibi_share = 0;
+  /// Fraction of clothed bodies (drawn apart from the rest, so the other bodies do not change;
+  /// 0 by default): a MakeHuman suit (85 %), shoes (70 %) and a hat (25 %), each fitted to the
+  /// posed body, the body surface each hides removed (synth/makehuman_clothes.h).
+  double clothed_share = 0;
 };
 
 class HumanGenerator {
@@ -55,6 +60,10 @@ class HumanGenerator {
   /// point of the limb's bones grows by the limb's factor, blended by skin weight.
   void thicken_limbs(std::vector<Vec3>& posed, const std::vector<Affine>& tr, const std::vector<Vec3>& joints,
                      double arms, double legs) const;
+  /// The clothes of a clothed body (seeded apart): vertices and faces appended to `vertices`
+  /// and `faces` (the body's), the body faces the clothes hide removed.
+  void dress(Random& rng, const std::vector<Vec3>& rest, std::vector<Vec3>& vertices, std::vector<Triangle>& faces) const;
+  std::vector<ClothesProxy> clothes_;  // loaded when clothed_share > 0
   std::vector<Limb> limbs_;          // left arm, right arm, left leg, right leg
   std::vector<double> head_weight_;  // per vertex: skin weight of the head and the bones below it
   double chin_drop_ = 0;             // rest depth of the lowest head vertex below the head joint, along the head bone

@@ -41,6 +41,7 @@ std::vector<double> hat_weights(double v, const std::vector<double>& at) {
 
 MakeHumanModel MakeHumanModel::load(const std::filesystem::path& dir) {
   MakeHumanModel m;
+  m.dir_ = dir;
   const auto obj = dir / "base.obj";
   tinyobj::ObjReaderConfig cfg;
   cfg.triangulate = false;

@@ -56,6 +56,8 @@ class MakeHumanModel {
   /// Faces of the "body" group, triangulated, indexing all base vertices.
   const std::vector<Triangle>& body_faces() const { return body_faces_; }
   std::size_t num_vertices() const { return base_.size(); }
+  /// The directory it was read from (its clothes/ lie below it).
+  const std::filesystem::path& directory() const { return dir_; }
   /// Sum of the skin weights of the given bones at each vertex (weights normalised per vertex).
   std::vector<double> weight_of(const std::vector<int>& bones) const;
 
@@ -68,6 +70,7 @@ class MakeHumanModel {
     int bone;
     double weight;
   };
+  std::filesystem::path dir_;
   std::vector<Vec3> base_;
   std::vector<Triangle> body_faces_;
   std::map<std::string, Target> targets_;  // key: file stem, e.g. "universal-male-young-..."

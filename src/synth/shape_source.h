@@ -14,6 +14,7 @@ struct ShapeSourceOptions {
   double pose_strength = 1.0;  ///< scale of every joint range (0: rest pose)
   double stylised_share = HumanGeneratorOptions{}.stylised_share;  ///< bodies: share of stylised game characters
   double chibi_share = HumanGeneratorOptions{}.chibi_share;        ///< bodies: share of chibi characters
+  double clothed_share = HumanGeneratorOptions{}.clothed_share;    ///< bodies: share wearing MakeHuman clothes
   double bushy_tail_share = QuadrupedGeneratorOptions{}.bushy_tail_share;  ///< quadrupeds: share of bushy tails
 };
 
@@ -31,6 +32,7 @@ class ShapeSource {
     o.pose_strength = options.pose_strength;
     o.stylised_share = options.stylised_share;
     o.chibi_share = options.chibi_share;
+    o.clothed_share = options.clothed_share;
     humans_ = std::make_unique<HumanGenerator>(*model_, o);
   }
   GeneratedShape operator()(std::uint64_t seed) const {
