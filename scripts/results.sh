@@ -81,6 +81,10 @@ subdivided subdivide=1
 components extra_components=5
 rigid rigid
 SUITES
+    for share in chibi clothed; do  # the same 40 bodies' seeds as game characters / in clothes
+      "$supple" generate --category body --count "$n" --seed 2024 -o "$work/$share" --$share-share 1 -q
+      summary_row "$share bodies (--$share-share 1)" "$(eval_json body "$work/$share")"
+    done
     for m in splat ball-pivoting; do
       "$supple" generate --category body --count "$n" --seed 2024 -o "$work/scan_$m" --augment partial_scan --points 20000 -q
       summary_row "partial scan, 20K points, $m" "$(eval_json body "$work/scan_$m" --points "$m")"
