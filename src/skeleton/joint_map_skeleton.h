@@ -21,9 +21,9 @@ constexpr double kLoneBlob = 0.5;
 
 /// A joint's map may hold the blobs of like joints elsewhere (every paw looks alike). Parents
 /// first, a joint moves to another blob of its map (`candidates[j]`, joint_candidates merged
-/// at kMirrorSeparation), at least kChainRival as
-/// strong as its parse, that lies nearer its parent than kChainCloser times its parse does but
-/// farther than kMirrorSeparation (the nearest such one). The constants were chosen on 40
+/// at kMirrorSeparation), at least kChainRival as strong as its parse, that lies nearer its
+/// parent than kChainCloser times its parse does but farther than kMirrorSeparation (the
+/// nearest such one). The constants were chosen on 40
 /// generated shapes per category of the validation seed (quadruped CDJ 2.78 -> 2.64).
 constexpr double kChainRival = 0.7;
 constexpr double kChainCloser = 0.5;

@@ -244,9 +244,7 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   s.category = Category::body;
   Random clothes_rng(seed ^ 0x636c6f746865ull);
   std::vector<Triangle> faces = model_.body_faces();
-  if (options_.clothed_share > 0 && clothes_rng.uniform() < options_.clothed_share) {
-    dress(clothes_rng, rest, posed, faces);
-  }
+  if (options_.clothed_share > 0 && clothes_rng.uniform() < options_.clothed_share) dress(clothes_rng, rest, posed, faces);
   s.mesh = compact_mesh(posed, faces);
   for (Vec3& v : s.mesh.vertices) v *= kDecimetre;
   const CategoryLayout layout = category_layout(Category::body);

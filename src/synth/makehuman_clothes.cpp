@@ -1,13 +1,12 @@
 #include "synth/makehuman_clothes.h"
 
-#include <tiny_obj_loader.h>
-
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
 
 #include "core/errors.h"
+#include "synth/obj_fan_triangles.h"
 
 namespace supple {
 
@@ -107,15 +106,7 @@ void read_proxy_mesh(const std::filesystem::path& path, ClothesProxy& p) {
   const std::size_t n = reader.GetAttrib().vertices.size() / 3;
   if (n != p.anchors.size())
     throw InputError(path.string(), std::to_string(n) + " vertices, but its .mhclo fits " + std::to_string(p.anchors.size()));
-  for (const auto& shape : reader.GetShapes()) {
-    std::size_t off = 0;
-    for (unsigned char k : shape.mesh.num_face_vertices) {
-      for (int i = 1; i + 1 < k; ++i)
-        p.faces.push_back({shape.mesh.indices[off].vertex_index, shape.mesh.indices[off + i].vertex_index,
-                           shape.mesh.indices[off + i + 1].vertex_index});
-      off += k;
-    }
-  }
+  for (const auto& shape : reader.GetShapes()) append_fan_triangles(shape.mesh, n, path.string(), p.faces);
   if (p.faces.empty()) throw InputError(path.string(), "no faces");
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "synth/obj_fan_triangles.h"
 
 namespace supple {
 
@@ -50,16 +51,8 @@ MakeHumanModel MakeHumanModel::load(const std::filesystem::path& dir) {
   const auto& attrib = reader.GetAttrib();
   for (std::size_t k = 0; k + 2 < attrib.vertices.size(); k += 3)
     m.base_.emplace_back(attrib.vertices[k], attrib.vertices[k + 1], attrib.vertices[k + 2]);
-  for (const auto& shape : reader.GetShapes()) {
-    if (shape.name != "body") continue;
-    std::size_t off = 0;
-    for (unsigned char n : shape.mesh.num_face_vertices) {
-      for (int k = 1; k + 1 < n; ++k)
-        m.body_faces_.push_back({shape.mesh.indices[off].vertex_index, shape.mesh.indices[off + k].vertex_index,
-                                 shape.mesh.indices[off + k + 1].vertex_index});
-      off += n;
-    }
-  }
+  for (const auto& shape : reader.GetShapes())
+    if (shape.name == "body") append_fan_triangles(shape.mesh, m.base_.size(), obj.string(), m.body_faces_);
   if (m.body_faces_.empty()) throw InputError(obj.string(), "no \"body\" group");
 
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir / "targets" / "macrodetails")) {

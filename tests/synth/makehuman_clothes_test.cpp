@@ -88,6 +88,8 @@ TEST(MakeHumanClothes, RejectsBrokenFiles) {
   dir.write("suit/square.mhclo", good);
   dir.write("suit/square.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n");
   test::expect_input_error(load, "square.obj", "its .mhclo fits 4");
+  dir.write("suit/square.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 9\n");
+  test::expect_input_error(load, "square.obj");
   std::filesystem::remove(dir.path() / "suit" / "square.obj");
   test::expect_input_error(load, "square.obj", "cannot read");
   std::filesystem::remove(dir.path() / "suit" / "square.mhclo");
