@@ -91,6 +91,7 @@ target_link_libraries(supple_category PUBLIC supple_core)
 add_library(supple_synth
   src/synth/makehuman_model.cpp
   src/synth/makehuman_clothes.cpp
+  src/synth/hair_volumes.cpp
   src/synth/human_generator.cpp
   src/synth/implicit_surface.cpp
   src/synth/quadruped_generator.cpp

@@ -30,6 +30,7 @@ add_executable(supple_tests
   skeleton/joint_containment_test.cpp
   synth/human_generator_test.cpp
   synth/makehuman_clothes_test.cpp
+  synth/hair_volumes_test.cpp
   synth/implicit_surface_test.cpp
   synth/quadruped_generator_test.cpp
   synth/mesh_augment_test.cpp

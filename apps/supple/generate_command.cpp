@@ -78,10 +78,15 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--clothed-share", args->shapes.clothed_share,
                   "bodies: share wearing MakeHuman clothes (suit, shoes, hat)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--hair-share", args->shapes.hair_share,
+                  "bodies: share with hair (a cap over the head; long hair, a ponytail or buns)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--chibi-share", args->shapes.chibi_share,
                   "bodies: share of chibi characters (bind pose, very large head, short thick limbs)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--bushy-tail-share", args->shapes.bushy_tail_share, "quadrupeds: share of animals with a bushy tail (a fox's brush)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--stocky-share", args->shapes.stocky_share, "quadrupeds: share of stocky animals (short thick legs, thick torso, large head)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--augment", args->augment,
                   "surface augmentations, e.g. subdivide=1,decimate=0.01,normal_offset=0.002,delete_vertices=0.05,"

@@ -30,9 +30,13 @@ void add_train_command(CLI::App& app) {
                   "input images (ablations): standard | innermost-ray | mean-longitude | mean-latitude (SUPPLE variants) | cartesian (P_xyz)");
   cmd->add_option("--clothed-share", o->shapes.clothed_share, "bodies: share of training shapes wearing MakeHuman clothes")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--hair-share", o->shapes.hair_share, "bodies: share of training shapes with hair shells")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--chibi-share", o->shapes.chibi_share, "bodies: share of chibi training shapes (large head, short thick limbs)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--bushy-tail-share", o->shapes.bushy_tail_share, "quadrupeds: share of training animals with a bushy tail")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--stocky-share", o->shapes.stocky_share, "quadrupeds: share of stocky training animals (short thick legs, large head)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--validate-every", o->validate_every, "steps between validations")->check(CLI::PositiveNumber);
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")->check(CLI::PositiveNumber);

@@ -156,6 +156,33 @@ void HumanGenerator::dress(Random& rng, const std::vector<Vec3>& rest, std::vect
   faces = std::move(kept);
 }
 
+HeadFrame HumanGenerator::head_frame(const std::vector<Vec3>& posed, const std::vector<Affine>& tr,
+                                     const std::vector<Vec3>& joints) const {
+  const int head_bone = model_.bone("head");
+  const MakeHumanBone& head = model_.bones()[head_bone];
+  const Affine& ht = tr[head_bone];
+  HeadFrame f;
+  f.up = (ht(joints[head.tail]) - ht(joints[head.head])).normalized();
+  const Vec3 facing = ht.A * Vec3::UnitZ();  // the base mesh faces +z
+  f.forward = (facing - facing.dot(f.up) * f.up).normalized();
+  f.down = -Vec3::UnitY();
+  const Vec3 side = f.up.cross(f.forward);
+  // the head's bounding box in (side, up, forward), from a vertex of the head
+  const Vec3 origin = ht(joints[head.head]);
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (std::size_t v = 0; v < head_weight_.size(); ++v) {
+    if (head_weight_[v] <= 0.5) continue;
+    const Vec3 d = posed[v] - origin, c(d.dot(side), d.dot(f.up), d.dot(f.forward));
+    lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+  }
+  const Vec3 mid = 0.5 * (lo + hi);
+  f.centre = origin + mid.x() * side + mid.y() * f.up + mid.z() * f.forward;
+  f.half = 0.5 * (hi - lo);
+  const int root = smpl_bones_[0];  // the SMPL pelvis: the tail of its bone, as in body()
+  f.fall_room = std::max(0.0, f.centre.y() - tr[root](joints[model_.bones()[root].tail]).y());
+  return f;
+}
+
 GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   Random rng(seed);
   // chibi proportions come from a stream of their own: every other body stays as it was
@@ -245,6 +272,13 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   Random clothes_rng(seed ^ 0x636c6f746865ull);
   std::vector<Triangle> faces = model_.body_faces();
   if (options_.clothed_share > 0 && clothes_rng.uniform() < options_.clothed_share) dress(clothes_rng, rest, posed, faces);
+  Random hair_rng(seed ^ 0x68616972ull);
+  if (options_.hair_share > 0 && hair_rng.uniform() < options_.hair_share) {
+    const Mesh hair = hair_volumes(head_frame(posed, tr, joints), hair_rng);
+    const int base = int(posed.size());
+    posed.insert(posed.end(), hair.vertices.begin(), hair.vertices.end());
+    for (const Triangle& t : hair.faces) faces.push_back({base + t[0], base + t[1], base + t[2]});
+  }
   s.mesh = compact_mesh(posed, faces);
   for (Vec3& v : s.mesh.vertices) v *= kDecimetre;
   const CategoryLayout layout = category_layout(Category::body);

@@ -3,15 +3,17 @@
 // female to male, short to tall; for some bodies the large head and short limbs of stylised
 // game characters), a random pose within joint limits (everyday, wide, sitting, arms against the
 // torso, crossed legs, the T- to A-pose of rigged assets; for hands open, curled, fists and
-// pinches), posed by linear blend skinning. Bodies carry the SMPL 24-joint skeleton, hands
-// (the left hand cut at the wrist or a little up the forearm, mirrored to a right hand half of
-// the time) the 21-joint MANO/MPII skeleton, both read off the posed MakeHuman rig.
+// pinches), posed by linear blend skinning; optionally chibi proportions, clothes and hair.
+// Bodies carry the SMPL 24-joint skeleton, hands (the left hand cut at the wrist or a little up
+// the forearm, mirrored to a right hand half of the time) the 21-joint MANO/MPII skeleton, both
+// read off the posed MakeHuman rig.
 // Deterministic by seed.
 #include <cstdint>
 
 #include "core/random.h"
 
 #include "synth/generated_shape.h"
+#include "synth/hair_volumes.h"
 #include "synth/makehuman_clothes.h"
 #include "synth/makehuman_model.h"
 
@@ -31,6 +33,9 @@ struct HumanGeneratorOptions {
   /// 0 by default): a MakeHuman suit (85 %), shoes (70 %) and a hat (25 %), each fitted to the
   /// posed body, the body surface each hides removed (synth/makehuman_clothes.h).
   double clothed_share = 0;
+  /// Fraction of bodies with hair (drawn apart like the clothes; 0 by default): overlapping
+  /// shells over the head, some with long hair, a ponytail or buns (synth/hair_volumes.h).
+  double hair_share = 0;
 };
 
 class HumanGenerator {
@@ -63,6 +68,8 @@ class HumanGenerator {
   /// The clothes of a clothed body (seeded apart): vertices and faces appended to `vertices`
   /// and `faces` (the body's), the body faces the clothes hide removed.
   void dress(Random& rng, const std::vector<Vec3>& rest, std::vector<Vec3>& vertices, std::vector<Triangle>& faces) const;
+  /// The head's frame on the posed (and grown) vertices, for hair.
+  HeadFrame head_frame(const std::vector<Vec3>& posed, const std::vector<Affine>& tr, const std::vector<Vec3>& joints) const;
   std::vector<ClothesProxy> clothes_;  // loaded when clothed_share > 0
   std::vector<Limb> limbs_;          // left arm, right arm, left leg, right leg
   std::vector<double> head_weight_;  // per vertex: skin weight of the head and the bones below it

@@ -58,6 +58,15 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   const bool bushy = brush_rng.uniform() < o.bushy_tail_share;
   const double brush_peak = bushy ? brush_rng.uniform(0.5, 1.0) : 0.0;  // torso radii
   if (bushy) br.tail = std::max(br.tail, 0.5) * brush_rng.uniform(1.0, 1.4);
+  Random stocky_rng(seed ^ 0x73746f636b79ull);
+  if (stocky_rng.uniform() < o.stocky_share) {
+    br.leg *= stocky_rng.uniform(0.55, 0.85);
+    br.leg_r *= stocky_rng.uniform(1.15, 1.5);
+    br.torso_r *= stocky_rng.uniform(1.15, 1.45);
+    br.head *= stocky_rng.uniform(1.15, 1.5);
+    br.neck *= stocky_rng.uniform(0.6, 0.9);
+    br.muzzle *= stocky_rng.uniform(0.6, 1.0);
+  }
   const CategoryLayout layout = category_layout(Category::quadruped);
   const int nj = layout.num_joints();
   const auto J = [&](const std::string& name) { return layout.joint(name); };

@@ -19,6 +19,11 @@ struct QuadrupedGeneratorOptions {
   /// 0.5-1.0 torso radii in its middle). Drawn from a random stream of their own, so the other
   /// animals do not change; 0 by default: the generated test sets hold none.
   double bushy_tail_share = 0;
+  /// Fraction of stocky animals (a Shiba, a corgi, a bear cub or the stylised animals of game
+  /// assets): legs 0.55-0.85 times as long and 1.15-1.5 times as thick, torso 1.15-1.45 times as
+  /// thick, head 1.15-1.5 times as large on a shorter neck, shorter muzzle. From a random stream
+  /// of their own, like the bushy tails; 0 by default: the generated test sets hold none.
+  double stocky_share = 0;
 };
 
 GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOptions& options = {});

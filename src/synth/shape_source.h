@@ -15,7 +15,9 @@ struct ShapeSourceOptions {
   double stylised_share = HumanGeneratorOptions{}.stylised_share;  ///< bodies: share of stylised game characters
   double chibi_share = HumanGeneratorOptions{}.chibi_share;        ///< bodies: share of chibi characters
   double clothed_share = HumanGeneratorOptions{}.clothed_share;    ///< bodies: share wearing MakeHuman clothes
+  double hair_share = HumanGeneratorOptions{}.hair_share;          ///< bodies: share with hair shells
   double bushy_tail_share = QuadrupedGeneratorOptions{}.bushy_tail_share;  ///< quadrupeds: share of bushy tails
+  double stocky_share = QuadrupedGeneratorOptions{}.stocky_share;          ///< quadrupeds: share of stocky animals
 };
 
 class ShapeSource {
@@ -24,6 +26,7 @@ class ShapeSource {
       : category_(category) {
     quadruped_.pose_strength = options.pose_strength;
     quadruped_.bushy_tail_share = options.bushy_tail_share;
+    quadruped_.stocky_share = options.stocky_share;
     if (category == Category::quadruped) return;
     if (!std::filesystem::exists(makehuman / "base.obj"))
       throw InputError(makehuman.string(), "MakeHuman data not found (set --makehuman DIR)");
@@ -33,6 +36,7 @@ class ShapeSource {
     o.stylised_share = options.stylised_share;
     o.chibi_share = options.chibi_share;
     o.clothed_share = options.clothed_share;
+    o.hair_share = options.hair_share;
     humans_ = std::make_unique<HumanGenerator>(*model_, o);
   }
   GeneratedShape operator()(std::uint64_t seed) const {

@@ -329,8 +329,9 @@ TrainSummary train(const TrainOptions& o) {
                          {"widths", bo.widths}, {"in_channels", bo.in_channels}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
                          {"heatmap_size", so.heatmap_size}, {"profile_size", so.profile_size}, {"sigma", so.sigma},
                          {"profile", profile_variant_name(so.profile)}, {"chibi_share", o.shapes.chibi_share},
-                         {"clothed_share", o.shapes.clothed_share},
-                         {"bushy_tail_share", o.shapes.bushy_tail_share}, {"ema", o.ema}};
+                         {"clothed_share", o.shapes.clothed_share}, {"hair_share", o.shapes.hair_share},
+                         {"bushy_tail_share", o.shapes.bushy_tail_share},
+                         {"stocky_share", o.shapes.stocky_share}, {"ema", o.ema}};
     if (!outputs.empty()) st["outputs"] = outputs;
     if (!init_from.empty()) st["init"] = init_from;
     std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";

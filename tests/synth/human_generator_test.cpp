@@ -205,6 +205,44 @@ TEST(HumanGenerator, ChibiBodiesAreDrawnApartWithBigHeadsAndShortLimbs) {
   EXPECT_GE(chibis, 2);
 }
 
+// Hair comes from its own random stream: with hair_share 0.5 the other bodies are exactly the
+// plain generator's; a haired body keeps its skeleton and gains closed shells (642 vertices each)
+// around its head, above the crown.
+TEST(HumanGenerator, HairIsDrawnApartAroundTheHead) {
+  REQUIRE_MAKEHUMAN();
+  HumanGeneratorOptions haired;
+  haired.hair_share = 0.5;
+  const HumanGenerator a(model()), b(model(), haired);
+  int same = 0, with_hair = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const GeneratedShape s0 = a.body(seed), s1 = b.body(seed);
+    ASSERT_EQ(s0.skeleton.joints.size(), s1.skeleton.joints.size());
+    for (std::size_t j = 0; j < s0.skeleton.joints.size(); ++j) EXPECT_EQ(s0.skeleton.joints[j].pos, s1.skeleton.joints[j].pos);
+    if (s0.mesh.vertices == s1.mesh.vertices) {
+      ++same;
+      continue;
+    }
+    ++with_hair;
+    const std::size_t extra = s1.mesh.num_vertices() - s0.mesh.num_vertices();
+    EXPECT_GT(extra, 0u);
+    EXPECT_EQ(extra % 642, 0u) << seed;
+    // the crown: the highest point along the neck-to-head line within 12 cm of it (a raised
+    // hand may reach higher, farther out)
+    const auto crown = [](const GeneratedShape& s) {
+      const Vec3 head = s.skeleton.joints[15].pos, up = (head - s.skeleton.joints[12].pos).normalized();
+      double top = -1e9;
+      for (const Vec3& v : s.mesh.vertices) {
+        const Vec3 d = v - head;
+        if ((d - d.dot(up) * up).norm() < 0.12) top = std::max(top, d.dot(up));
+      }
+      return top;
+    };
+    EXPECT_GT(crown(s1), crown(s0) + 0.005) << seed;  // metres
+  }
+  EXPECT_GE(same, 2);
+  EXPECT_GE(with_hair, 2);
+}
+
 // Most hand scans and assets include some forearm: 60 % of the generated hands keep it up to
 // 2-9 cm from the wrist (more than 2 cm of it away from the middle finger's knuckle in most).
 TEST(HumanGenerator, SomeHandsKeepPartOfTheForearm) {

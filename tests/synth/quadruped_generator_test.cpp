@@ -88,5 +88,40 @@ TEST(QuadrupedGenerator, BushyTailsAreDrawnApartLongerAndThicker) {
   EXPECT_GE(brushes, 2);
 }
 
+// Stocky animals come from their own random stream too: with stocky_share 0.5 the others are
+// exactly the plain generator's; a stocky animal's legs are shorter (at most 0.85 times, the
+// same pose) and lie deeper under the surface, and every joint stays inside.
+TEST(QuadrupedGenerator, StockyAnimalsAreDrawnApartShortLeggedAndThick) {
+  const CategoryLayout l = category_layout(Category::quadruped);
+  QuadrupedGeneratorOptions stocky;
+  stocky.stocky_share = 0.5;
+  const auto leg_length = [&](const GeneratedShape& s) {
+    double len = 0;
+    for (const char* j : {"front_left_lower", "front_left_ankle", "front_left_paw"})
+      len += (s.skeleton.joints[l.joint(j)].pos - s.skeleton.joints[l.parents[l.joint(j)]].pos).norm();
+    return len;
+  };
+  const auto depth = [&](const GeneratedShape& s, const char* joint) {
+    const Vec3 p = s.skeleton.joints[l.joint(joint)].pos;
+    double d = 1e9;
+    for (const Vec3& v : s.mesh.vertices) d = std::min(d, (v - p).norm());
+    return d;
+  };
+  int same = 0, stout = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const GeneratedShape a = generate_quadruped(seed), b = generate_quadruped(seed, stocky);
+    if (a.mesh.vertices == b.mesh.vertices) {
+      ++same;
+      continue;
+    }
+    ++stout;
+    EXPECT_LT(leg_length(b), 0.86 * leg_length(a)) << "seed " << seed;
+    EXPECT_GT(depth(b, "hind_left_lower"), 1.15 * depth(a, "hind_left_lower")) << "seed " << seed;
+    for (const Joint& j : b.skeleton.joints) EXPECT_TRUE(test::inside_by_ray_parity(b.mesh, j.pos)) << j.name << " seed " << seed;
+  }
+  EXPECT_GE(same, 2);
+  EXPECT_GE(stout, 2);
+}
+
 }  // namespace
 }  // namespace supple
