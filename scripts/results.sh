@@ -64,7 +64,7 @@ have_models() { [ -f "models/$1/joints.safetensors" ]; }
     [ -f "models/$c/filter.safetensors" ] && [ -f "models/$c/mounter.safetensors" ] && summary_row "$c (branches)" "$(eval_json "$c" "$work/gen_$c" --method branches)"
   done
   echo
-  echo "## 3. Robustness (generated bodies, $n each: the first $n shapes of 2 before the change)"
+  echo "## 3. Robustness (generated bodies and animals, $n each: the first $n shapes of 2 before the change)"
   echo
   if have_models body; then
     echo "$header"
@@ -81,7 +81,7 @@ subdivided subdivide=1
 components extra_components=5
 rigid rigid
 SUITES
-    for share in chibi clothed; do  # the same 40 bodies' seeds as game characters / in clothes
+    for share in chibi clothed hair; do  # the same 40 bodies' seeds as game characters / in clothes / with hair
       "$supple" generate --category body --count "$n" --seed 2024 -o "$work/$share" --$share-share 1 -q
       summary_row "$share bodies (--$share-share 1)" "$(eval_json body "$work/$share")"
     done
@@ -91,6 +91,16 @@ SUITES
     done
   else
     echo "No trained body model."
+  fi
+  if have_models quadruped; then
+    echo
+    echo "Quadrupeds of the same seed, $n each:"
+    echo
+    echo "$header"
+    for share in bushy-tail stocky; do
+      "$supple" generate --category quadruped --count "$n" --seed 2024 -o "$work/q_$share" --$share-share 1 -q
+      summary_row "$share animals (--$share-share 1)" "$(eval_json quadruped "$work/q_$share")"
+    done
   fi
   echo
   echo "## 4. Conversion time and coverage"
