@@ -167,7 +167,7 @@ HeadFrame HumanGenerator::head_frame(const std::vector<Vec3>& posed, const std::
   f.forward = (facing - facing.dot(f.up) * f.up).normalized();
   f.down = -Vec3::UnitY();
   const Vec3 side = f.up.cross(f.forward);
-  // the head's bounding box in (side, up, forward), from a vertex of the head
+  // the bounding box of the head's vertices (skin weight above 0.5) in (side, up, forward)
   const Vec3 origin = ht(joints[head.head]);
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (std::size_t v = 0; v < head_weight_.size(); ++v) {

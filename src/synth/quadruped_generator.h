@@ -20,9 +20,10 @@ struct QuadrupedGeneratorOptions {
   /// animals do not change; 0 by default: the generated test sets hold none.
   double bushy_tail_share = 0;
   /// Fraction of stocky animals (a Shiba, a corgi, a bear cub or the stylised animals of game
-  /// assets): legs 0.55-0.85 times as long and 1.15-1.5 times as thick, torso 1.15-1.45 times as
-  /// thick, head 1.15-1.5 times as large on a shorter neck, shorter muzzle. From a random stream
-  /// of their own, like the bushy tails; 0 by default: the generated test sets hold none.
+  /// assets): legs 0.55-0.85 times as long, torso 1.15-1.45 times as thick and the legs 1.15-1.5
+  /// times as thick again relative to it, head 1.15-1.5 times as large on a 0.6-0.9 times as long
+  /// neck, muzzle 0.6-1 times. From a random stream of their own, like the bushy tails; 0 by
+  /// default: the generated test sets hold none.
   double stocky_share = 0;
 };
 

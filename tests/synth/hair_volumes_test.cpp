@@ -47,7 +47,7 @@ TEST(HairVolumes, CapCoversTheCrownNotTheFace) {
     shells.insert(hair.num_vertices() / kShellVertices);
     EXPECT_GT(six_volume(hair), 0) << seed;
     EXPECT_TRUE(test::inside_by_ray_parity(hair, h.centre + 0.95 * h.half.y() * h.up)) << seed;
-    for (double s : {-1.0, 1.0}) EXPECT_TRUE(test::inside_by_ray_parity(hair, h.centre + s * 0.95 * side)) << seed;
+    for (double s : {-1.0, 1.0}) EXPECT_TRUE(test::inside_by_ray_parity(hair, h.centre + s * 0.95 * h.half.x() * side)) << seed;
     EXPECT_FALSE(test::inside_by_ray_parity(hair, h.centre + 0.95 * h.half.z() * h.forward)) << seed;
     for (const Vec3& v : hair.vertices) EXPECT_LT((v - h.centre).dot(h.down), h.fall_room + 0.5 * h.half.z()) << seed;
   }
