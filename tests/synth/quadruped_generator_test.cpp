@@ -3,11 +3,27 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <initializer_list>
 
 #include "../test_geometry.h"
 
 namespace supple {
 namespace {
+
+/// Summed lengths of the bones from each named joint to its parent.
+double chain_length(const GeneratedShape& s, const CategoryLayout& l, std::initializer_list<const char*> joints) {
+  double len = 0;
+  for (const char* j : joints) len += (s.skeleton.joints[l.joint(j)].pos - s.skeleton.joints[l.parents[l.joint(j)]].pos).norm();
+  return len;
+}
+
+/// Distance from a joint to the nearest mesh vertex (how deep under the surface it lies).
+double joint_depth(const GeneratedShape& s, const CategoryLayout& l, const char* joint) {
+  const Vec3 p = s.skeleton.joints[l.joint(joint)].pos;
+  double d = 1e9;
+  for (const Vec3& v : s.mesh.vertices) d = std::min(d, (v - p).norm());
+  return d;
+}
 
 TEST(QuadrupedGenerator, EveryJointInsideAndDeterministic) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -58,19 +74,8 @@ TEST(QuadrupedGenerator, BushyTailsAreDrawnApartLongerAndThicker) {
   const CategoryLayout l = category_layout(Category::quadruped);
   QuadrupedGeneratorOptions bushy;
   bushy.bushy_tail_share = 0.5;
-  const auto depth = [&](const GeneratedShape& s, const char* joint) {
-    const Vec3 p = s.skeleton.joints[l.joint(joint)].pos;
-    double d = 1e9;
-    for (const Vec3& v : s.mesh.vertices) d = std::min(d, (v - p).norm());
-    return d;
-  };
   const auto tail_length = [&](const GeneratedShape& s) {
-    double len = 0;
-    for (int k = 1; k <= 6; ++k) {
-      const int j = l.joint("tail" + std::to_string(k));
-      len += (s.skeleton.joints[j].pos - s.skeleton.joints[l.parents[j]].pos).norm();
-    }
-    return len;
+    return chain_length(s, l, {"tail1", "tail2", "tail3", "tail4", "tail5", "tail6"});
   };
   int same = 0, brushes = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
@@ -81,7 +86,7 @@ TEST(QuadrupedGenerator, BushyTailsAreDrawnApartLongerAndThicker) {
     }
     ++brushes;
     EXPECT_GE(tail_length(b), 0.999 * tail_length(a)) << "seed " << seed;
-    EXPECT_GT(depth(b, "tail3"), 1.5 * depth(a, "tail3")) << "seed " << seed;
+    EXPECT_GT(joint_depth(b, l, "tail3"), 1.5 * joint_depth(a, l, "tail3")) << "seed " << seed;
     for (const Joint& j : b.skeleton.joints) EXPECT_TRUE(test::inside_by_ray_parity(b.mesh, j.pos)) << j.name << " seed " << seed;
   }
   EXPECT_GE(same, 2);
@@ -96,16 +101,7 @@ TEST(QuadrupedGenerator, StockyAnimalsAreDrawnApartShortLeggedAndThick) {
   QuadrupedGeneratorOptions stocky;
   stocky.stocky_share = 0.5;
   const auto leg_length = [&](const GeneratedShape& s) {
-    double len = 0;
-    for (const char* j : {"front_left_lower", "front_left_ankle", "front_left_paw"})
-      len += (s.skeleton.joints[l.joint(j)].pos - s.skeleton.joints[l.parents[l.joint(j)]].pos).norm();
-    return len;
-  };
-  const auto depth = [&](const GeneratedShape& s, const char* joint) {
-    const Vec3 p = s.skeleton.joints[l.joint(joint)].pos;
-    double d = 1e9;
-    for (const Vec3& v : s.mesh.vertices) d = std::min(d, (v - p).norm());
-    return d;
+    return chain_length(s, l, {"front_left_lower", "front_left_ankle", "front_left_paw"});
   };
   int same = 0, stout = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
@@ -116,7 +112,7 @@ TEST(QuadrupedGenerator, StockyAnimalsAreDrawnApartShortLeggedAndThick) {
     }
     ++stout;
     EXPECT_LT(leg_length(b), 0.86 * leg_length(a)) << "seed " << seed;
-    EXPECT_GT(depth(b, "hind_left_lower"), 1.15 * depth(a, "hind_left_lower")) << "seed " << seed;
+    EXPECT_GT(joint_depth(b, l, "hind_left_lower"), 1.15 * joint_depth(a, l, "hind_left_lower")) << "seed " << seed;
     for (const Joint& j : b.skeleton.joints) EXPECT_TRUE(test::inside_by_ray_parity(b.mesh, j.pos)) << j.name << " seed " << seed;
   }
   EXPECT_GE(same, 2);
