@@ -105,7 +105,7 @@ target_link_libraries(supple_skinning PUBLIC supple_core PRIVATE supple_geometry
 add_library(supple_visual src/visual/colormap.cpp src/visual/drawing.cpp src/visual/profile_picture.cpp src/visual/mesh_render.cpp)
 target_link_libraries(supple_visual PUBLIC supple_core)
 
-add_library(supple_train_data src/train/training_sample.cpp)
+add_library(supple_train_data src/train/training_sample.cpp src/train/learning_rate_schedule.cpp)
 target_link_libraries(supple_train_data PUBLIC supple_synth supple_heatmap supple_profile)
 
 # LibTorch is optional: geometry, profiles, the generator and their tests build without it.

@@ -19,6 +19,10 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--steps", o->steps, "total optimisation steps")->check(CLI::PositiveNumber);
   cmd->add_option("--batch", o->batch, "batch size")->check(CLI::Range(1, 1024));
   cmd->add_option("--lr", o->learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
+  cmd->add_option("--lr-final", o->lr_final, "bring the rate down to this along a half cosine, reached at --steps")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--lr-decay-start", o->lr_decay_start, "last step at --lr before the decay (default 0; give it when resuming)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--foreground-weight", o->foreground_weight, "loss weight 1 + w * target (0: plain MSE)")
       ->check(CLI::Range(0.0, 1000.0));
   cmd->add_option("--seed", o->seed, "run seed of the training shapes");

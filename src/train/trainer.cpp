@@ -20,6 +20,7 @@
 #include "io/model_description.h"
 #include "nn/backbone.h"
 #include "nn/module_weights.h"
+#include "train/learning_rate_schedule.h"
 #include "train/training_sample.h"
 
 namespace supple {
@@ -244,6 +245,9 @@ TrainSummary train(const TrainOptions& o) {
   SUPPLE_CHECK(o.steps > 0 && o.batch > 0 && o.learning_rate > 0 && o.sigma > 0,
                "train: steps, batch, learning rate and sigma must be positive");
   SUPPLE_CHECK(o.ema >= 0 && o.ema < 1, "train: the weight average's decay must lie in [0, 1)");
+  SUPPLE_CHECK(o.lr_final < 0 || o.lr_final <= o.learning_rate, "train: the final learning rate must not exceed the initial one");
+  SUPPLE_CHECK(o.lr_decay_start >= 0, "train: the decay's start step must not be negative");
+  const LearningRateSchedule schedule{o.learning_rate, o.lr_final, o.lr_decay_start, o.steps};
   torch::manual_seed(o.seed);
   torch::set_num_threads(std::max(1, o.net_threads));  // the data thread takes another core
   const torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
@@ -325,7 +329,8 @@ TrainSummary train(const TrainOptions& o) {
     torch::save(optimizer, (opt_path.string() + ".tmp"));
     std::filesystem::rename(opt_path.string() + ".tmp", opt_path);
     nlohmann::json st = {{"category", category_name(o.category)}, {"module", o.module}, {"step", step},
-                         {"batch", o.batch}, {"learning_rate", o.learning_rate}, {"foreground_weight", o.foreground_weight}, {"seed", o.seed},
+                         {"batch", o.batch}, {"learning_rate", o.learning_rate}, {"learning_rate_final", o.lr_final},
+                         {"lr_decay_start", o.lr_decay_start}, {"foreground_weight", o.foreground_weight}, {"seed", o.seed},
                          {"widths", bo.widths}, {"in_channels", bo.in_channels}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
                          {"heatmap_size", so.heatmap_size}, {"profile_size", so.profile_size}, {"sigma", so.sigma},
                          {"profile", profile_variant_name(so.profile)}, {"chibi_share", o.shapes.chibi_share},
@@ -365,6 +370,8 @@ TrainSummary train(const TrainOptions& o) {
     const torch::Tensor aux_loss = heatmap_loss(aux, y2, o.foreground_weight);
     optimizer.zero_grad();
     (loss + 0.5 * aux_loss).backward();
+    const double lr = scheduled_learning_rate(schedule, step + 1);
+    for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
     optimizer.step();
     if (o.ema > 0) blend_parameters(*model, *average, o.ema);
     ++step;
@@ -378,9 +385,9 @@ TrainSummary train(const TrainOptions& o) {
     const double rate = (step - first) * o.batch / std::chrono::duration<double>(now - t0).count();
     if (o.progress) {
       const int width = 30, fill = int(width * step / o.steps);
-      std::fprintf(stderr, "\rtrain %s %s [%s%s] %lld/%lld loss %.3e %.1f samples/s ", category_name(o.category),
+      std::fprintf(stderr, "\rtrain %s %s [%s%s] %lld/%lld loss %.3e lr %.1e %.1f samples/s ", category_name(o.category),
                    o.module.c_str(), std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(),
-                   (long long)step, (long long)o.steps, loss_avg, rate);
+                   (long long)step, (long long)o.steps, loss_avg, lr, rate);
     }
     const bool do_val = step % o.validate_every == 0 || step == o.steps;
     Validation v;

@@ -22,7 +22,9 @@ struct TrainOptions {
   std::string module = "locnet";     ///< locnet | eraser | filter | mounter | joints
   std::int64_t steps = 1000;           ///< total steps (a resumed run continues up to this)
   int batch = 8;
-  double learning_rate = 5e-4;
+  double learning_rate = 5e-4;         ///< Adam's rate (up to lr_decay_start when decaying)
+  double lr_final = -1;                ///< rate at `steps` along a half cosine from lr_decay_start (negative: constant rate)
+  std::int64_t lr_decay_start = 0;     ///< last step at learning_rate (train/learning_rate_schedule.h)
   double foreground_weight = 0;        ///< MSE weight 1 + w * target: stresses the Gaussians over the empty background
   double sigma = HeatmapOptions{}.sigma;  ///< target Gaussians' standard deviation, heatmap pixels
   ProfileVariant profile = ProfileVariant::standard;  ///< the input images (the ablations of paper Tables 4 and 5)
