@@ -81,6 +81,9 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--hair-share", args->shapes.hair_share,
                   "bodies: share with hair (a cap over the head; long hair, a ponytail or buns)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--splayed-share", args->shapes.splayed_share,
+                  "hands: share drawn open with the fingers splayed wide (8-15 degrees apart)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--chibi-share", args->shapes.chibi_share,
                   "bodies: share of chibi characters (bind pose, very large head, short thick limbs)")
       ->check(CLI::Range(0.0, 1.0));

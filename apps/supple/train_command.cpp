@@ -36,6 +36,8 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--hair-share", o->shapes.hair_share, "bodies: share of training shapes with hair shells")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--splayed-share", o->shapes.splayed_share, "hands: share of training hands splayed wide open")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--chibi-share", o->shapes.chibi_share, "bodies: share of chibi training shapes (large head, short thick limbs)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--bushy-tail-share", o->shapes.bushy_tail_share, "quadrupeds: share of training animals with a bushy tail")

@@ -299,7 +299,11 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   const Vec3 wrist = joints[model_.bones()[model_.bone("wrist.L")].head];
   const double mode = rng.uniform();
   const double k = options_.pose_strength;
-  const double fan = rng.uniform(0, 7);  // open hands: degrees per finger away from the middle one
+  double fan = rng.uniform(0, 7);  // open hands: degrees per finger away from the middle one
+  // splayed hands come from a stream of their own: the other hands are drawn as before
+  Random splay_rng(seed ^ 0x73706c6179ull);
+  const bool splayed = options_.splayed_share > 0 && splay_rng.uniform() < options_.splayed_share;
+  if (splayed) fan = splay_rng.uniform(8, 15);
   for (int f = 1; f <= 5; ++f) {
     // curl axis: normal of the plane through the wrist, the knuckle and the fingertip, signed so
     // that positive angles move the tip toward the palm (the side the rest pose curls to)
@@ -310,8 +314,8 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
     Vec3 palm = (tip - wrist) - line * line.dot(tip - wrist);
     // pose mix: fists 20 %, open hands 35 % (flat or fanned, the usual bind pose of rigged hand
     // assets and scans), pinches 15 %, and any curl per joint for the rest
-    const bool fist = mode < 0.2, open = mode >= 0.2 && mode < 0.55;
-    const bool pinch = mode >= 0.55 && mode < 0.7 && f <= 2;
+    const bool fist = !splayed && mode < 0.2, open = splayed || (mode >= 0.2 && mode < 0.55);
+    const bool pinch = !splayed && mode >= 0.55 && mode < 0.7 && f <= 2;
     for (int s = 1; s <= 3; ++s) {
       const int b = model_.bone("finger" + std::to_string(f) + "-" + std::to_string(s) + ".L");
       const MakeHumanBone& bone = model_.bones()[b];

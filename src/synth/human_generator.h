@@ -3,7 +3,7 @@
 // female to male, short to tall; for some bodies the large head and short limbs of stylised
 // game characters), a random pose within joint limits (everyday, wide, sitting, arms against the
 // torso, crossed legs, the T- to A-pose of rigged assets; for hands open, curled, fists and
-// pinches), posed by linear blend skinning; optionally chibi proportions, clothes and hair.
+// pinches, hands splayed wide), posed by linear blend skinning; optionally chibi proportions, clothes and hair.
 // Bodies carry the SMPL 24-joint skeleton, hands (the left hand cut at the wrist or a little up
 // the forearm, mirrored to a right hand half of the time) the 21-joint MANO/MPII skeleton, both
 // read off the posed MakeHuman rig.
@@ -36,6 +36,10 @@ struct HumanGeneratorOptions {
   /// Fraction of bodies with hair (drawn apart like the clothes; 0 by default): overlapping
   /// shells over the head, some with long hair, a ponytail or buns (synth/hair_volumes.h).
   double hair_share = 0;
+  /// Fraction of hands drawn open with the fingers splayed wide (drawn apart like the clothes;
+  /// 0 by default): 8-15 degrees per finger away from the middle one at the knuckles (the thumb
+  /// twice that), where other open hands fan 0-7 degrees: the "five" of hand-tracking rigs.
+  double splayed_share = 0;
 };
 
 class HumanGenerator {

@@ -16,6 +16,7 @@ struct ShapeSourceOptions {
   double chibi_share = HumanGeneratorOptions{}.chibi_share;        ///< bodies: share of chibi characters
   double clothed_share = HumanGeneratorOptions{}.clothed_share;    ///< bodies: share wearing MakeHuman clothes
   double hair_share = HumanGeneratorOptions{}.hair_share;          ///< bodies: share with hair shells
+  double splayed_share = HumanGeneratorOptions{}.splayed_share;    ///< hands: share splayed wide open
   double bushy_tail_share = QuadrupedGeneratorOptions{}.bushy_tail_share;  ///< quadrupeds: share of bushy tails
   double stocky_share = QuadrupedGeneratorOptions{}.stocky_share;          ///< quadrupeds: share of stocky animals
 };
@@ -37,6 +38,7 @@ class ShapeSource {
     o.chibi_share = options.chibi_share;
     o.clothed_share = options.clothed_share;
     o.hair_share = options.hair_share;
+    o.splayed_share = options.splayed_share;
     humans_ = std::make_unique<HumanGenerator>(*model_, o);
   }
   GeneratedShape operator()(std::uint64_t seed) const {

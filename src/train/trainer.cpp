@@ -335,6 +335,7 @@ TrainSummary train(const TrainOptions& o) {
                          {"heatmap_size", so.heatmap_size}, {"profile_size", so.profile_size}, {"sigma", so.sigma},
                          {"profile", profile_variant_name(so.profile)}, {"chibi_share", o.shapes.chibi_share},
                          {"clothed_share", o.shapes.clothed_share}, {"hair_share", o.shapes.hair_share},
+                         {"splayed_share", o.shapes.splayed_share},
                          {"bushy_tail_share", o.shapes.bushy_tail_share},
                          {"stocky_share", o.shapes.stocky_share}, {"ema", o.ema}};
     if (!outputs.empty()) st["outputs"] = outputs;

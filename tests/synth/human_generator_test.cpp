@@ -243,6 +243,36 @@ TEST(HumanGenerator, HairIsDrawnApartAroundTheHead) {
   EXPECT_GE(with_hair, 2);
 }
 
+// Splayed hands come from their own random stream: with splayed_share 0.5 the other hands are
+// exactly the plain generator's; a splayed hand opens its index and little fingers at least 12
+// degrees wider than the same hand in the rest pose (8-15 degrees per finger from the middle).
+TEST(HumanGenerator, SplayedHandsAreDrawnApartAndSpreadWide) {
+  REQUIRE_MAKEHUMAN();
+  HumanGeneratorOptions splay, rest_pose;
+  splay.splayed_share = 0.5;
+  rest_pose.pose_strength = 0;
+  rest_pose.splayed_share = 0.5;
+  const HumanGenerator plain(model()), splayed(model(), splay), rest(model(), rest_pose);
+  // angle between the proximal phalanges of the index (joints 5-6) and the little finger (17-18)
+  const auto spread = [](const GeneratedShape& s) {
+    const auto& j = s.skeleton.joints;
+    const Vec3 a = (j[6].pos - j[5].pos).normalized(), b = (j[18].pos - j[17].pos).normalized();
+    return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180 / M_PI;
+  };
+  int same = 0, wide = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const GeneratedShape s0 = plain.hand(seed), s1 = splayed.hand(seed);
+    if (s0.mesh.vertices == s1.mesh.vertices) {
+      ++same;
+      continue;
+    }
+    ++wide;
+    EXPECT_GT(spread(s1), spread(rest.hand(seed)) + 12) << seed;
+  }
+  EXPECT_GE(same, 2);
+  EXPECT_GE(wide, 2);
+}
+
 // Most hand scans and assets include some forearm: 60 % of the generated hands keep it up to
 // 2-9 cm from the wrist (more than 2 cm of it away from the middle finger's knuckle in most).
 TEST(HumanGenerator, SomeHandsKeepPartOfTheForearm) {
