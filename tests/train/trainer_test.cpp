@@ -209,6 +209,50 @@ TEST(Trainer, WeightAverageIsSavedBesideTheRawWeights) {
   std::filesystem::remove_all(o.output);
 }
 
+// The learning-rate schedule drives Adam: a decay that reaches a final rate of 0 at the last
+// step leaves that step's weights exactly as they were, where a constant rate moves them.
+TEST(Trainer, DecayedRateReachesItsFinalValue) {
+  TrainOptions o;
+  o.module = "eraser";
+  o.steps = 2;
+  o.batch = 2;
+  o.learning_rate = 1e-3;
+  o.validation_shapes = 2;
+  o.validate_every = 100;
+  o.checkpoint_every = 1;
+  o.progress = false;
+  o.output = std::filesystem::temp_directory_path() / "supple_trainer_schedule_test";
+  std::filesystem::remove_all(o.output);
+  train(o);
+  const auto sum_of_changes = [&](const std::vector<NamedArray>& before) {
+    const auto after = read_weight_file(o.output / "eraser.safetensors");
+    double diff = 0;
+    for (std::size_t k = 0; k < after.size(); ++k)
+      for (std::size_t i = 0; i < after[k].values.size(); ++i) diff += std::abs(after[k].values[i] - before[k].values[i]);
+    return diff;
+  };
+  const std::filesystem::path saved = o.output.string() + "_step2";
+  std::filesystem::remove_all(saved);
+  std::filesystem::copy(o.output, saved);
+  const auto w2 = read_weight_file(o.output / "eraser.safetensors");
+  o.resume = true;
+  o.steps = 3;
+  o.lr_final = 0;
+  o.lr_decay_start = 2;
+  train(o);
+  EXPECT_EQ(sum_of_changes(w2), 0.0);
+  EXPECT_EQ(read_model_description(o.output / "eraser.json").step, 3);
+  std::filesystem::remove_all(o.output);
+  std::filesystem::copy(saved, o.output);
+  o.lr_final = -1;  // constant rate: step 3 moves the weights
+  train(o);
+  EXPECT_GT(sum_of_changes(w2), 0.0);
+  o.lr_final = 2e-3;  // above the initial rate
+  EXPECT_THROW(train(o), InvalidArgument);
+  std::filesystem::remove_all(o.output);
+  std::filesystem::remove_all(saved);
+}
+
 // A warm start matches the maps by name: a joint the new layout dropped gives nothing, one it
 // gained starts fresh, the others come from wherever the saved model had them.
 TEST(Trainer, WarmStartRowsFollowTheMapNames) {
