@@ -102,6 +102,14 @@ SUITES
       summary_row "$share animals (--$share-share 1)" "$(eval_json quadruped "$work/q_$share")"
     done
   fi
+  if have_models hand; then
+    echo
+    echo "Hands of the same seed, $n each:"
+    echo
+    echo "$header"
+    "$supple" generate --category hand --count "$n" --seed 2024 -o "$work/h_splayed" --splayed-share 1 -q
+    summary_row "splayed hands (--splayed-share 1)" "$(eval_json hand "$work/h_splayed")"
+  fi
   echo
   echo "## 4. Conversion time and coverage"
   echo
