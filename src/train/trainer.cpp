@@ -282,9 +282,6 @@ TrainSummary train(const TrainOptions& o) {
       // shipped models may come without their Adam state (to keep models/ small): Adam restarts
       if (std::filesystem::exists(opt_path)) torch::load(optimizer, opt_path.string());
       else std::fprintf(stderr, "%s: no optimizer state; Adam starts afresh\n", opt_path.string().c_str());
-      // the saved Adam state carries its own learning rate; --lr of this run replaces it
-      for (auto& group : optimizer.param_groups())
-        static_cast<torch::optim::AdamOptions&>(group.options()).lr(o.learning_rate);
     } catch (const c10::Error& e) {
       throw InputError(opt_path.string(), "cannot resume from this optimizer state: " + std::string(e.what()).substr(0, 200));
     }
@@ -371,6 +368,7 @@ TrainSummary train(const TrainOptions& o) {
     const torch::Tensor aux_loss = heatmap_loss(aux, y2, o.foreground_weight);
     optimizer.zero_grad();
     (loss + 0.5 * aux_loss).backward();
+    // every step takes its rate from the schedule (a resumed Adam state's own rate included)
     const double lr = scheduled_learning_rate(schedule, step + 1);
     for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
     optimizer.step();

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
+#include <string>
+#include <vector>
 
 #include "core/errors.h"
 #include "io/weight_file.h"
@@ -118,6 +121,26 @@ TEST(TrainingSample, CartesianSamplesPairDepthImagesWithCartesianMaps) {
   }
 }
 
+/// A few-step eraser run into a fresh temporary directory `name` (no shapes needed).
+TrainOptions tiny_eraser_run(const std::string& name) {
+  TrainOptions o;
+  o.module = "eraser";
+  o.batch = 2;
+  o.validation_shapes = 2;
+  o.progress = false;
+  o.output = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(o.output);
+  return o;
+}
+
+/// Sum of |a - b| over every value of two weight files' tensors (same layout).
+double summed_difference(const std::vector<NamedArray>& a, const std::vector<NamedArray>& b) {
+  double diff = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (std::size_t i = 0; i < a[k].values.size(); ++i) diff += std::abs(a[k].values[i] - b[k].values[i]);
+  return diff;
+}
+
 TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   if (!std::filesystem::exists(kMakeHuman / "base.obj")) GTEST_SKIP() << "MakeHuman data not present";
   TrainOptions o;
@@ -174,25 +197,16 @@ TEST(Trainer, ShortRunLowersTheLossAndResumes) {
 // With a weight average the model file holds the average, the raw file the optimised weights,
 // and a resume continues both; without it there is no raw file.
 TEST(Trainer, WeightAverageIsSavedBesideTheRawWeights) {
-  TrainOptions o;
-  o.module = "eraser";
+  TrainOptions o = tiny_eraser_run("supple_trainer_ema_test");
   o.steps = 4;
-  o.batch = 2;
-  o.validation_shapes = 2;
   o.validate_every = 4;
   o.checkpoint_every = 2;
-  o.progress = false;
   o.ema = 0.5;
-  o.output = std::filesystem::temp_directory_path() / "supple_trainer_ema_test";
-  std::filesystem::remove_all(o.output);
   train(o);
   const auto average = read_weight_file(o.output / "eraser.safetensors");
   const auto raw = read_weight_file(o.output / "eraser.raw.safetensors");
   ASSERT_EQ(average.size(), raw.size());
-  double diff = 0;
-  for (std::size_t k = 0; k < raw.size(); ++k)
-    for (std::size_t i = 0; i < raw[k].values.size(); ++i) diff += std::abs(raw[k].values[i] - average[k].values[i]);
-  EXPECT_GT(diff, 0.0);
+  EXPECT_GT(summed_difference(raw, average), 0.0);
   o.steps = 6;
   o.resume = true;
   EXPECT_EQ(train(o).steps, 6);
@@ -212,24 +226,14 @@ TEST(Trainer, WeightAverageIsSavedBesideTheRawWeights) {
 // The learning-rate schedule drives Adam: a decay that reaches a final rate of 0 at the last
 // step leaves that step's weights exactly as they were, where a constant rate moves them.
 TEST(Trainer, DecayedRateReachesItsFinalValue) {
-  TrainOptions o;
-  o.module = "eraser";
+  TrainOptions o = tiny_eraser_run("supple_trainer_schedule_test");
   o.steps = 2;
-  o.batch = 2;
   o.learning_rate = 1e-3;
-  o.validation_shapes = 2;
   o.validate_every = 100;
   o.checkpoint_every = 1;
-  o.progress = false;
-  o.output = std::filesystem::temp_directory_path() / "supple_trainer_schedule_test";
-  std::filesystem::remove_all(o.output);
   train(o);
   const auto sum_of_changes = [&](const std::vector<NamedArray>& before) {
-    const auto after = read_weight_file(o.output / "eraser.safetensors");
-    double diff = 0;
-    for (std::size_t k = 0; k < after.size(); ++k)
-      for (std::size_t i = 0; i < after[k].values.size(); ++i) diff += std::abs(after[k].values[i] - before[k].values[i]);
-    return diff;
+    return summed_difference(read_weight_file(o.output / "eraser.safetensors"), before);
   };
   const std::filesystem::path saved = o.output.string() + "_step2";
   std::filesystem::remove_all(saved);
