@@ -60,6 +60,7 @@ CategoryLayout hand_layout() {
     for (const std::string& j : chain) b.joint(j, parent), parent = j;
   }
   for (const auto& [finger, chain] : fingers) b.branch(finger, "wrist", chain);
+  b.layout.alike_branches = {{0, 1, 2, 3, 4}};
   return b.layout;
 }
 
@@ -115,6 +116,19 @@ std::vector<int> mirror_joints(const CategoryLayout& layout) {
   return mirror;
 }
 
+std::vector<std::vector<int>> like_joint_groups(const CategoryLayout& layout) {
+  std::vector<std::vector<int>> groups;
+  for (const std::vector<int>& alike : layout.alike_branches) {
+    if (alike.empty()) continue;
+    for (std::size_t k = 0; k < layout.branches[alike[0]].joints.size(); ++k) {
+      std::vector<int> group;
+      for (int b : alike) group.push_back(layout.branches[b].joints[k]);
+      groups.push_back(group);
+    }
+  }
+  return groups;
+}
+
 int CategoryLayout::joint(const std::string& name) const {
   const auto it = std::find(joint_names.begin(), joint_names.end(), name);
   if (it == joint_names.end()) throw InvalidArgument("no joint named '" + name + "' in the layout");
@@ -160,6 +174,12 @@ void validate_layout(const CategoryLayout& l) {
   }
   for (int j = 0; j < n; ++j)
     SUPPLE_CHECK(seen[j] == (j == l.root ? 0 : 1), "layout: joint '" + l.joint_names[j] + "' not in exactly one branch");
+  for (const std::vector<int>& alike : l.alike_branches)
+    for (int b : alike) {
+      SUPPLE_CHECK(b >= 0 && b < l.num_branches(), "layout: alike branch out of range");
+      SUPPLE_CHECK(l.branches[b].joints.size() == l.branches[alike[0]].joints.size(),
+                   "layout: alike branches of different lengths");
+    }
 }
 
 std::vector<std::string> CategoryLayout::branch_names() const {

@@ -26,6 +26,9 @@ struct CategoryLayout {
   std::vector<int> parents;    ///< per joint, -1 for the root
   int root = 0;
   std::vector<Branch> branches;
+  /// Branches that look alike beyond mirror pairs, by index into `branches` (the hand's five
+  /// fingers; none for the body and the quadruped); the branches of a group have equal lengths.
+  std::vector<std::vector<int>> alike_branches;
 
   int num_joints() const { return int(joint_names.size()); }
   int num_branches() const { return int(branches.size()); }
@@ -44,6 +47,10 @@ std::string mirrored_name(std::string name);
 /// right, so training may compare against the mirrored labelling too.
 std::vector<int> mirror_joints(const CategoryLayout& layout);
 
+/// Joints alike by place: the k-th joints of each group of alike_branches, one group per k, in
+/// the group's branch order (the hand: thumb1 .. pinky1, ..., thumb4 .. pinky4).
+std::vector<std::vector<int>> like_joint_groups(const CategoryLayout& layout);
+
 /// Every joint of the layout, each parent before its children (breadth-first from the root).
 std::vector<int> parents_first(const CategoryLayout& layout);
 
@@ -55,7 +62,8 @@ Category parse_category(const std::string& name);
 const char* category_name(Category category);
 
 /// Checks the layout's invariants (tree rooted at `root`, branches cover every non-root joint
-/// exactly once, chains follow parents, junctions precede their chains); throws InvalidArgument.
+/// exactly once, chains follow parents, junctions precede their chains, alike branches exist and
+/// have equal lengths); throws InvalidArgument.
 void validate_layout(const CategoryLayout& layout);
 
 }  // namespace supple

@@ -67,6 +67,26 @@ void follow_chains(const CategoryLayout& layout, const std::vector<std::vector<P
   }
 }
 
+void separate_like_joints(const CategoryLayout& layout, const std::vector<std::vector<ParsedJoint>>& candidates,
+                          std::vector<ParsedJoint>& parsed) {
+  for (std::vector<int> group : like_joint_groups(layout)) {
+    std::stable_sort(group.begin(), group.end(),
+                     [&](int a, int b) { return parsed[a].confidence > parsed[b].confidence; });
+    std::vector<Vec3> placed;
+    const auto apart = [&](const Vec3& x) {
+      return std::all_of(placed.begin(), placed.end(), [&](const Vec3& y) { return (x - y).norm() >= kLikeSeparation; });
+    };
+    for (int j : group) {
+      if (!apart(position(parsed, j))) {
+        const auto c = std::find_if(candidates[j].begin(), candidates[j].end(),  // strongest first
+                                    [&](const ParsedJoint& q) { return apart(to_cartesian(q.position)); });
+        if (c != candidates[j].end()) parsed[j] = *c;
+      }
+      placed.push_back(position(parsed, j));
+    }
+  }
+}
+
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
                            HeatmapFrame frame) {
   const std::vector<int> mirror = mirror_joints(layout);
@@ -106,6 +126,7 @@ Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& 
     candidates[j] = std::move(q.candidates);
   }
   follow_chains(layout, candidates, parsed);
+  separate_like_joints(layout, candidates, parsed);
   separate_mirror_pairs(maps, layout, parsed, frame);
   Skeleton sk;
   sk.category = category_name(layout.category);

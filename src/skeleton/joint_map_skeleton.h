@@ -30,6 +30,20 @@ constexpr double kChainCloser = 0.5;
 void follow_chains(const CategoryLayout& layout, const std::vector<std::vector<ParsedJoint>>& candidates,
                    std::vector<ParsedJoint>& parsed);
 
+/// Like joints closer than this (canonical units) are taken to be one blob parsed twice: the k-th
+/// joints of two fingers lie farther apart in 99 % of generated hands (0.107 at the 1st
+/// percentile, 120 hands of the validation seed; the hand CDJ on them 4.79 -> 4.23 against 4.29
+/// at kMirrorSeparation).
+constexpr double kLikeSeparation = 0.1;
+
+/// Like joints (category_layout.h, like_joint_groups: the fingers' k-th joints) look alike, so
+/// two of them may parse to one blob (every fingertip's map holds its neighbours' tips too). Most
+/// confident first, a joint parsed closer than kLikeSeparation to a member of its group already
+/// placed moves to its strongest candidate (`candidates[j]`, joint_candidates) at least that far
+/// from every placed member; without one it stays.
+void separate_like_joints(const CategoryLayout& layout, const std::vector<std::vector<ParsedJoint>>& candidates,
+                          std::vector<ParsedJoint>& parsed);
+
 /// Training compares each shape with its mirrored labelling too (a canonical frame cannot tell
 /// left from right), so a left and a right joint's maps may both hold both sides' blobs and
 /// parse to the same one. For each mirror pair (layout's mirror_joints) parsed closer than

@@ -47,6 +47,12 @@ TEST(CategoryLayout, ValidationCatchesBrokenLayouts) {
   l = category_layout(Category::hand);
   std::swap(l.branches[1].joints[0], l.branches[1].joints[1]);  // chain out of order
   EXPECT_THROW(validate_layout(l), InvalidArgument);
+  l = category_layout(Category::hand);
+  l.alike_branches = {{0, 5}};  // no branch 5
+  EXPECT_THROW(validate_layout(l), InvalidArgument);
+  l = category_layout(Category::body);
+  l.alike_branches = {{0, 2}};  // a leg (4 joints) and the spine (5)
+  EXPECT_THROW(validate_layout(l), InvalidArgument);
 }
 
 TEST(CategoryLayout, ParsesNames) {
@@ -68,6 +74,20 @@ TEST(CategoryLayout, MirrorJointsSwapLeftAndRight) {
   const CategoryLayout h = category_layout(Category::hand);
   const std::vector<int> mh = mirror_joints(h);
   for (int j = 0; j < h.num_joints(); ++j) EXPECT_EQ(mh[j], j);  // a hand has no mirror joints
+}
+
+TEST(CategoryLayout, LikeJointGroupsAreTheFingersKthJoints) {
+  const CategoryLayout h = category_layout(Category::hand);
+  const std::vector<std::vector<int>> groups = like_joint_groups(h);
+  ASSERT_EQ(groups.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    std::vector<int> expected;
+    for (const char* f : {"thumb", "index", "middle", "ring", "pinky"}) expected.push_back(h.joint(f + std::to_string(k + 1)));
+    EXPECT_EQ(groups[k], expected) << "level " << k + 1;
+  }
+  // the body's and the quadruped's branches: mirror pairs, which mirror_joints covers, and unalike
+  EXPECT_TRUE(like_joint_groups(category_layout(Category::body)).empty());
+  EXPECT_TRUE(like_joint_groups(category_layout(Category::quadruped)).empty());
 }
 
 TEST(CategoryLayout, ParentsFirstListsEveryJointOnceAfterItsParent) {

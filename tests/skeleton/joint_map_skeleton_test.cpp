@@ -131,17 +131,33 @@ TEST(JointMapSkeleton, APairWithOneBlobGetsItsMirrorImage) {
 // A joint's map holding a stronger blob far away (a like joint elsewhere) and its own near its
 // parent: the joint takes the near blob when it is at least kChainRival as strong, and keeps
 // the strong one when the near blob is weaker than that or sits on the parent itself.
+/// An open hand: finger f's k-th joint at 0.1 + 0.06 k from a wrist near the origin, fingers
+/// 1.2 rad apart, so like joints lie at least 0.11 apart (beyond kLikeSeparation).
+std::vector<Spherical> open_hand(const CategoryLayout& layout) {
+  std::vector<Spherical> s(layout.num_joints(), to_spherical(Vec3(0.01, 0.02, 0.1)));
+  for (int f = 0; f < layout.num_branches(); ++f)
+    for (std::size_t k = 0; k < layout.branches[f].joints.size(); ++k) {
+      const double a = -2.4 + 1.2 * f, r = 0.1 + 0.06 * k;
+      s[layout.branches[f].joints[k]] = to_spherical(Vec3(r * std::cos(a), r * std::sin(a), 0.1));
+    }
+  return s;
+}
+
 TEST(JointMapSkeleton, AJointTakesTheBlobOfItsMapNearItsParent) {
   const CategoryLayout layout = category_layout(Category::hand);  // no mirror pairs
   const int tip = layout.joint("index4"), parent = layout.joint("index3");
+  const std::vector<Spherical> hand = open_hand(layout);
   const auto with_decoy = [&](ImageStack& maps, const Spherical& own, double own_value, const Spherical& decoy) {
     ImageStack near = joint_heatmap({own}), far = joint_heatmap({decoy});
     for (std::size_t i = 0; i < near.data.size(); ++i) near.data[i] = std::max(float(own_value) * near.data[i], far.data[i]);
     std::copy(near.data.begin(), near.data.end(), maps.data.begin() + std::size_t(tip) * near.data.size());
   };
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    // the open hand turned about z (like joints stay apart)
     Random rng(seed);
-    const std::vector<Spherical> joints = random_skeleton(layout, rng);
+    const double turn = rng.uniform(0, 2 * M_PI);
+    std::vector<Spherical> joints = hand;
+    for (Spherical& j : joints) j.phi = std::fmod(j.phi + turn, 2 * M_PI);
     ImageStack maps(3 * layout.num_joints(), 128, 128);
     for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
     const Vec3 own = to_cartesian(joints[tip]), decoy = -2.0 * own;
@@ -157,6 +173,47 @@ TEST(JointMapSkeleton, AJointTakesTheBlobOfItsMapNearItsParent) {
     s = skeleton_from_joint_maps(maps, layout);
     EXPECT_LT((s.joints[tip].pos - decoy).norm(), 0.5 / 128) << "seed " << seed;
   }
+}
+
+TEST(JointMapSkeleton, LikeJointsParsedToOneBlobArePartedByTheirOwnBlobs) {
+  const CategoryLayout layout = category_layout(Category::hand);
+  const std::vector<Spherical> joints = open_hand(layout);
+  const int ring = layout.joint("ring4"), pinky = layout.joint("pinky4");
+  ImageStack maps(3 * layout.num_joints(), 128, 128);
+  for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
+  // the ring tip's map: the little fingertip's blob, and its own weaker one (too weak for
+  // follow_chains, which needs kChainRival of the parse)
+  ImageStack own = joint_heatmap({joints[ring]}), other = joint_heatmap({joints[pinky]});
+  for (std::size_t i = 0; i < own.data.size(); ++i) own.data[i] = std::max(0.4f * own.data[i], 0.9f * other.data[i]);
+  std::copy(own.data.begin(), own.data.end(), maps.data.begin() + std::size_t(ring) * own.data.size());
+  Skeleton s = skeleton_from_joint_maps(maps, layout);
+  for (int j = 0; j < layout.num_joints(); ++j)
+    EXPECT_LT((s.joints[j].pos - to_cartesian(joints[j])).norm(), 0.5 / 128) << layout.joint_names[j];
+  // a map with the neighbour's blob alone: nothing to move to, the joint stays on it
+  other = joint_heatmap({joints[pinky]});
+  std::copy(other.data.begin(), other.data.end(), maps.data.begin() + std::size_t(ring) * other.data.size());
+  s = skeleton_from_joint_maps(maps, layout);
+  EXPECT_LT((s.joints[ring].pos - to_cartesian(joints[pinky])).norm(), 0.5 / 128);
+}
+
+TEST(JointMapSkeleton, LikeJointsFartherThanTheSeparationStay) {
+  const CategoryLayout layout = category_layout(Category::hand);
+  std::vector<Spherical> joints = open_hand(layout);
+  const int ring = layout.joint("ring4"), pinky = layout.joint("pinky4");
+  // the two tips just beyond kLikeSeparation; the ring tip's map also holds a weak blob far from
+  // every joint, where a wider separation would send it
+  const Vec3 mid = 0.5 * (to_cartesian(joints[ring]) + to_cartesian(joints[pinky]));
+  const Vec3 half = 0.5 * (kLikeSeparation + 0.01) * (to_cartesian(joints[ring]) - mid).normalized();
+  joints[ring] = to_spherical(mid + half);
+  joints[pinky] = to_spherical(mid - half);
+  ImageStack maps(3 * layout.num_joints(), 128, 128);
+  for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
+  ImageStack own = joint_heatmap({joints[ring]}), decoy = joint_heatmap({to_spherical(Vec3(0.0, 0.0, -0.4))});
+  for (std::size_t i = 0; i < own.data.size(); ++i) own.data[i] = std::max(own.data[i], 0.5f * decoy.data[i]);
+  std::copy(own.data.begin(), own.data.end(), maps.data.begin() + std::size_t(ring) * own.data.size());
+  const Skeleton s = skeleton_from_joint_maps(maps, layout);
+  EXPECT_LT((s.joints[ring].pos - to_cartesian(joints[ring])).norm(), 0.5 / 128);
+  EXPECT_LT((s.joints[pinky].pos - to_cartesian(joints[pinky])).norm(), 0.5 / 128);
 }
 
 TEST(JointMapSkeleton, RejectsMapsOfTheWrongSize) {
