@@ -85,7 +85,7 @@ add_library(supple_skeleton src/skeleton/skeleton_assembly.cpp src/skeleton/join
   src/skeleton/extract_pipeline.cpp)
 target_link_libraries(supple_skeleton PUBLIC supple_heatmap supple_category supple_profile PRIVATE supple_point_surface)
 
-add_library(supple_category src/category/category_layout.cpp)
+add_library(supple_category src/category/category_layout.cpp src/category/bone_lengths.cpp)
 target_link_libraries(supple_category PUBLIC supple_core)
 
 add_library(supple_synth

@@ -1,6 +1,8 @@
 #include "skeleton/joint_map_skeleton.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -48,7 +50,92 @@ void mirror_more_confident(const PairSides& s, int j, int m, std::vector<ParsedJ
   parsed[m].position = to_spherical(x_is_j ? image : x);
 }
 
+/// One branch's choice: its joints and the score they reached.
+struct ChainChoice {
+  double score = 0;
+  std::vector<ParsedJoint> joints;
+};
+
+/// The best chain of candidates for branch `b` (choose_mirror_chains), none within
+/// kMirrorSeparation of `taken`.
+ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
+                       const std::vector<std::vector<ParsedJoint>>& candidates, const std::vector<ParsedJoint>& parsed,
+                       const std::vector<Vec3>& taken) {
+  constexpr double kFloor = 1e-3;  // the least confidence a log is taken of
+  struct State {
+    ParsedJoint joint;
+    Vec3 x;
+    double score;
+    int from;
+  };
+  std::vector<std::vector<State>> levels;
+  std::vector<State> prev = {{ParsedJoint{}, position(parsed, b.junction), 0.0, -1}};
+  for (int j : b.joints) {
+    std::vector<std::pair<ParsedJoint, double>> options;  // a candidate and the confidence it scores
+    for (const ParsedJoint& c : candidates[j]) {
+      const Vec3 x = to_cartesian(c.position);
+      if (std::all_of(taken.begin(), taken.end(), [&](const Vec3& y) { return (x - y).norm() >= kMirrorSeparation; }))
+        options.push_back({c, c.confidence});
+    }
+    if (options.empty()) options.push_back({parsed[j], kFloor});
+    const double spread = std::max(priors[j].spread, kFloor);
+    std::vector<State> level;
+    for (const auto& [joint, confidence] : options) {
+      State s{joint, to_cartesian(joint.position), -std::numeric_limits<double>::infinity(), -1};
+      const double own = std::log(std::max(confidence, kFloor));
+      for (int i = 0; i < int(prev.size()); ++i) {
+        const double z = ((s.x - prev[i].x).norm() - priors[j].median) / spread;
+        const double v = prev[i].score + own - kBonePriorWeight * z * z;
+        if (v > s.score) s.score = v, s.from = i;
+      }
+      level.push_back(s);
+    }
+    levels.push_back(level);
+    prev = std::move(level);
+  }
+  int at = int(std::max_element(prev.begin(), prev.end(), [](const State& a, const State& c) { return a.score < c.score; }) -
+               prev.begin());
+  ChainChoice out;
+  out.score = prev[at].score;
+  out.joints.resize(b.joints.size());
+  for (int k = int(levels.size()) - 1; k >= 0; --k) {
+    out.joints[k] = levels[k][at].joint;
+    at = levels[k][at].from;
+  }
+  return out;
+}
+
 }  // namespace
+
+void choose_mirror_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
+                          const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed) {
+  if (priors.empty()) return;
+  SUPPLE_CHECK(int(priors.size()) == layout.num_joints(), "choose_mirror_chains: one bone length per joint");
+  const std::vector<int> mirror = mirror_joints(layout);
+  for (int a = 0; a < layout.num_branches(); ++a)
+    for (int b = a + 1; b < layout.num_branches(); ++b) {
+      const Branch &first = layout.branches[a], &second = layout.branches[b];
+      if (mirror[first.joints[0]] != second.joints[0] || first.joints.size() != second.joints.size()) continue;
+      double best = -std::numeric_limits<double>::infinity();
+      std::vector<ParsedJoint> chosen_first, chosen_second;
+      for (bool first_leads : {true, false}) {
+        const Branch &lead = first_leads ? first : second, &follow = first_leads ? second : first;
+        const ChainChoice l = best_chain(lead, priors, candidates, parsed, {});
+        std::vector<Vec3> taken;
+        for (const ParsedJoint& p : l.joints) taken.push_back(to_cartesian(p.position));
+        const ChainChoice f = best_chain(follow, priors, candidates, parsed, taken);
+        if (l.score + f.score > best) {
+          best = l.score + f.score;
+          chosen_first = first_leads ? l.joints : f.joints;
+          chosen_second = first_leads ? f.joints : l.joints;
+        }
+      }
+      for (std::size_t k = 0; k < first.joints.size(); ++k) {
+        parsed[first.joints[k]] = chosen_first[k];
+        parsed[second.joints[k]] = chosen_second[k];
+      }
+    }
+}
 
 void follow_chains(const CategoryLayout& layout, const std::vector<std::vector<ParsedJoint>>& candidates,
                    std::vector<ParsedJoint>& parsed) {
@@ -127,6 +214,7 @@ Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& 
   }
   follow_chains(layout, candidates, parsed);
   separate_like_joints(layout, candidates, parsed);
+  choose_mirror_chains(layout, bone_lengths(layout.category), candidates, parsed);
   separate_mirror_pairs(maps, layout, parsed, frame);
   Skeleton sk;
   sk.category = category_name(layout.category);

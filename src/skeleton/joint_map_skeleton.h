@@ -4,6 +4,7 @@
 // supplies names and parents. Canonical frame, [3 J, Hb, Wb] maps.
 #include <vector>
 
+#include "category/bone_lengths.h"
 #include "category/category_layout.h"
 #include "core/image_stack.h"
 #include "core/skeleton.h"
@@ -58,9 +59,27 @@ void separate_like_joints(const CategoryLayout& layout, const std::vector<std::v
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
                            HeatmapFrame frame = HeatmapFrame::spherical);
 
+/// Weight of the bone-length prior against the candidates' log confidences in
+/// choose_mirror_chains. Chosen on 120 generated bodies of the validation seed, one pass, by
+/// replaying the choice on the maps' candidates: CDJ 3.87 without it, 3.32 / 3.25 / 3.27 at
+/// 0.01 / 0.02 / 0.04 (limbs from the hips and collars), 3.21 at 0.02 (whole branches, as here).
+constexpr double kBonePriorWeight = 0.02;
+
+/// A left branch and its mirror image (legs, arms, ears) choose their joints together from their
+/// maps' candidates: per branch, the chain of candidates (one per joint) that maximizes the sum
+/// of log confidences minus kBonePriorWeight times the squared z-scores of its bone lengths
+/// against `priors` (category/bone_lengths.h; the first bone from the junction's parse), found by
+/// dynamic programming; the second branch may not take a candidate within kMirrorSeparation of
+/// the first's, and of the two orders the better total wins. A joint without an admissible
+/// candidate keeps its parse. No-op when `priors` is empty.
+void choose_mirror_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
+                          const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed);
+
 /// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs
 /// separated (separate_mirror_pairs); confidence =
-/// the parsed peak value (clamped to [0, 1]). `trace` (optional) receives per-branch maps (the
+/// the parsed peak value (clamped to [0, 1]). Order: parse, follow_chains,
+/// separate_like_joints, choose_mirror_chains (with the category's bone_lengths),
+/// separate_mirror_pairs. `trace` (optional) receives per-branch maps (the
 /// pixel-wise maximum of the root's and the branch joints' maps), the layout's joint counts and
 /// each joint's branch. `frame`: the maps' (joint_heatmap.h). Throws InvalidArgument unless maps
 /// has 3 J channels.

@@ -216,6 +216,64 @@ TEST(JointMapSkeleton, LikeJointsFartherThanTheSeparationStay) {
   EXPECT_LT((s.joints[pinky].pos - to_cartesian(joints[pinky])).norm(), 0.5 / 128);
 }
 
+/// A body whose every bone has its prior's median length (category/bone_lengths.h): the spine
+/// up +z, left hips and collars to +y, legs down -z, arms along +-y.
+std::vector<Vec3> body_at_prior_lengths(const CategoryLayout& layout, const std::vector<BoneLength>& prior) {
+  std::vector<Vec3> p(layout.num_joints(), Vec3(0.0, 0.0, 0.1));
+  for (int j : parents_first(layout)) {
+    if (j == layout.root) continue;
+    const std::string& n = layout.joint_names[j];
+    const double side = n.find("left") != std::string::npos ? 1 : n.find("right") != std::string::npos ? -1 : 0;
+    const bool leg = n.find("knee") != std::string::npos || n.find("ankle") != std::string::npos ||
+                     n.find("foot") != std::string::npos;
+    const Vec3 dir = side == 0 ? Vec3(0, 0, 1) : leg ? Vec3(0, 0, -1) : Vec3(0, side, 0);
+    p[j] = p[layout.parents[j]] + prior[j].median * dir;
+  }
+  return p;
+}
+
+/// Candidates: every joint its own position alone (confidence 1), as parsed.
+void exact_candidates(const std::vector<Vec3>& x, std::vector<std::vector<ParsedJoint>>& candidates,
+                      std::vector<ParsedJoint>& parsed) {
+  candidates.assign(x.size(), {});
+  parsed.assign(x.size(), {});
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    parsed[j] = {to_spherical(x[j]), 1.0};
+    candidates[j] = {parsed[j]};
+  }
+}
+
+TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
+  const CategoryLayout layout = category_layout(Category::body);
+  const std::vector<BoneLength> prior = bone_lengths(Category::body);
+  const std::vector<Vec3> x = body_at_prior_lengths(layout, prior);
+  std::vector<std::vector<ParsedJoint>> candidates;
+  std::vector<ParsedJoint> parsed;
+  exact_candidates(x, candidates, parsed);
+  std::vector<ParsedJoint> unchanged = parsed;
+  choose_mirror_chains(layout, prior, candidates, unchanged);
+  for (int j = 0; j < layout.num_joints(); ++j)
+    EXPECT_LT((to_cartesian(unchanged[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j];
+
+  // the left elbow's map is stronger at the wrist (a bone of twice the length, then none)
+  const int elbow = layout.joint("left_elbow"), wrist = layout.joint("left_wrist");
+  candidates[elbow] = {{to_spherical(x[wrist]), 0.6}, {to_spherical(x[elbow]), 0.5}};
+  parsed[elbow] = candidates[elbow][0];
+  // the right knee's map is stronger at the left knee, which the left leg keeps
+  const int lk = layout.joint("left_knee"), rk = layout.joint("right_knee");
+  candidates[rk] = {{to_spherical(x[lk]), 1.0}, {to_spherical(x[rk]), 0.5}};
+  parsed[rk] = candidates[rk][0];
+  choose_mirror_chains(layout, prior, candidates, parsed);
+  for (int j = 0; j < layout.num_joints(); ++j)
+    EXPECT_LT((to_cartesian(parsed[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j];
+  EXPECT_DOUBLE_EQ(parsed[elbow].confidence, 0.5);
+
+  // without priors (the hand's case) nothing changes
+  parsed[rk] = candidates[rk][0];
+  choose_mirror_chains(layout, {}, candidates, parsed);
+  EXPECT_LT((to_cartesian(parsed[rk].position) - x[lk]).norm(), 1e-12);
+}
+
 TEST(JointMapSkeleton, RejectsMapsOfTheWrongSize) {
   EXPECT_THROW(skeleton_from_joint_maps(ImageStack(9, 8, 8), category_layout(Category::hand)), InvalidArgument);
 }

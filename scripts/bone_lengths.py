@@ -1,0 +1,50 @@
+#!/usr/bin/env python3
+"""Bone-length priors of a category: per joint, the median and the standard deviation of the
+distance to its parent (a left joint pooled with its right image), in canonical units (the shape's bounding radius about its vertex mean
+is 1), over shapes that `supple generate` wrote (mesh .ply + skeleton .json pairs).
+Prints the C++ table of src/category/bone_lengths.cpp.
+Usage: python3 scripts/bone_lengths.py DIR"""
+import json, math, os, statistics, struct, sys
+
+
+def vertices(ply):
+    data = open(ply, "rb").read()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    header = data[:end].decode()
+    assert "binary_little_endian" in header, ply + ": expected the binary PLY supple writes"
+    count = int(next(l for l in header.split("\n") if l.startswith("element vertex")).split()[-1])
+    return [struct.unpack_from("<3f", data, end + 12 * i) for i in range(count)]
+
+
+def main(folder):
+    lengths = {}
+    names = None
+    for f in sorted(x for x in os.listdir(folder) if x.endswith(".json")):
+        joints = json.load(open(os.path.join(folder, f)))["joints"]
+        names = [j["name"] for j in joints]
+        v = vertices(os.path.join(folder, f[:-5] + ".ply"))
+        c = [sum(p[i] for p in v) / len(v) for i in range(3)]
+        radius = max(math.dist(p, c) for p in v)
+        for k, j in enumerate(joints):
+            if j["parent"] >= 0:
+                d = math.dist(j["pos"], joints[j["parent"]]["pos"]) / radius
+                lengths.setdefault(k, []).append(d)
+    # a left joint and its right image pool their bones (which side is which is the networks' guess)
+    def mirrored(name):
+        for a, b in (("left", "right"), ("right", "left")):
+            if a in name:
+                return name.replace(a, b, 1)
+        return name
+    rows = []
+    for k, name in enumerate(names):
+        if k in lengths:
+            pooled = lengths[k] + (lengths[names.index(mirrored(name))] if mirrored(name) != name else [])
+            rows.append(f"{{{statistics.median(pooled):.4f}, {statistics.pstdev(pooled):.4f}}},  // {name}")
+        else:
+            rows.append(f"{{0, 0}},  // {name} (root)")
+    print(f"// {len(os.listdir(folder)) // 2} shapes of {folder}")
+    print("\n".join(rows))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

@@ -1,0 +1,80 @@
+#include "category/bone_lengths.h"
+
+namespace supple {
+
+std::vector<BoneLength> bone_lengths(Category category) {
+  switch (category) {
+    case Category::body:
+      return {
+      {0, 0},  // pelvis (root)
+      {0.1124, 0.0192},  // left_hip
+      {0.1124, 0.0192},  // right_hip
+      {0.1077, 0.0164},  // spine1
+      {0.3696, 0.0971},  // left_knee
+      {0.3696, 0.0971},  // right_knee
+      {0.0890, 0.0146},  // spine2
+      {0.3359, 0.0803},  // left_ankle
+      {0.3359, 0.0803},  // right_ankle
+      {0.1414, 0.0235},  // spine3
+      {0.1393, 0.0242},  // left_foot
+      {0.1393, 0.0242},  // right_foot
+      {0.1513, 0.0267},  // neck
+      {0.1131, 0.0184},  // left_collar
+      {0.1131, 0.0184},  // right_collar
+      {0.1015, 0.0190},  // head
+      {0.1402, 0.0258},  // left_shoulder
+      {0.1402, 0.0258},  // right_shoulder
+      {0.1991, 0.0548},  // left_elbow
+      {0.1991, 0.0548},  // right_elbow
+      {0.2002, 0.0343},  // left_wrist
+      {0.2002, 0.0343},  // right_wrist
+      {0.0874, 0.0159},  // left_hand
+      {0.0874, 0.0159},  // right_hand
+      };
+    case Category::quadruped:
+      return {
+      {0, 0},  // pelvis (root)
+      {0.1517, 0.0190},  // spine1
+      {0.1516, 0.0190},  // spine2
+      {0.1516, 0.0190},  // spine3
+      {0.1516, 0.0190},  // spine4
+      {0.1516, 0.0190},  // spine5
+      {0.1517, 0.0190},  // spine6
+      {0.1426, 0.0445},  // neck1
+      {0.1426, 0.0445},  // neck2
+      {0.0820, 0.0120},  // head
+      {0.1386, 0.0312},  // front_left_upper
+      {0.2644, 0.0615},  // front_left_lower
+      {0.2779, 0.0646},  // front_left_ankle
+      {0.1272, 0.0359},  // front_left_paw
+      {0.1386, 0.0312},  // front_right_upper
+      {0.2644, 0.0615},  // front_right_lower
+      {0.2779, 0.0646},  // front_right_ankle
+      {0.1272, 0.0359},  // front_right_paw
+      {0.1364, 0.0313},  // hind_left_upper
+      {0.2723, 0.0633},  // hind_left_lower
+      {0.2894, 0.0673},  // hind_left_ankle
+      {0.1257, 0.0355},  // hind_left_paw
+      {0.1364, 0.0313},  // hind_right_upper
+      {0.2723, 0.0633},  // hind_right_lower
+      {0.2894, 0.0673},  // hind_right_ankle
+      {0.1257, 0.0355},  // hind_right_paw
+      {0.0285, 0.0038},  // tail1
+      {0.1022, 0.0556},  // tail2
+      {0.1022, 0.0556},  // tail3
+      {0.1022, 0.0556},  // tail4
+      {0.1022, 0.0556},  // tail5
+      {0.1022, 0.0556},  // tail6
+      {0.0894, 0.0240},  // left_ear1
+      {0.0313, 0.0092},  // left_ear2
+      {0.0208, 0.0061},  // left_ear3
+      {0.0894, 0.0240},  // right_ear1
+      {0.0313, 0.0092},  // right_ear2
+      {0.0208, 0.0061},  // right_ear3
+      };
+    case Category::hand: break;
+  }
+  return {};
+}
+
+}  // namespace supple
