@@ -72,7 +72,30 @@ std::vector<BoneLength> bone_lengths(Category category) {
       {0.0313, 0.0092},  // right_ear2
       {0.0208, 0.0061},  // right_ear3
       };
-    case Category::hand: break;
+    case Category::hand:
+      return {
+      {0, 0},  // wrist (root)
+      {0.3513, 0.0676},  // thumb1
+      {0.2159, 0.0463},  // thumb2
+      {0.2899, 0.0627},  // thumb3
+      {0.1848, 0.0383},  // thumb4
+      {0.8172, 0.1646},  // index1
+      {0.2009, 0.0443},  // index2
+      {0.1852, 0.0385},  // index3
+      {0.1893, 0.0431},  // index4
+      {0.7985, 0.1600},  // middle1
+      {0.2556, 0.0554},  // middle2
+      {0.2084, 0.0427},  // middle3
+      {0.2005, 0.0415},  // middle4
+      {0.7538, 0.1538},  // ring1
+      {0.2304, 0.0472},  // ring2
+      {0.1941, 0.0419},  // ring3
+      {0.2025, 0.0421},  // ring4
+      {0.7354, 0.1435},  // pinky1
+      {0.1777, 0.0350},  // pinky2
+      {0.1150, 0.0241},  // pinky3
+      {0.1472, 0.0318},  // pinky4
+      };
   }
   return {};
 }

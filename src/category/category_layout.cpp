@@ -116,19 +116,6 @@ std::vector<int> mirror_joints(const CategoryLayout& layout) {
   return mirror;
 }
 
-std::vector<std::vector<int>> like_joint_groups(const CategoryLayout& layout) {
-  std::vector<std::vector<int>> groups;
-  for (const std::vector<int>& alike : layout.alike_branches) {
-    if (alike.empty()) continue;
-    for (std::size_t k = 0; k < layout.branches[alike[0]].joints.size(); ++k) {
-      std::vector<int> group;
-      for (int b : alike) group.push_back(layout.branches[b].joints[k]);
-      groups.push_back(group);
-    }
-  }
-  return groups;
-}
-
 int CategoryLayout::joint(const std::string& name) const {
   const auto it = std::find(joint_names.begin(), joint_names.end(), name);
   if (it == joint_names.end()) throw InvalidArgument("no joint named '" + name + "' in the layout");

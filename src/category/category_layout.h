@@ -47,10 +47,6 @@ std::string mirrored_name(std::string name);
 /// right, so training may compare against the mirrored labelling too.
 std::vector<int> mirror_joints(const CategoryLayout& layout);
 
-/// Joints alike by place: the k-th joints of each group of alike_branches, one group per k, in
-/// the group's branch order (the hand: thumb1 .. pinky1, ..., thumb4 .. pinky4).
-std::vector<std::vector<int>> like_joint_groups(const CategoryLayout& layout);
-
 /// Every joint of the layout, each parent before its children (breadth-first from the root).
 std::vector<int> parents_first(const CategoryLayout& layout);
 

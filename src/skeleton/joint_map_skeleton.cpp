@@ -56,11 +56,11 @@ struct ChainChoice {
   std::vector<ParsedJoint> joints;
 };
 
-/// The best chain of candidates for branch `b` (choose_mirror_chains), none within
-/// kMirrorSeparation of `taken`.
+/// The best chain of candidates for branch `b` (choose_chains), none within `separation` of
+/// `taken`.
 ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
                        const std::vector<std::vector<ParsedJoint>>& candidates, const std::vector<ParsedJoint>& parsed,
-                       const std::vector<Vec3>& taken) {
+                       const std::vector<Vec3>& taken, double separation) {
   constexpr double kFloor = 1e-3;  // the least confidence a log is taken of
   struct State {
     ParsedJoint joint;
@@ -74,7 +74,7 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
     std::vector<std::pair<ParsedJoint, double>> options;  // a candidate and the confidence it scores
     for (const ParsedJoint& c : candidates[j]) {
       const Vec3 x = to_cartesian(c.position);
-      if (std::all_of(taken.begin(), taken.end(), [&](const Vec3& y) { return (x - y).norm() >= kMirrorSeparation; }))
+      if (std::all_of(taken.begin(), taken.end(), [&](const Vec3& y) { return (x - y).norm() >= separation; }))
         options.push_back({c, c.confidence});
     }
     if (options.empty()) options.push_back({parsed[j], kFloor});
@@ -107,34 +107,39 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
 
 }  // namespace
 
-void choose_mirror_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
-                          const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed) {
+void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
+                   const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed) {
   if (priors.empty()) return;
-  SUPPLE_CHECK(int(priors.size()) == layout.num_joints(), "choose_mirror_chains: one bone length per joint");
+  SUPPLE_CHECK(int(priors.size()) == layout.num_joints(), "choose_chains: one bone length per joint");
+  // the groups: each mirror pair of branches, and the layout's alike branches
+  std::vector<std::pair<std::vector<int>, double>> groups;
   const std::vector<int> mirror = mirror_joints(layout);
   for (int a = 0; a < layout.num_branches(); ++a)
-    for (int b = a + 1; b < layout.num_branches(); ++b) {
-      const Branch &first = layout.branches[a], &second = layout.branches[b];
-      if (mirror[first.joints[0]] != second.joints[0] || first.joints.size() != second.joints.size()) continue;
-      double best = -std::numeric_limits<double>::infinity();
-      std::vector<ParsedJoint> chosen_first, chosen_second;
-      for (bool first_leads : {true, false}) {
-        const Branch &lead = first_leads ? first : second, &follow = first_leads ? second : first;
-        const ChainChoice l = best_chain(lead, priors, candidates, parsed, {});
-        std::vector<Vec3> taken;
-        for (const ParsedJoint& p : l.joints) taken.push_back(to_cartesian(p.position));
-        const ChainChoice f = best_chain(follow, priors, candidates, parsed, taken);
-        if (l.score + f.score > best) {
-          best = l.score + f.score;
-          chosen_first = first_leads ? l.joints : f.joints;
-          chosen_second = first_leads ? f.joints : l.joints;
-        }
+    for (int b = a + 1; b < layout.num_branches(); ++b)
+      if (mirror[layout.branches[a].joints[0]] == layout.branches[b].joints[0] &&
+          layout.branches[a].joints.size() == layout.branches[b].joints.size())
+        groups.push_back({{a, b}, kMirrorSeparation});
+  for (const std::vector<int>& alike : layout.alike_branches) groups.push_back({alike, kLikeSeparation});
+  for (auto& [group, separation] : groups) {
+    std::vector<int> order = group;
+    std::sort(order.begin(), order.end());
+    double best = -std::numeric_limits<double>::infinity();
+    std::vector<std::vector<ParsedJoint>> chosen(layout.num_branches());
+    do {
+      std::vector<Vec3> taken;
+      std::vector<std::vector<ParsedJoint>> picks(layout.num_branches());
+      double total = 0;
+      for (int b : order) {
+        const ChainChoice c = best_chain(layout.branches[b], priors, candidates, parsed, taken, separation);
+        total += c.score;
+        for (const ParsedJoint& p : c.joints) taken.push_back(to_cartesian(p.position));
+        picks[b] = c.joints;
       }
-      for (std::size_t k = 0; k < first.joints.size(); ++k) {
-        parsed[first.joints[k]] = chosen_first[k];
-        parsed[second.joints[k]] = chosen_second[k];
-      }
-    }
+      if (total > best) best = total, chosen = std::move(picks);
+    } while (std::next_permutation(order.begin(), order.end()));
+    for (int b : group)
+      for (std::size_t k = 0; k < layout.branches[b].joints.size(); ++k) parsed[layout.branches[b].joints[k]] = chosen[b][k];
+  }
 }
 
 void follow_chains(const CategoryLayout& layout, const std::vector<std::vector<ParsedJoint>>& candidates,
@@ -151,26 +156,6 @@ void follow_chains(const CategoryLayout& layout, const std::vector<std::vector<P
       if (c.confidence >= kChainRival * parsed[j].confidence && d < best && d > kMirrorSeparation) best = d, nearest = c;
     }
     if (nearest) parsed[j] = *nearest;
-  }
-}
-
-void separate_like_joints(const CategoryLayout& layout, const std::vector<std::vector<ParsedJoint>>& candidates,
-                          std::vector<ParsedJoint>& parsed) {
-  for (std::vector<int> group : like_joint_groups(layout)) {
-    std::stable_sort(group.begin(), group.end(),
-                     [&](int a, int b) { return parsed[a].confidence > parsed[b].confidence; });
-    std::vector<Vec3> placed;
-    const auto apart = [&](const Vec3& x) {
-      return std::all_of(placed.begin(), placed.end(), [&](const Vec3& y) { return (x - y).norm() >= kLikeSeparation; });
-    };
-    for (int j : group) {
-      if (!apart(position(parsed, j))) {
-        const auto c = std::find_if(candidates[j].begin(), candidates[j].end(),  // strongest first
-                                    [&](const ParsedJoint& q) { return apart(to_cartesian(q.position)); });
-        if (c != candidates[j].end()) parsed[j] = *c;
-      }
-      placed.push_back(position(parsed, j));
-    }
   }
 }
 
@@ -213,8 +198,7 @@ Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& 
     candidates[j] = std::move(q.candidates);
   }
   follow_chains(layout, candidates, parsed);
-  separate_like_joints(layout, candidates, parsed);
-  choose_mirror_chains(layout, bone_lengths(layout.category), candidates, parsed);
+  choose_chains(layout, bone_lengths(layout.category), candidates, parsed);
   separate_mirror_pairs(maps, layout, parsed, frame);
   Skeleton sk;
   sk.category = category_name(layout.category);

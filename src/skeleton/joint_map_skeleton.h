@@ -31,19 +31,10 @@ constexpr double kChainCloser = 0.5;
 void follow_chains(const CategoryLayout& layout, const std::vector<std::vector<ParsedJoint>>& candidates,
                    std::vector<ParsedJoint>& parsed);
 
-/// Like joints closer than this (canonical units) are taken to be one blob parsed twice: the k-th
-/// joints of two fingers lie farther apart in 99 % of generated hands (0.107 at the 1st
-/// percentile, 120 hands of the validation seed; the hand CDJ on them 4.79 -> 4.23 against 4.29
-/// at kMirrorSeparation).
+/// Like joints closer than this (canonical units) are taken to be one blob parsed twice
+/// (choose_chains): the k-th joints of two fingers lie farther apart in 99 % of generated hands
+/// (0.107 at the 1st percentile, 120 hands of the validation seed).
 constexpr double kLikeSeparation = 0.1;
-
-/// Like joints (category_layout.h, like_joint_groups: the fingers' k-th joints) look alike, so
-/// two of them may parse to one blob (every fingertip's map holds its neighbours' tips too). Most
-/// confident first, a joint parsed closer than kLikeSeparation to a member of its group already
-/// placed moves to its strongest candidate (`candidates[j]`, joint_candidates) at least that far
-/// from every placed member; without one it stays.
-void separate_like_joints(const CategoryLayout& layout, const std::vector<std::vector<ParsedJoint>>& candidates,
-                          std::vector<ParsedJoint>& parsed);
 
 /// Training compares each shape with its mirrored labelling too (a canonical frame cannot tell
 /// left from right), so a left and a right joint's maps may both hold both sides' blobs and
@@ -60,26 +51,26 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
                            HeatmapFrame frame = HeatmapFrame::spherical);
 
 /// Weight of the bone-length prior against the candidates' log confidences in
-/// choose_mirror_chains. Chosen on 120 generated bodies of the validation seed, one pass, by
+/// choose_chains. Chosen on 120 generated bodies of the validation seed, one pass, by
 /// replaying the choice on the maps' candidates: CDJ 3.87 without it, 3.32 / 3.25 / 3.27 at
 /// 0.01 / 0.02 / 0.04 (limbs from the hips and collars), 3.21 at 0.02 (whole branches, as here).
 constexpr double kBonePriorWeight = 0.02;
 
-/// A left branch and its mirror image (legs, arms, ears) choose their joints together from their
-/// maps' candidates: per branch, the chain of candidates (one per joint) that maximizes the sum
-/// of log confidences minus kBonePriorWeight times the squared z-scores of its bone lengths
-/// against `priors` (category/bone_lengths.h; the first bone from the junction's parse), found by
-/// dynamic programming; the second branch may not take a candidate within kMirrorSeparation of
-/// the first's, and of the two orders the better total wins. A joint without an admissible
-/// candidate keeps its parse. No-op when `priors` is empty.
-void choose_mirror_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
-                          const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed);
+/// Alike branches choose their joints together from their maps' candidates: each mirror pair
+/// (legs, arms, ears; kept kMirrorSeparation apart) and each group of the layout's
+/// alike_branches (the fingers; kLikeSeparation apart). A branch's chain of candidates (one per
+/// joint) maximizes the sum of log confidences minus kBonePriorWeight times the squared z-scores
+/// of its bone lengths against `priors` (category/bone_lengths.h; the first bone from the
+/// junction's parse), by dynamic programming; branches choose in turn, none taking a candidate
+/// that close to an earlier one's, and of every order the best total wins. A joint without an
+/// admissible candidate keeps its parse. No-op when `priors` is empty.
+void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
+                   const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed);
 
 /// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs
 /// separated (separate_mirror_pairs); confidence =
-/// the parsed peak value (clamped to [0, 1]). Order: parse, follow_chains,
-/// separate_like_joints, choose_mirror_chains (with the category's bone_lengths),
-/// separate_mirror_pairs. `trace` (optional) receives per-branch maps (the
+/// the parsed peak value (clamped to [0, 1]). Order: parse, follow_chains, choose_chains
+/// (with the category's bone_lengths), separate_mirror_pairs. `trace` (optional) receives per-branch maps (the
 /// pixel-wise maximum of the root's and the branch joints' maps), the layout's joint counts and
 /// each joint's branch. `frame`: the maps' (joint_heatmap.h). Throws InvalidArgument unless maps
 /// has 3 J channels.

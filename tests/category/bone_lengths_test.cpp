@@ -6,7 +6,7 @@ namespace supple {
 namespace {
 
 TEST(BoneLengths, OnePerJointPositiveAndEqualForMirrorImages) {
-  for (Category c : {Category::body, Category::quadruped}) {
+  for (Category c : {Category::body, Category::hand, Category::quadruped}) {
     const CategoryLayout layout = category_layout(c);
     const std::vector<BoneLength> b = bone_lengths(c);
     ASSERT_EQ(int(b.size()), layout.num_joints()) << category_name(c);
@@ -21,7 +21,6 @@ TEST(BoneLengths, OnePerJointPositiveAndEqualForMirrorImages) {
       EXPECT_EQ(b[j].spread, b[mirror[j]].spread) << layout.joint_names[j];
     }
   }
-  EXPECT_TRUE(bone_lengths(Category::hand).empty());
 }
 
 TEST(BoneLengths, ABodysLimbsAreLongerThanItsTrunkSegments) {

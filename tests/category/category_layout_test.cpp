@@ -76,18 +76,15 @@ TEST(CategoryLayout, MirrorJointsSwapLeftAndRight) {
   for (int j = 0; j < h.num_joints(); ++j) EXPECT_EQ(mh[j], j);  // a hand has no mirror joints
 }
 
-TEST(CategoryLayout, LikeJointGroupsAreTheFingersKthJoints) {
+TEST(CategoryLayout, TheFingersAreTheAlikeBranches) {
   const CategoryLayout h = category_layout(Category::hand);
-  const std::vector<std::vector<int>> groups = like_joint_groups(h);
-  ASSERT_EQ(groups.size(), 4u);
-  for (int k = 0; k < 4; ++k) {
-    std::vector<int> expected;
-    for (const char* f : {"thumb", "index", "middle", "ring", "pinky"}) expected.push_back(h.joint(f + std::to_string(k + 1)));
-    EXPECT_EQ(groups[k], expected) << "level " << k + 1;
-  }
-  // the body's and the quadruped's branches: mirror pairs, which mirror_joints covers, and unalike
-  EXPECT_TRUE(like_joint_groups(category_layout(Category::body)).empty());
-  EXPECT_TRUE(like_joint_groups(category_layout(Category::quadruped)).empty());
+  ASSERT_EQ(h.alike_branches.size(), 1u);
+  std::vector<std::string> names;
+  for (int b : h.alike_branches[0]) names.push_back(h.branches[b].name);
+  EXPECT_EQ(names, (std::vector<std::string>{"thumb", "index", "middle", "ring", "pinky"}));
+  // the body's and the quadruped's alike branches are mirror pairs, which mirror_joints covers
+  EXPECT_TRUE(category_layout(Category::body).alike_branches.empty());
+  EXPECT_TRUE(category_layout(Category::quadruped).alike_branches.empty());
 }
 
 TEST(CategoryLayout, ParentsFirstListsEveryJointOnceAfterItsParent) {

@@ -128,9 +128,6 @@ TEST(JointMapSkeleton, APairWithOneBlobGetsItsMirrorImage) {
   }
 }
 
-// A joint's map holding a stronger blob far away (a like joint elsewhere) and its own near its
-// parent: the joint takes the near blob when it is at least kChainRival as strong, and keeps
-// the strong one when the near blob is weaker than that or sits on the parent itself.
 /// An open hand: finger f's k-th joint at 0.1 + 0.06 k from a wrist near the origin, fingers
 /// 1.2 rad apart, so like joints lie at least 0.11 apart (beyond kLikeSeparation).
 std::vector<Spherical> open_hand(const CategoryLayout& layout) {
@@ -143,35 +140,38 @@ std::vector<Spherical> open_hand(const CategoryLayout& layout) {
   return s;
 }
 
+// A joint's map holding a stronger blob far away (a like joint elsewhere) and its own near its
+// parent: the joint takes the near blob when it is at least kChainRival as strong, and keeps
+// the strong one when the near blob is weaker than that or sits on the parent itself.
 TEST(JointMapSkeleton, AJointTakesTheBlobOfItsMapNearItsParent) {
   const CategoryLayout layout = category_layout(Category::hand);  // no mirror pairs
   const int tip = layout.joint("index4"), parent = layout.joint("index3");
   const std::vector<Spherical> hand = open_hand(layout);
-  const auto with_decoy = [&](ImageStack& maps, const Spherical& own, double own_value, const Spherical& decoy) {
-    ImageStack near = joint_heatmap({own}), far = joint_heatmap({decoy});
-    for (std::size_t i = 0; i < near.data.size(); ++i) near.data[i] = std::max(float(own_value) * near.data[i], far.data[i]);
-    std::copy(near.data.begin(), near.data.end(), maps.data.begin() + std::size_t(tip) * near.data.size());
-  };
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    // the open hand turned about z (like joints stay apart)
+    // the open hand turned about z
     Random rng(seed);
     const double turn = rng.uniform(0, 2 * M_PI);
     std::vector<Spherical> joints = hand;
     for (Spherical& j : joints) j.phi = std::fmod(j.phi + turn, 2 * M_PI);
-    ImageStack maps(3 * layout.num_joints(), 128, 128);
-    for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
     const Vec3 own = to_cartesian(joints[tip]), decoy = -2.0 * own;
-    with_decoy(maps, joints[tip], 0.8, to_spherical(decoy));
-    Skeleton s = skeleton_from_joint_maps(maps, layout);
-    EXPECT_LT((s.joints[tip].pos - own).norm(), 0.5 / 128) << "seed " << seed;
+    // the tip parsed at the decoy; its candidates: the decoy and a blob at `near` of `value`
+    const auto follow = [&](const Vec3& near, double value) {
+      std::vector<ParsedJoint> parsed;
+      std::vector<std::vector<ParsedJoint>> candidates;
+      for (const Spherical& j : joints) parsed.push_back({j, 1.0}), candidates.push_back({parsed.back()});
+      parsed[tip] = {to_spherical(decoy), 1.0};
+      candidates[tip] = {parsed[tip], {to_spherical(near), value}};
+      follow_chains(layout, candidates, parsed);
+      return parsed;
+    };
+    std::vector<ParsedJoint> p = follow(own, 0.8);
+    EXPECT_LT((to_cartesian(p[tip].position) - own).norm(), 1e-12) << "seed " << seed;
     for (int j = 0; j < layout.num_joints(); ++j)
-      EXPECT_LT((s.joints[j].pos - to_cartesian(joints[j])).norm(), 0.5 / 128) << layout.joint_names[j];
-    with_decoy(maps, joints[tip], 0.3, to_spherical(decoy));  // too weak: the strong blob stays
-    s = skeleton_from_joint_maps(maps, layout);
-    EXPECT_LT((s.joints[tip].pos - decoy).norm(), 0.5 / 128) << "seed " << seed;
-    with_decoy(maps, joints[parent], 0.8, to_spherical(decoy));  // on the parent: not a bone
-    s = skeleton_from_joint_maps(maps, layout);
-    EXPECT_LT((s.joints[tip].pos - decoy).norm(), 0.5 / 128) << "seed " << seed;
+      if (j != tip) EXPECT_LT((to_cartesian(p[j].position) - to_cartesian(joints[j])).norm(), 1e-12) << layout.joint_names[j];
+    p = follow(own, 0.3);  // too weak: the strong blob stays
+    EXPECT_LT((to_cartesian(p[tip].position) - decoy).norm(), 1e-12) << "seed " << seed;
+    p = follow(to_cartesian(joints[parent]), 0.8);  // on the parent: not a bone
+    EXPECT_LT((to_cartesian(p[tip].position) - decoy).norm(), 1e-12) << "seed " << seed;
   }
 }
 
@@ -251,7 +251,7 @@ TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
   std::vector<ParsedJoint> parsed;
   exact_candidates(x, candidates, parsed);
   std::vector<ParsedJoint> unchanged = parsed;
-  choose_mirror_chains(layout, prior, candidates, unchanged);
+  choose_chains(layout, prior, candidates, unchanged);
   for (int j = 0; j < layout.num_joints(); ++j)
     EXPECT_LT((to_cartesian(unchanged[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j];
 
@@ -263,15 +263,37 @@ TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
   const int lk = layout.joint("left_knee"), rk = layout.joint("right_knee");
   candidates[rk] = {{to_spherical(x[lk]), 1.0}, {to_spherical(x[rk]), 0.5}};
   parsed[rk] = candidates[rk][0];
-  choose_mirror_chains(layout, prior, candidates, parsed);
+  choose_chains(layout, prior, candidates, parsed);
   for (int j = 0; j < layout.num_joints(); ++j)
     EXPECT_LT((to_cartesian(parsed[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j];
   EXPECT_DOUBLE_EQ(parsed[elbow].confidence, 0.5);
 
   // without priors (the hand's case) nothing changes
   parsed[rk] = candidates[rk][0];
-  choose_mirror_chains(layout, {}, candidates, parsed);
+  choose_chains(layout, {}, candidates, parsed);
   EXPECT_LT((to_cartesian(parsed[rk].position) - x[lk]).norm(), 1e-12);
+}
+
+TEST(JointMapSkeleton, FingersChooseApartFromEachOther) {
+  const CategoryLayout layout = category_layout(Category::hand);
+  const std::vector<BoneLength> prior = bone_lengths(Category::hand);
+  // fingers fanned 0.5 rad apart in the plane z = 0.1, every bone at its prior's median
+  std::vector<Vec3> x(layout.num_joints(), Vec3(0.0, 0.0, 0.1));
+  for (int f = 0; f < layout.num_branches(); ++f) {
+    const double a = 0.5 * (f - 2);
+    int parent = layout.root;
+    for (int j : layout.branches[f].joints) x[j] = x[parent] + prior[j].median * Vec3(std::cos(a), std::sin(a), 0), parent = j;
+  }
+  std::vector<std::vector<ParsedJoint>> candidates;
+  std::vector<ParsedJoint> parsed;
+  exact_candidates(x, candidates, parsed);
+  // the ring tip's map is stronger at the little fingertip, which the little finger needs
+  const int ring = layout.joint("ring4"), pinky = layout.joint("pinky4");
+  candidates[ring] = {{to_spherical(x[pinky]), 1.0}, {to_spherical(x[ring]), 0.5}};
+  parsed[ring] = candidates[ring][0];
+  choose_chains(layout, prior, candidates, parsed);
+  for (int j = 0; j < layout.num_joints(); ++j)
+    EXPECT_LT((to_cartesian(parsed[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j];
 }
 
 TEST(JointMapSkeleton, RejectsMapsOfTheWrongSize) {
