@@ -111,7 +111,9 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
                    const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed) {
   if (priors.empty()) return;
   SUPPLE_CHECK(int(priors.size()) == layout.num_joints(), "choose_chains: one bone length per joint");
-  // the groups: each mirror pair of branches, and the layout's alike branches
+  // the groups: each mirror pair of branches, the layout's alike branches, every other branch
+  // alone; in layout order (by their first branch), so junctions are chosen before the chains
+  // that hang from them
   std::vector<std::pair<std::vector<int>, double>> groups;
   const std::vector<int> mirror = mirror_joints(layout);
   for (int a = 0; a < layout.num_branches(); ++a)
@@ -120,6 +122,13 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
           layout.branches[a].joints.size() == layout.branches[b].joints.size())
         groups.push_back({{a, b}, kMirrorSeparation});
   for (const std::vector<int>& alike : layout.alike_branches) groups.push_back({alike, kLikeSeparation});
+  std::vector<bool> grouped(layout.num_branches(), false);
+  for (const auto& g : groups)
+    for (int b : g.first) grouped[b] = true;
+  for (int b = 0; b < layout.num_branches(); ++b)
+    if (!grouped[b]) groups.push_back({{b}, kMirrorSeparation});
+  const auto first = [](const std::vector<int>& g) { return *std::min_element(g.begin(), g.end()); };
+  std::sort(groups.begin(), groups.end(), [&](const auto& x, const auto& y) { return first(x.first) < first(y.first); });
   for (auto& [group, separation] : groups) {
     std::vector<int> order = group;
     std::sort(order.begin(), order.end());

@@ -50,15 +50,16 @@ constexpr double kLikeSeparation = 0.1;
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
                            HeatmapFrame frame = HeatmapFrame::spherical);
 
-/// Weight of the bone-length prior against the candidates' log confidences in
-/// choose_chains. Chosen on 120 generated bodies of the validation seed, one pass, by
-/// replaying the choice on the maps' candidates: CDJ 3.87 without it, 3.32 / 3.25 / 3.27 at
-/// 0.01 / 0.02 / 0.04 (limbs from the hips and collars), 3.21 at 0.02 (whole branches, as here).
-constexpr double kBonePriorWeight = 0.02;
+/// Weight of the bone-length prior against the candidates' log confidences in choose_chains.
+/// Chosen on 120 generated shapes per category of the validation seed (`supple eval`, mirror
+/// pass): CDJ body 2.84 / 2.77 / 2.72 / 2.82, hand 3.83 / 3.76 / 3.71 / 3.72 at 0.01 / 0.02 /
+/// 0.04 / 0.08; quadruped 2.40 / 2.35 / 2.37 at 0.02 / 0.04 / 0.08.
+constexpr double kBonePriorWeight = 0.04;
 
-/// Alike branches choose their joints together from their maps' candidates: each mirror pair
-/// (legs, arms, ears; kept kMirrorSeparation apart) and each group of the layout's
-/// alike_branches (the fingers; kLikeSeparation apart). A branch's chain of candidates (one per
+/// Every branch chooses its joints from its maps' candidates, alike branches together: each
+/// mirror pair (legs, arms, ears; kept kMirrorSeparation apart), each group of the layout's
+/// alike_branches (the fingers; kLikeSeparation apart), every other branch alone; groups in
+/// layout order, so a junction is chosen before the chains hanging from it. A branch's chain of candidates (one per
 /// joint) maximizes the sum of log confidences minus kBonePriorWeight times the squared z-scores
 /// of its bone lengths against `priors` (category/bone_lengths.h; the first bone from the
 /// junction's parse), by dynamic programming; branches choose in turn, none taking a candidate
