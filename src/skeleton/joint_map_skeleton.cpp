@@ -70,19 +70,24 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
   };
   std::vector<std::vector<State>> levels;
   std::vector<State> prev = {{ParsedJoint{}, position(parsed, b.junction), 0.0, -1}};
+  struct Option {
+    ParsedJoint joint;
+    Vec3 x;
+    double confidence;  // what it scores
+  };
   for (int j : b.joints) {
-    std::vector<std::pair<ParsedJoint, double>> options;  // a candidate and the confidence it scores
+    std::vector<Option> options;
     for (const ParsedJoint& c : candidates[j]) {
       const Vec3 x = to_cartesian(c.position);
       if (std::all_of(taken.begin(), taken.end(), [&](const Vec3& y) { return (x - y).norm() >= separation; }))
-        options.push_back({c, c.confidence});
+        options.push_back({c, x, c.confidence});
     }
-    if (options.empty()) options.push_back({parsed[j], kFloor});
+    if (options.empty()) options.push_back({parsed[j], position(parsed, j), kFloor});
     const double spread = std::max(priors[j].spread, kFloor);
     std::vector<State> level;
-    for (const auto& [joint, confidence] : options) {
-      State s{joint, to_cartesian(joint.position), -std::numeric_limits<double>::infinity(), -1};
-      const double own = std::log(std::max(confidence, kFloor));
+    for (const Option& o : options) {
+      State s{o.joint, o.x, -std::numeric_limits<double>::infinity(), -1};
+      const double own = std::log(std::max(o.confidence, kFloor));
       for (int i = 0; i < int(prev.size()); ++i) {
         const double z = ((s.x - prev[i].x).norm() - priors[j].median) / spread;
         const double v = prev[i].score + own - kBonePriorWeight * z * z;

@@ -243,6 +243,12 @@ void exact_candidates(const std::vector<Vec3>& x, std::vector<std::vector<Parsed
   }
 }
 
+/// Every parsed joint at its position in x.
+void expect_at(const CategoryLayout& layout, const std::vector<ParsedJoint>& parsed, const std::vector<Vec3>& x) {
+  for (int j = 0; j < layout.num_joints(); ++j)
+    EXPECT_LT((to_cartesian(parsed[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j];
+}
+
 TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
   const CategoryLayout layout = category_layout(Category::body);
   const std::vector<BoneLength> prior = bone_lengths(Category::body);
@@ -252,8 +258,7 @@ TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
   exact_candidates(x, candidates, parsed);
   std::vector<ParsedJoint> unchanged = parsed;
   choose_chains(layout, prior, candidates, unchanged);
-  for (int j = 0; j < layout.num_joints(); ++j)
-    EXPECT_LT((to_cartesian(unchanged[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j];
+  expect_at(layout, unchanged, x);
 
   // the left elbow's map is stronger at the wrist (a bone of twice the length, then none)
   const int elbow = layout.joint("left_elbow"), wrist = layout.joint("left_wrist");
@@ -264,8 +269,7 @@ TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
   candidates[rk] = {{to_spherical(x[lk]), 1.0}, {to_spherical(x[rk]), 0.5}};
   parsed[rk] = candidates[rk][0];
   choose_chains(layout, prior, candidates, parsed);
-  for (int j = 0; j < layout.num_joints(); ++j)
-    EXPECT_LT((to_cartesian(parsed[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j];
+  expect_at(layout, parsed, x);
   EXPECT_DOUBLE_EQ(parsed[elbow].confidence, 0.5);
 
   // without priors (the hand's case) nothing changes
@@ -292,8 +296,7 @@ TEST(JointMapSkeleton, FingersChooseApartFromEachOther) {
   candidates[ring] = {{to_spherical(x[pinky]), 1.0}, {to_spherical(x[ring]), 0.5}};
   parsed[ring] = candidates[ring][0];
   choose_chains(layout, prior, candidates, parsed);
-  for (int j = 0; j < layout.num_joints(); ++j)
-    EXPECT_LT((to_cartesian(parsed[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j];
+  expect_at(layout, parsed, x);
 }
 
 TEST(JointMapSkeleton, RejectsMapsOfTheWrongSize) {
