@@ -156,23 +156,6 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
   }
 }
 
-void follow_chains(const CategoryLayout& layout, const std::vector<std::vector<ParsedJoint>>& candidates,
-                   std::vector<ParsedJoint>& parsed) {
-  for (int j : parents_first(layout)) {
-    const int p = layout.parents[j];
-    if (p < 0) continue;
-    const Vec3 parent = position(parsed, p);
-    const double reach = kChainCloser * (position(parsed, j) - parent).norm();
-    std::optional<ParsedJoint> nearest;
-    double best = reach;
-    for (const ParsedJoint& c : candidates[j]) {
-      const double d = (to_cartesian(c.position) - parent).norm();
-      if (c.confidence >= kChainRival * parsed[j].confidence && d < best && d > kMirrorSeparation) best = d, nearest = c;
-    }
-    if (nearest) parsed[j] = *nearest;
-  }
-}
-
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
                            HeatmapFrame frame) {
   const std::vector<int> mirror = mirror_joints(layout);
@@ -211,7 +194,6 @@ Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& 
     parsed[j] = q.joint;
     candidates[j] = std::move(q.candidates);
   }
-  follow_chains(layout, candidates, parsed);
   choose_chains(layout, bone_lengths(layout.category), candidates, parsed);
   separate_mirror_pairs(maps, layout, parsed, frame);
   Skeleton sk;

@@ -20,17 +20,6 @@ constexpr double kMirrorSeparation = 0.05;
 /// A re-parse weaker than this fraction of the kept joint's confidence found no second blob.
 constexpr double kLoneBlob = 0.5;
 
-/// A joint's map may hold the blobs of like joints elsewhere (every paw looks alike). Parents
-/// first, a joint moves to another blob of its map (`candidates[j]`, joint_candidates merged
-/// at kMirrorSeparation), at least kChainRival as strong as its parse, that lies nearer its
-/// parent than kChainCloser times its parse does but farther than kMirrorSeparation (the
-/// nearest such one). The constants were chosen on 40
-/// generated shapes per category of the validation seed (quadruped CDJ 2.78 -> 2.64).
-constexpr double kChainRival = 0.7;
-constexpr double kChainCloser = 0.5;
-void follow_chains(const CategoryLayout& layout, const std::vector<std::vector<ParsedJoint>>& candidates,
-                   std::vector<ParsedJoint>& parsed);
-
 /// Like joints closer than this (canonical units) are taken to be one blob parsed twice
 /// (choose_chains): the k-th joints of two fingers lie farther apart in 99 % of generated hands
 /// (0.107 at the 1st percentile, 120 hands of the validation seed).
@@ -70,8 +59,8 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
 
 /// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs
 /// separated (separate_mirror_pairs); confidence =
-/// the parsed peak value (clamped to [0, 1]). Order: parse, follow_chains, choose_chains
-/// (with the category's bone_lengths), separate_mirror_pairs. `trace` (optional) receives per-branch maps (the
+/// the parsed peak value (clamped to [0, 1]). Order: parse, choose_chains (with the
+/// category's bone_lengths), separate_mirror_pairs. `trace` (optional) receives per-branch maps (the
 /// pixel-wise maximum of the root's and the branch joints' maps), the layout's joint counts and
 /// each joint's branch. `frame`: the maps' (joint_heatmap.h). Throws InvalidArgument unless maps
 /// has 3 J channels.

@@ -140,49 +140,13 @@ std::vector<Spherical> open_hand(const CategoryLayout& layout) {
   return s;
 }
 
-// A joint's map holding a stronger blob far away (a like joint elsewhere) and its own near its
-// parent: the joint takes the near blob when it is at least kChainRival as strong, and keeps
-// the strong one when the near blob is weaker than that or sits on the parent itself.
-TEST(JointMapSkeleton, AJointTakesTheBlobOfItsMapNearItsParent) {
-  const CategoryLayout layout = category_layout(Category::hand);  // no mirror pairs
-  const int tip = layout.joint("index4"), parent = layout.joint("index3");
-  const std::vector<Spherical> hand = open_hand(layout);
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    // the open hand turned about z
-    Random rng(seed);
-    const double turn = rng.uniform(0, 2 * M_PI);
-    std::vector<Spherical> joints = hand;
-    for (Spherical& j : joints) j.phi = std::fmod(j.phi + turn, 2 * M_PI);
-    const Vec3 own = to_cartesian(joints[tip]), decoy = -2.0 * own;
-    // the tip parsed at the decoy; its candidates: the decoy and a blob at `near` of `value`
-    const auto follow = [&](const Vec3& near, double value) {
-      std::vector<ParsedJoint> parsed;
-      std::vector<std::vector<ParsedJoint>> candidates;
-      for (const Spherical& j : joints) parsed.push_back({j, 1.0}), candidates.push_back({parsed.back()});
-      parsed[tip] = {to_spherical(decoy), 1.0};
-      candidates[tip] = {parsed[tip], {to_spherical(near), value}};
-      follow_chains(layout, candidates, parsed);
-      return parsed;
-    };
-    std::vector<ParsedJoint> p = follow(own, 0.8);
-    EXPECT_LT((to_cartesian(p[tip].position) - own).norm(), 1e-12) << "seed " << seed;
-    for (int j = 0; j < layout.num_joints(); ++j)
-      if (j != tip) EXPECT_LT((to_cartesian(p[j].position) - to_cartesian(joints[j])).norm(), 1e-12) << layout.joint_names[j];
-    p = follow(own, 0.3);  // too weak: the strong blob stays
-    EXPECT_LT((to_cartesian(p[tip].position) - decoy).norm(), 1e-12) << "seed " << seed;
-    p = follow(to_cartesian(joints[parent]), 0.8);  // on the parent: not a bone
-    EXPECT_LT((to_cartesian(p[tip].position) - decoy).norm(), 1e-12) << "seed " << seed;
-  }
-}
-
 TEST(JointMapSkeleton, LikeJointsParsedToOneBlobArePartedByTheirOwnBlobs) {
   const CategoryLayout layout = category_layout(Category::hand);
   const std::vector<Spherical> joints = open_hand(layout);
   const int ring = layout.joint("ring4"), pinky = layout.joint("pinky4");
   ImageStack maps(3 * layout.num_joints(), 128, 128);
   for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
-  // the ring tip's map: the little fingertip's blob, and its own weaker one (too weak for
-  // follow_chains, which needs kChainRival of the parse)
+  // the ring tip's map: the little fingertip's blob, and its own weaker one
   ImageStack own = joint_heatmap({joints[ring]}), other = joint_heatmap({joints[pinky]});
   for (std::size_t i = 0; i < own.data.size(); ++i) own.data[i] = std::max(0.4f * own.data[i], 0.9f * other.data[i]);
   std::copy(own.data.begin(), own.data.end(), maps.data.begin() + std::size_t(ring) * own.data.size());
