@@ -32,6 +32,7 @@ void assemble(ExtractResult& r, const ImageStack& full, const ImageStack* mirror
     r.canonical = average_with_mirror_pass(r.canonical, second);
   }
   keep_joints_under_outer_surface(r.canonical, outer);
+  uncross_mirror_pairs(r.canonical);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);
   r.embed_ms = ms_since(t1);

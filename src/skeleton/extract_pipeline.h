@@ -2,7 +2,8 @@
 // Mesh or point cloud -> skeleton in the input's own coordinates: canonicalize, convert to P_rsc
 // (Ha = Wa = 2 Hb), pool to the heatmap size, estimate the skeleton (by default twice: from the
 // shape and from its mirror image, averaged), keep its joints under the outer surface
-// (skeleton/joint_containment.h), map back. Times each stage.
+// (skeleton/joint_containment.h), uncross its mirror chains (skeleton/mirror_pass.h), map back.
+// Times each stage.
 #include <functional>
 #include <string>
 

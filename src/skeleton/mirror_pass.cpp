@@ -1,5 +1,9 @@
 #include "skeleton/mirror_pass.h"
 
+#include <algorithm>
+#include <unordered_map>
+#include <vector>
+
 #include "category/category_layout.h"
 #include "geometry/mirror_geometry.h"
 
@@ -32,6 +36,30 @@ Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second)
     }
   }
   return out;
+}
+
+void uncross_mirror_pairs(Skeleton& s) {
+  const std::size_t n = s.joints.size();
+  std::vector<int> depth(n, 0), order(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    order[j] = int(j);
+    // a parent index out of range or a cycle ends the walk (depth capped at n)
+    for (int p = s.joints[j].parent; p >= 0 && std::size_t(p) < n && depth[j] < int(n); p = s.joints[p].parent) ++depth[j];
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[a] < depth[b]; });
+  std::unordered_map<std::string, int> index;
+  for (std::size_t j = 0; j < n; ++j) index.emplace(s.joints[j].name, int(j));
+  for (int j : order) {
+    const auto it = index.find(mirrored_name(s.joints[j].name));
+    if (it == index.end() || it->second <= j) continue;
+    Joint &a = s.joints[j], &b = s.joints[it->second];
+    if (a.parent < 0 || b.parent < 0 || a.parent == b.parent || std::size_t(a.parent) >= n || std::size_t(b.parent) >= n)
+      continue;
+    if (crossed_matching_is_shorter(s.joints[a.parent].pos, s.joints[b.parent].pos, a.pos, b.pos)) {
+      std::swap(a.pos, b.pos);
+      std::swap(a.confidence, b.confidence);
+    }
+  }
 }
 
 }  // namespace supple

@@ -17,4 +17,11 @@ constexpr double kMirrorPassAgreement = 0.05;
 /// the two differ in joint count or names (a branch assembly may give other chain lengths).
 Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second);
 
+/// Parents first, every left/right pair (mirrored_name) with distinct parents whose joints lie
+/// nearer the other's parent (crossed_matching_is_shorter) swaps positions and confidences, so
+/// no two mirror chains cross (a left knee on the right foot's chain). Joint-wise averaging and
+/// each joint keeping its more confident estimate can mix the two passes' chains; the networks'
+/// maps can too. Names without a mirrored partner are left alone.
+void uncross_mirror_pairs(Skeleton& skeleton);
+
 }  // namespace supple

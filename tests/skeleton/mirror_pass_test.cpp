@@ -44,5 +44,59 @@ TEST(MirrorPass, KeepsTheFirstWhenTheSkeletonsDiffer) {
   EXPECT_EQ(average_with_mirror_pass(first, second).joints.size(), 3u);
 }
 
+/// Pelvis, hips, knees and ankles: the left leg at x = +1, the right at x = -1, y down the leg.
+Skeleton two_legs() {
+  Skeleton s;
+  s.joints = {{"pelvis", -1, Vec3(0, 0, 0), true, 0.9},     {"left_hip", 0, Vec3(1, 0, 0), true, 0.8},
+              {"right_hip", 0, Vec3(-1, 0, 0), true, 0.7},  {"left_knee", 1, Vec3(1, -1, 0), true, 0.6},
+              {"right_knee", 2, Vec3(-1, -1, 0), true, 0.5}, {"left_ankle", 3, Vec3(1, -2, 0), true, 0.4},
+              {"right_ankle", 4, Vec3(-1, -2, 0), true, 0.3}};
+  return s;
+}
+
+TEST(MirrorPass, UncrossingLeavesUncrossedChainsAlone) {
+  Skeleton s = two_legs();
+  uncross_mirror_pairs(s);
+  const Skeleton legs = two_legs();
+  for (std::size_t j = 0; j < s.joints.size(); ++j) {
+    EXPECT_EQ(s.joints[j].pos, legs.joints[j].pos) << s.joints[j].name;
+    EXPECT_EQ(s.joints[j].confidence, legs.joints[j].confidence) << s.joints[j].name;
+  }
+}
+
+// Knees on the wrong legs: they swap, and then the ankles, which hung from the crossed knees,
+// are checked against the mended knees (parents first).
+TEST(MirrorPass, CrossedChainsSwapParentsFirst) {
+  for (bool ankles_crossed_too : {false, true}) {
+    Skeleton s = two_legs();
+    std::swap(s.joints[3].pos, s.joints[4].pos);  // the knees
+    if (ankles_crossed_too) std::swap(s.joints[5].pos, s.joints[6].pos);
+    uncross_mirror_pairs(s);
+    for (const Joint& j : s.joints) {
+      if (j.name.rfind("left_", 0) == 0) {
+        EXPECT_GT(j.pos.x(), 0) << j.name << " ankles crossed " << ankles_crossed_too;
+      } else if (j.name.rfind("right_", 0) == 0) {
+        EXPECT_LT(j.pos.x(), 0) << j.name << " ankles crossed " << ankles_crossed_too;
+      }
+    }
+    EXPECT_DOUBLE_EQ(s.joints[3].confidence, 0.5);  // the confidence goes with the position
+    EXPECT_DOUBLE_EQ(s.joints[4].confidence, 0.6);
+  }
+}
+
+// Pairs sharing a parent (the hips) have no crossing to mend; nor do names without a partner.
+TEST(MirrorPass, UncrossingSkipsPairsOfOneParentAndUnpairedNames) {
+  Skeleton hips = three_joints(Vec3(-1, 0, 0), Vec3(1, 0, 0));  // the other way round, both on the pelvis
+  uncross_mirror_pairs(hips);
+  EXPECT_EQ(hips.joints[1].pos, Vec3(-1, 0, 0));
+  Skeleton s = two_legs();
+  s.joints[4].name = "joint_4";  // the right leg below the hip loses its names
+  s.joints[6].name = "joint_6";
+  std::swap(s.joints[3].pos, s.joints[4].pos);
+  const Skeleton before = s;
+  uncross_mirror_pairs(s);
+  for (std::size_t j = 0; j < s.joints.size(); ++j) EXPECT_EQ(s.joints[j].pos, before.joints[j].pos) << s.joints[j].name;
+}
+
 }  // namespace
 }  // namespace supple
