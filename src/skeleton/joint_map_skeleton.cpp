@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "geometry/mirror_geometry.h"
 #include "heatmap/joint_heatmap.h"
+#include "skeleton/mirror_pass.h"
 
 namespace supple {
 
@@ -172,14 +173,10 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
       lone[j] = true;
   }
   for (int j : parents_first(layout)) {
-    const int m = mirror[j], pj = layout.parents[j], pm = m >= 0 ? layout.parents[m] : -1;
-    if (m <= j || pj < 0 || pm < 0) continue;
-    if (lone[j]) {
-      if (const std::optional<PairSides> sides = pair_sides(layout, mirror, parsed, j, m))
-        mirror_more_confident(*sides, j, m, parsed);
-    } else if (pj != pm) {
-      if (crossed_matching_is_shorter(at(pj), at(pm), at(j), at(m))) std::swap(parsed[j], parsed[m]);
-    }
+    const int m = mirror[j];
+    if (m <= j || !lone[j] || layout.parents[j] < 0 || layout.parents[m] < 0) continue;
+    if (const std::optional<PairSides> sides = pair_sides(layout, mirror, parsed, j, m))
+      mirror_more_confident(*sides, j, m, parsed);
   }
 }
 
@@ -201,6 +198,7 @@ Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& 
   for (int j = 0; j < J; ++j)
     sk.joints.push_back({layout.joint_names[j], layout.parents[j], to_cartesian(parsed[j].position), true,
                          std::clamp(parsed[j].confidence, 0.0, 1.0)});
+  uncross_mirror_pairs(sk);
   if (trace) {
     const std::size_t plane = std::size_t(3) * maps.rows * maps.cols;
     trace->branch_maps = ImageStack(3 * B, maps.rows, maps.cols);

@@ -29,13 +29,11 @@ constexpr double kLikeSeparation = 0.1;
 /// left from right), so a left and a right joint's maps may both hold both sides' blobs and
 /// parse to the same one. For each mirror pair (layout's mirror_joints) parsed closer than
 /// kMirrorSeparation, the less confident joint is parsed again outside that blob
-/// (parse_joint_outside). Then, parents first, a pair swaps positions when that shortens the
-/// two bones to their parents (so a limb does not cross the body). A pair whose maps hold one
-/// blob only (no re-parse of at least kLoneBlob) gets the more confident joint and its mirror
-/// image through the plane halfway between the pair's parents, normal to their offset (for a
-/// pair sharing its parent, hips and collars: through the parent, normal to the offset of the
-/// pair's children), each on the side of its parent (child). `parsed`: one per joint; `frame`:
-/// the maps' (joint_heatmap.h).
+/// (parse_joint_outside). A pair whose maps hold one blob only (no re-parse of at least
+/// kLoneBlob) gets the more confident joint and its mirror image through the plane halfway
+/// between the pair's parents, normal to their offset (for a pair sharing its parent, hips and
+/// collars: through the parent, normal to the offset of the pair's children), each on the side
+/// of its parent (child). `parsed`: one per joint; `frame`: the maps' (joint_heatmap.h).
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
                            HeatmapFrame frame = HeatmapFrame::spherical);
 
@@ -60,7 +58,8 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
 /// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs
 /// separated (separate_mirror_pairs); confidence =
 /// the parsed peak value (clamped to [0, 1]). Order: parse, choose_chains (with the
-/// category's bone_lengths), separate_mirror_pairs. `trace` (optional) receives per-branch maps (the
+/// category's bone_lengths), separate_mirror_pairs, uncross_mirror_pairs (skeleton/mirror_pass.h:
+/// no limb crosses the body). `trace` (optional) receives per-branch maps (the
 /// pixel-wise maximum of the root's and the branch joints' maps), the layout's joint counts and
 /// each joint's branch. `frame`: the maps' (joint_heatmap.h). Throws InvalidArgument unless maps
 /// has 3 J channels.
