@@ -175,12 +175,16 @@ std::vector<std::string> CategoryLayout::branch_names() const {
   return names;
 }
 
-std::vector<int> parents_first(const CategoryLayout& layout) {
-  std::vector<int> order = {layout.root};
+std::vector<int> parents_first(const std::vector<int>& parents) {
+  std::vector<int> order;
+  for (int j = 0; j < int(parents.size()); ++j)
+    if (parents[j] < 0) order.push_back(j);
   for (std::size_t k = 0; k < order.size(); ++k)
-    for (int j = 0; j < layout.num_joints(); ++j)
-      if (layout.parents[j] == order[k]) order.push_back(j);
+    for (int j = 0; j < int(parents.size()); ++j)
+      if (parents[j] == order[k]) order.push_back(j);
   return order;
 }
+
+std::vector<int> parents_first(const CategoryLayout& layout) { return parents_first(layout.parents); }
 
 }  // namespace supple

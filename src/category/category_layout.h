@@ -50,6 +50,10 @@ std::vector<int> mirror_joints(const CategoryLayout& layout);
 /// Every joint of the layout, each parent before its children (breadth-first from the root).
 std::vector<int> parents_first(const CategoryLayout& layout);
 
+/// The same for any forest given by parent indices (-1: a root): breadth-first from the roots
+/// in index order. Joints with no root above them (a parent out of range, a cycle) are left out.
+std::vector<int> parents_first(const std::vector<int>& parents);
+
 /// The layout of a category (built once per call; cheap).
 CategoryLayout category_layout(Category category);
 

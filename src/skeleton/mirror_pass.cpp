@@ -1,7 +1,7 @@
 #include "skeleton/mirror_pass.h"
 
-#include <algorithm>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "category/category_layout.h"
@@ -40,16 +40,10 @@ Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second)
 
 void uncross_mirror_pairs(Skeleton& s) {
   const std::size_t n = s.joints.size();
-  std::vector<int> depth(n, 0), order(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    order[j] = int(j);
-    // a parent index out of range or a cycle ends the walk (depth capped at n)
-    for (int p = s.joints[j].parent; p >= 0 && std::size_t(p) < n && depth[j] < int(n); p = s.joints[p].parent) ++depth[j];
-  }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[a] < depth[b]; });
+  std::vector<int> parents;
   std::unordered_map<std::string, int> index;
-  for (std::size_t j = 0; j < n; ++j) index.emplace(s.joints[j].name, int(j));
-  for (int j : order) {
+  for (std::size_t j = 0; j < n; ++j) parents.push_back(s.joints[j].parent), index.emplace(s.joints[j].name, int(j));
+  for (int j : parents_first(parents)) {
     const auto it = index.find(mirrored_name(s.joints[j].name));
     if (it == index.end() || it->second <= j) continue;
     Joint &a = s.joints[j], &b = s.joints[it->second];

@@ -105,5 +105,15 @@ TEST(CategoryLayout, ParentsFirstListsEveryJointOnceAfterItsParent) {
   }
 }
 
+// Any forest by parent indices: two roots breadth-first in index order; a joint whose parent is
+// out of range and the members of a cycle have no root above them and are left out.
+TEST(CategoryLayout, ParentsFirstOfAForestSkipsJointsWithoutARoot) {
+  //                          0   1  2  3  4  5  6   7
+  const std::vector<int> parents = {-1, 0, 6, 0, 9, 7, 1, 5};
+  // 6 hangs from 1, 2 from 6; 4's parent is out of range; 5 and 7 form a cycle
+  EXPECT_EQ(parents_first(parents), (std::vector<int>{0, 1, 3, 6, 2}));
+  EXPECT_EQ(parents_first(std::vector<int>{1, -1, -1, 2}), (std::vector<int>{1, 2, 0, 3}));
+}
+
 }  // namespace
 }  // namespace supple
