@@ -91,6 +91,10 @@ void add_generate_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--stocky-share", args->shapes.stocky_share, "quadrupeds: share of stocky animals (short thick legs, thick torso, large head)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--varied-share", args->shapes.varied_share,
+                  "quadrupeds: share with proportions beyond the breeds (each up to 1.45 times larger or smaller); "
+                  "hands: share with fingers 0.9-1.3 times as long against the palm")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--augment", args->augment,
                   "surface augmentations, e.g. subdivide=1,decimate=0.01,normal_offset=0.002,delete_vertices=0.05,"
                   "holes=0.1,extra_components=3,partial_scan,rigid");

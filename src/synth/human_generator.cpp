@@ -331,7 +331,14 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
       rot[b] = (Eigen::AngleAxisd(k * abduct * kDeg, spread) * Eigen::AngleAxisd(k * curl * kDeg, axis)).toRotationMatrix();
     }
   }
-  const auto tr = model_.bone_transforms(joints, rot, bone_stretch(rng, {"finger", "metacarpal"}));
+  std::vector<double> stretch = bone_stretch(rng, {"finger", "metacarpal"});
+  // varied hands come from a stream of their own too
+  Random varied_rng(seed ^ 0x766172696564ull);
+  if (options_.varied_share > 0 && varied_rng.uniform() < options_.varied_share) {
+    const double hand_factor = varied_rng.uniform(kVariedFingerMin, kVariedFingerMax);
+    for (int f = 1; f <= 5; ++f) stretch[model_.bone("finger" + std::to_string(f) + "-1.L")] *= hand_factor * varied_rng.uniform(0.95, 1.05);
+  }
+  const auto tr = model_.bone_transforms(joints, rot, stretch);
   const std::vector<Vec3> posed = model_.skin(rest, tr);
 
   // the hand, and for 60 % of them the forearm up to 2-9 cm from the wrist (as scans and most

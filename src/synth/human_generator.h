@@ -41,7 +41,15 @@ struct HumanGeneratorOptions {
   /// 0 by default): 8-15 degrees per finger away from the middle one at the knuckles (the thumb
   /// twice that), where other open hands fan 0-7 degrees: the "five" of hand-tracking rigs.
   double splayed_share = 0;
+  /// Fraction of hands whose fingers' length against the palm goes beyond MakeHuman's: each
+  /// finger's proximal bone, and with it the bones it carries, stretched by one factor for the
+  /// hand, uniform in [kVariedFingerMin, kVariedFingerMax], times its own in [0.95, 1.05]
+  /// (drawn apart like the clothes; 0 by default).
+  double varied_share = 0;
 };
+
+/// The range of a varied hand's finger factor (HumanGeneratorOptions::varied_share).
+constexpr double kVariedFingerMin = 0.9, kVariedFingerMax = 1.3;
 
 class HumanGenerator {
  public:

@@ -67,6 +67,12 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
     br.neck *= stocky_rng.uniform(0.6, 0.9);
     br.muzzle *= stocky_rng.uniform(0.6, 1.0);
   }
+  Random varied_rng(seed ^ 0x766172696564ull);
+  const bool varied = varied_rng.uniform() < o.varied_share;
+  if (varied) {
+    double* field = &br.length;
+    for (int f = 0; f < 12; ++f) field[f] *= std::exp(varied_rng.uniform(-1, 1) * std::log(kVariedFactor));
+  }
   const CategoryLayout layout = category_layout(Category::quadruped);
   const int nj = layout.num_joints();
   const auto J = [&](const std::string& name) { return layout.joint(name); };
@@ -179,9 +185,12 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
 
   // --- surface: capsules along bones, ellipsoids for chest, belly, head, muzzle, ears
   std::vector<ImplicitPrimitive> prims;
+  // a varied animal's thinnest tubes (tail tip, ears) could fall below the marching cubes' cell
+  // and leave their joints outside: they keep at least this radius (plain animals stay as they were)
+  const double min_radius = varied ? 0.75 * L / o.cells_per_length : 0.0;
   auto tube = [&](const Vec3& a, const Vec3& b, double ra, double rb) {
     ImplicitPrimitive q;
-    q.a = a, q.b = b, q.ra = ra, q.rb = rb;
+    q.a = a, q.b = b, q.ra = std::max(ra, min_radius), q.rb = std::max(rb, min_radius);
     prims.push_back(q);
   };
   auto capsule = [&](int a, int b, double ra, double rb) { tube(posed[a], posed[b], ra, rb); };

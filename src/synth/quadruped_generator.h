@@ -25,7 +25,15 @@ struct QuadrupedGeneratorOptions {
   /// neck, muzzle 0.6-1 times. From a random stream of their own, like the bushy tails; 0 by
   /// default: the generated test sets hold none.
   double stocky_share = 0;
+  /// Fraction of animals whose proportions go beyond the six breeds' mixes: each of the breed's
+  /// twelve parameters (lengths, thicknesses, neck angle, ears, chest) times its own factor,
+  /// log-uniform in [1/kVariedFactor, kVariedFactor], after the bushy tail and the stocky build.
+  /// Own random stream, like the others; 0 by default.
+  double varied_share = 0;
 };
+
+/// The largest factor of a varied animal's proportions (QuadrupedGeneratorOptions::varied_share).
+constexpr double kVariedFactor = 1.45;
 
 GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOptions& options = {});
 

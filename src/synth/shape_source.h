@@ -19,6 +19,7 @@ struct ShapeSourceOptions {
   double splayed_share = HumanGeneratorOptions{}.splayed_share;    ///< hands: share splayed wide open
   double bushy_tail_share = QuadrupedGeneratorOptions{}.bushy_tail_share;  ///< quadrupeds: share of bushy tails
   double stocky_share = QuadrupedGeneratorOptions{}.stocky_share;          ///< quadrupeds: share of stocky animals
+  double varied_share = QuadrupedGeneratorOptions{}.varied_share;          ///< quadrupeds and hands: share beyond the usual proportions
 };
 
 class ShapeSource {
@@ -28,6 +29,7 @@ class ShapeSource {
     quadruped_.pose_strength = options.pose_strength;
     quadruped_.bushy_tail_share = options.bushy_tail_share;
     quadruped_.stocky_share = options.stocky_share;
+    quadruped_.varied_share = options.varied_share;
     if (category == Category::quadruped) return;
     if (!std::filesystem::exists(makehuman / "base.obj"))
       throw InputError(makehuman.string(), "MakeHuman data not found (set --makehuman DIR)");
@@ -39,6 +41,7 @@ class ShapeSource {
     o.clothed_share = options.clothed_share;
     o.hair_share = options.hair_share;
     o.splayed_share = options.splayed_share;
+    o.varied_share = options.varied_share;
     humans_ = std::make_unique<HumanGenerator>(*model_, o);
   }
   GeneratedShape operator()(std::uint64_t seed) const {

@@ -334,7 +334,8 @@ TrainSummary train(const TrainOptions& o) {
                          {"clothed_share", o.shapes.clothed_share}, {"hair_share", o.shapes.hair_share},
                          {"splayed_share", o.shapes.splayed_share},
                          {"bushy_tail_share", o.shapes.bushy_tail_share},
-                         {"stocky_share", o.shapes.stocky_share}, {"ema", o.ema}};
+                         {"stocky_share", o.shapes.stocky_share},
+                         {"varied_share", o.shapes.varied_share}, {"ema", o.ema}};
     if (!outputs.empty()) st["outputs"] = outputs;
     if (!init_from.empty()) st["init"] = init_from;
     std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";

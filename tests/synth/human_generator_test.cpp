@@ -273,6 +273,42 @@ TEST(HumanGenerator, SplayedHandsAreDrawnApartAndSpreadWide) {
   EXPECT_GE(wide, 2);
 }
 
+// Varied hands come from their own random stream: with varied_share 0.5 the other hands are
+// exactly the plain generator's; a varied hand's middle finger (knuckle to tip) against its palm
+// (wrist to knuckle) is the plain hand's times the hand's and the finger's factors, within
+// [0.95 kVariedFingerMin, 1.05 kVariedFingerMax] (the finger's bones bend, the stretch runs along
+// the proximal bone: a little less when curled), and its joints stay near the surface.
+TEST(HumanGenerator, VariedHandsAreDrawnApartWithLongerOrShorterFingers) {
+  REQUIRE_MAKEHUMAN();
+  HumanGeneratorOptions varied_options;
+  varied_options.varied_share = 0.5;
+  const HumanGenerator plain(model()), varied(model(), varied_options);
+  const auto finger_to_palm = [](const GeneratedShape& s) {
+    const auto& j = s.skeleton.joints;
+    return ((j[10].pos - j[9].pos).norm() + (j[11].pos - j[10].pos).norm() + (j[12].pos - j[11].pos).norm()) /
+           (j[9].pos - j[0].pos).norm();
+  };
+  int same = 0, changed = 0, longer = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const GeneratedShape a = plain.hand(seed), b = varied.hand(seed);
+    if (a.mesh.vertices == b.mesh.vertices) {
+      ++same;
+      continue;
+    }
+    ++changed;
+    const double ratio = finger_to_palm(b) / finger_to_palm(a);
+    EXPECT_GT(ratio, 0.94 * kVariedFingerMin) << seed;
+    EXPECT_LT(ratio, 1.06 * kVariedFingerMax) << seed;
+    longer += ratio > 1.05;
+    ASSERT_EQ(b.skeleton.joints.size(), 21u);
+    for (std::size_t j = 0; j < b.skeleton.joints.size(); ++j)  // as HandsHave21JointsNearTheSurface
+      EXPECT_LT(test::distance_to_mesh(b.mesh, b.skeleton.joints[j].pos), j > 0 && j % 4 == 0 ? 0.006 : 0.02) << j << " seed " << seed;
+  }
+  EXPECT_GE(same, 2);
+  EXPECT_GE(changed, 2);
+  EXPECT_GE(longer, 1);
+}
+
 // Most hand scans and assets include some forearm: 60 % of the generated hands keep it up to
 // 2-9 cm from the wrist (more than 2 cm of it away from the middle finger's knuckle in most).
 TEST(HumanGenerator, SomeHandsKeepPartOfTheForearm) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <initializer_list>
 
 #include "../test_geometry.h"
@@ -117,6 +118,38 @@ TEST(QuadrupedGenerator, StockyAnimalsAreDrawnApartShortLeggedAndThick) {
   }
   EXPECT_GE(same, 2);
   EXPECT_GE(stout, 2);
+}
+
+// Varied animals come from their own random stream: with varied_share 0.5 the others are exactly
+// the plain generator's; a varied animal keeps its pose but its legs' length relative to its
+// spine changes by a factor within [1 / kVariedFactor, kVariedFactor] (the leg and body length
+// factors; the spine's rise with the torso's radius is a few per mille), and every joint stays
+// inside.
+TEST(QuadrupedGenerator, VariedAnimalsAreDrawnApartWithinTheirFactors) {
+  const CategoryLayout l = category_layout(Category::quadruped);
+  QuadrupedGeneratorOptions varied;
+  varied.varied_share = 0.5;
+  const auto leg_to_spine = [&](const GeneratedShape& s) {
+    return chain_length(s, l, {"front_left_lower", "front_left_ankle"}) /
+           chain_length(s, l, {"spine1", "spine2", "spine3", "spine4", "spine5", "spine6"});
+  };
+  int same = 0, changed = 0, far = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const GeneratedShape a = generate_quadruped(seed), b = generate_quadruped(seed, varied);
+    if (a.mesh.vertices == b.mesh.vertices) {
+      ++same;
+      continue;
+    }
+    ++changed;
+    const double ratio = leg_to_spine(b) / leg_to_spine(a);
+    EXPECT_GT(ratio, 0.99 / kVariedFactor) << "seed " << seed;
+    EXPECT_LT(ratio, 1.01 * kVariedFactor) << "seed " << seed;
+    if (std::abs(std::log(ratio)) > 0.05) ++far;
+    for (const Joint& j : b.skeleton.joints) EXPECT_TRUE(test::inside_by_ray_parity(b.mesh, j.pos)) << j.name << " seed " << seed;
+  }
+  EXPECT_GE(same, 2);
+  EXPECT_GE(changed, 2);
+  EXPECT_GE(far, 1);
 }
 
 }  // namespace
