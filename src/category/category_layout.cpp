@@ -93,6 +93,7 @@ CategoryLayout quadruped_layout() {
   b.branch("tail", "pelvis", {"tail1", "tail2", "tail3", "tail4", "tail5", "tail6"})
       .branch("left_ear", "head", {"left_ear1", "left_ear2", "left_ear3"})
       .branch("right_ear", "head", {"right_ear1", "right_ear2", "right_ear3"});
+  b.layout.alike_branches = {{2, 3, 4, 5}};  // the four legs
   return b.layout;
 }
 

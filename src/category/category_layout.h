@@ -27,7 +27,8 @@ struct CategoryLayout {
   int root = 0;
   std::vector<Branch> branches;
   /// Branches that look alike beyond mirror pairs, by index into `branches` (the hand's five
-  /// fingers; none for the body and the quadruped); the branches of a group have equal lengths.
+  /// fingers, the quadruped's four legs; none for the body); the branches of a group have equal
+  /// lengths.
   std::vector<std::vector<int>> alike_branches;
 
   int num_joints() const { return int(joint_names.size()); }

@@ -122,13 +122,22 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
   // that hang from them
   std::vector<std::pair<std::vector<int>, double>> groups;
   const std::vector<int> mirror = mirror_joints(layout);
+  const auto mirrored = [&](int a, int b) {
+    return mirror[layout.branches[a].joints[0]] == layout.branches[b].joints[0] &&
+           layout.branches[a].joints.size() == layout.branches[b].joints.size();
+  };
+  std::vector<bool> grouped(layout.num_branches(), false);
+  for (const std::vector<int>& alike : layout.alike_branches) {
+    bool holds_pair = false;
+    for (int a : alike)
+      for (int b : alike) holds_pair = holds_pair || mirrored(a, b);
+    groups.push_back({alike, holds_pair ? kMirrorSeparation : kLikeSeparation});
+    for (int b : alike) grouped[b] = true;
+  }
+  // mirror pairs outside the alike groups (a pair among alike branches chooses with them)
   for (int a = 0; a < layout.num_branches(); ++a)
     for (int b = a + 1; b < layout.num_branches(); ++b)
-      if (mirror[layout.branches[a].joints[0]] == layout.branches[b].joints[0] &&
-          layout.branches[a].joints.size() == layout.branches[b].joints.size())
-        groups.push_back({{a, b}, kMirrorSeparation});
-  for (const std::vector<int>& alike : layout.alike_branches) groups.push_back({alike, kLikeSeparation});
-  std::vector<bool> grouped(layout.num_branches(), false);
+      if (!grouped[a] && !grouped[b] && mirrored(a, b)) groups.push_back({{a, b}, kMirrorSeparation});
   for (const auto& g : groups)
     for (int b : g.first) grouped[b] = true;
   for (int b = 0; b < layout.num_branches(); ++b)

@@ -44,9 +44,13 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
 constexpr double kBonePriorWeight = 0.04;
 
 /// Every branch chooses its joints from its maps' candidates, alike branches together: each
-/// mirror pair (legs, arms, ears; kept kMirrorSeparation apart), each group of the layout's
-/// alike_branches (the fingers; kLikeSeparation apart), every other branch alone; groups in
-/// layout order, so a junction is chosen before the chains hanging from it. A branch's chain of candidates (one per
+/// group of the layout's alike_branches (the fingers, kLikeSeparation apart; the quadruped's
+/// four legs, which hold mirror pairs, kMirrorSeparation apart: a front and a hind paw may stand
+/// close), each other mirror pair (the body's legs and arms, the ears; kMirrorSeparation apart),
+/// every other branch alone; groups in layout order, so a junction is chosen before the chains
+/// hanging from it. Chosen on 120 validation-seed animals (`supple eval`, mirror pass): the legs
+/// as one group, CDJ 2.348 -> 2.339 (2.375 kLikeSeparation apart); as proportions beyond the
+/// breeds (`--varied-share 1`) 3.091 -> 3.076. A branch's chain of candidates (one per
 /// joint) maximizes the sum of log confidences minus kBonePriorWeight times the squared z-scores
 /// of its bone lengths against `priors` (category/bone_lengths.h; the first bone from the
 /// junction's parse), by dynamic programming; branches choose in turn, none taking a candidate

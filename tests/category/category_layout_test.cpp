@@ -76,15 +76,19 @@ TEST(CategoryLayout, MirrorJointsSwapLeftAndRight) {
   for (int j = 0; j < h.num_joints(); ++j) EXPECT_EQ(mh[j], j);  // a hand has no mirror joints
 }
 
-TEST(CategoryLayout, TheFingersAreTheAlikeBranches) {
-  const CategoryLayout h = category_layout(Category::hand);
+TEST(CategoryLayout, TheFingersAndTheFourLegsAreTheAlikeBranches) {
+  const auto names = [](const CategoryLayout& l) {
+    std::vector<std::string> n;
+    for (int b : l.alike_branches.at(0)) n.push_back(l.branches[b].name);
+    return n;
+  };
+  const CategoryLayout h = category_layout(Category::hand), q = category_layout(Category::quadruped);
   ASSERT_EQ(h.alike_branches.size(), 1u);
-  std::vector<std::string> names;
-  for (int b : h.alike_branches[0]) names.push_back(h.branches[b].name);
-  EXPECT_EQ(names, (std::vector<std::string>{"thumb", "index", "middle", "ring", "pinky"}));
-  // the body's and the quadruped's alike branches are mirror pairs, which mirror_joints covers
+  EXPECT_EQ(names(h), (std::vector<std::string>{"thumb", "index", "middle", "ring", "pinky"}));
+  ASSERT_EQ(q.alike_branches.size(), 1u);
+  EXPECT_EQ(names(q), (std::vector<std::string>{"front_left_leg", "front_right_leg", "hind_left_leg", "hind_right_leg"}));
+  // the body's alike branches are mirror pairs, which mirror_joints covers
   EXPECT_TRUE(category_layout(Category::body).alike_branches.empty());
-  EXPECT_TRUE(category_layout(Category::quadruped).alike_branches.empty());
 }
 
 TEST(CategoryLayout, ParentsFirstListsEveryJointOnceAfterItsParent) {

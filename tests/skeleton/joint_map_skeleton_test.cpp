@@ -263,6 +263,37 @@ TEST(JointMapSkeleton, FingersChooseApartFromEachOther) {
   expect_at(layout, parsed, x);
 }
 
+TEST(JointMapSkeleton, FrontAndHindLegsChooseApartFromEachOther) {
+  const CategoryLayout layout = category_layout(Category::quadruped);
+  const std::vector<BoneLength> prior = bone_lengths(Category::quadruped);
+  // the spine and head along +x, the tail up +z; each leg's first bone down and to its side,
+  // the others down and toward the other leg of its side (the front legs back, the hind legs
+  // forward), so the front and hind paws stand about 0.2 apart; every bone at its prior's median
+  std::vector<Vec3> x(layout.num_joints(), Vec3(-0.45, 0.0, 0.2));
+  const auto leg = [](const std::string& n) { return n.rfind("front", 0) == 0 || n.rfind("hind", 0) == 0; };
+  for (int j : parents_first(layout)) {
+    if (j == layout.root) continue;
+    const std::string& n = layout.joint_names[j];
+    const int parent = layout.parents[j];
+    const double side = n.find("left") != std::string::npos ? 1 : -1;
+    Vec3 dir = n.rfind("tail", 0) == 0 ? Vec3(0, 0, 1) : Vec3(1, 0, 0);
+    if (leg(n)) dir = !leg(layout.joint_names[parent]) ? Vec3(0, side, -1) : Vec3(n[0] == 'f' ? -0.6 : 0.6, 0, -1);
+    x[j] = x[parent] + prior[j].median * dir.normalized();
+  }
+  const int hind = layout.joint("hind_left_paw"), front = layout.joint("front_left_paw");
+  ASSERT_LT((x[hind] - x[front]).norm(), 0.25);
+  std::vector<std::vector<ParsedJoint>> candidates;
+  std::vector<ParsedJoint> parsed;
+  exact_candidates(x, candidates, parsed);
+  // the hind left paw's map is much stronger at the front left paw, which the front leg takes
+  // (a bone to it from the hind ankle is 4.7 spreads longer than the prior's median: a penalty
+  // of 0.9 against the confidences' log ratio of 1.6)
+  candidates[hind] = {{to_spherical(x[front]), 1.0}, {to_spherical(x[hind]), 0.2}};
+  parsed[hind] = candidates[hind][0];
+  choose_chains(layout, prior, candidates, parsed);
+  expect_at(layout, parsed, x);
+}
+
 TEST(JointMapSkeleton, RejectsMapsOfTheWrongSize) {
   EXPECT_THROW(skeleton_from_joint_maps(ImageStack(9, 8, 8), category_layout(Category::hand)), InvalidArgument);
 }
