@@ -130,7 +130,7 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
   for (const std::vector<int>& alike : layout.alike_branches) {
     bool holds_pair = false;
     for (int a : alike)
-      for (int b : alike) holds_pair = holds_pair || mirrored(a, b);
+      for (int b : alike) holds_pair = holds_pair || (a != b && mirrored(a, b));
     groups.push_back({alike, holds_pair ? kMirrorSeparation : kLikeSeparation});
     for (int b : alike) grouped[b] = true;
   }
