@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/affine.h"
@@ -25,6 +26,13 @@ struct Breed {
   double length, leg, neck, neck_angle, head, muzzle, torso_r, leg_r, tail, tail_r, ear, chest;
 };
 
+/// The breed's parameters as one list, in declaration order, for the walks over all of them.
+template <class B>
+auto fields(B& b) {
+  return std::array{&b.length, &b.leg,     &b.neck,  &b.neck_angle, &b.head, &b.muzzle,
+                    &b.torso_r, &b.leg_r, &b.tail, &b.tail_r,     &b.ear,  &b.chest};
+}
+
 /// Continuous breed parameters: a random mix of prototype animals, then jittered.
 Breed sample_breed(Random& rng) {
   //                 length leg  neck angle head muzzle torso leg_r tail tail_r ear  chest
@@ -39,12 +47,12 @@ Breed sample_breed(Random& rng) {
   const int main = int(rng.index(n));
   for (int k = 0; k < n; ++k) sum += (w[k] = (k == main ? 3.0 : 0.0) + rng.uniform() * 0.6);
   Breed b{};
-  double* dst = &b.length;
+  const auto dst = fields(b);
   for (int k = 0; k < n; ++k) {
-    const double* src = &protos[k].length;
-    for (int f = 0; f < 12; ++f) dst[f] += w[k] / sum * src[f];
+    const auto src = fields(protos[k]);
+    for (std::size_t f = 0; f < dst.size(); ++f) *dst[f] += w[k] / sum * *src[f];
   }
-  for (int f = 0; f < 12; ++f) dst[f] *= rng.uniform(0.85, 1.15);  // individual variation
+  for (double* f : dst) *f *= rng.uniform(0.85, 1.15);  // individual variation
   b.tail *= rng.uniform() < 0.1 ? 0.15 : 1.0;                      // bobtails
   return b;
 }
@@ -70,8 +78,7 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   Random varied_rng(seed ^ 0x766172696564ull);
   const bool varied = varied_rng.uniform() < o.varied_share;
   if (varied) {
-    double* field = &br.length;
-    for (int f = 0; f < 12; ++f) field[f] *= std::exp(varied_rng.uniform(-1, 1) * std::log(kVariedFactor));
+    for (double* f : fields(br)) *f *= std::exp(varied_rng.uniform(-1, 1) * std::log(kVariedFactor));
   }
   const CategoryLayout layout = category_layout(Category::quadruped);
   const int nj = layout.num_joints();

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "../test_geometry.h"
+#include "drawn_apart.h"
 
 namespace supple {
 namespace {
@@ -174,15 +175,10 @@ TEST(HumanGenerator, ChibiBodiesAreDrawnApartWithBigHeadsAndShortLimbs) {
   plain.stylised_share = chibi.stylised_share = 0;
   chibi.chibi_share = 0.5;
   const HumanGenerator a(model(), plain), b(model(), chibi);
-  int same = 0, chibis = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const GeneratedShape s0 = a.body(seed), s1 = b.body(seed);
+  const auto plain_body = [&](std::uint64_t seed) { return a.body(seed); };
+  const auto chibi_body = [&](std::uint64_t seed) { return b.body(seed); };
+  test::expect_drawn_apart(10, plain_body, chibi_body, [](const GeneratedShape& s0, const GeneratedShape& s1, std::uint64_t seed) {
     ASSERT_EQ(s0.mesh.num_vertices(), s1.mesh.num_vertices());
-    if (s0.mesh.vertices == s1.mesh.vertices) {
-      ++same;
-      continue;
-    }
-    ++chibis;
     // limb lengths along the bones (the poses differ: chibi bodies stand in the bind pose)
     for (const auto& [top, mid, end] : std::vector<std::array<int, 3>>{{1, 4, 7}, {2, 5, 8}, {16, 18, 20}, {17, 19, 21}}) {
       const auto length = [&, top = top, mid = mid, end = end](const GeneratedShape& s) {
@@ -200,9 +196,7 @@ TEST(HumanGenerator, ChibiBodiesAreDrawnApartWithBigHeadsAndShortLimbs) {
       return top;
     };
     EXPECT_GT(head_top(s1), 2 * head_top(s0)) << seed;
-  }
-  EXPECT_GE(same, 2);
-  EXPECT_GE(chibis, 2);
+  });
 }
 
 // Hair comes from its own random stream: with hair_share 0.5 the other bodies are exactly the
@@ -213,16 +207,11 @@ TEST(HumanGenerator, HairIsDrawnApartAroundTheHead) {
   HumanGeneratorOptions haired;
   haired.hair_share = 0.5;
   const HumanGenerator a(model()), b(model(), haired);
-  int same = 0, with_hair = 0;
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-    const GeneratedShape s0 = a.body(seed), s1 = b.body(seed);
+  const auto plain = [&](std::uint64_t seed) { return a.body(seed); };
+  const auto drawn = [&](std::uint64_t seed) { return b.body(seed); };
+  test::expect_drawn_apart(8, plain, drawn, [](const GeneratedShape& s0, const GeneratedShape& s1, std::uint64_t seed) {
     ASSERT_EQ(s0.skeleton.joints.size(), s1.skeleton.joints.size());
     for (std::size_t j = 0; j < s0.skeleton.joints.size(); ++j) EXPECT_EQ(s0.skeleton.joints[j].pos, s1.skeleton.joints[j].pos);
-    if (s0.mesh.vertices == s1.mesh.vertices) {
-      ++same;
-      continue;
-    }
-    ++with_hair;
     const std::size_t extra = s1.mesh.num_vertices() - s0.mesh.num_vertices();
     EXPECT_GT(extra, 0u);
     EXPECT_EQ(extra % 642, 0u) << seed;
@@ -238,9 +227,7 @@ TEST(HumanGenerator, HairIsDrawnApartAroundTheHead) {
       return top;
     };
     EXPECT_GT(crown(s1), crown(s0) + 0.005) << seed;  // metres
-  }
-  EXPECT_GE(same, 2);
-  EXPECT_GE(with_hair, 2);
+  });
 }
 
 // Splayed hands come from their own random stream: with splayed_share 0.5 the other hands are
@@ -259,18 +246,11 @@ TEST(HumanGenerator, SplayedHandsAreDrawnApartAndSpreadWide) {
     const Vec3 a = (j[6].pos - j[5].pos).normalized(), b = (j[18].pos - j[17].pos).normalized();
     return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180 / M_PI;
   };
-  int same = 0, wide = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const GeneratedShape s0 = plain.hand(seed), s1 = splayed.hand(seed);
-    if (s0.mesh.vertices == s1.mesh.vertices) {
-      ++same;
-      continue;
-    }
-    ++wide;
+  const auto open = [&](std::uint64_t seed) { return plain.hand(seed); };
+  const auto drawn = [&](std::uint64_t seed) { return splayed.hand(seed); };
+  test::expect_drawn_apart(10, open, drawn, [&](const GeneratedShape&, const GeneratedShape& s1, std::uint64_t seed) {
     EXPECT_GT(spread(s1), spread(rest.hand(seed)) + 12) << seed;
-  }
-  EXPECT_GE(same, 2);
-  EXPECT_GE(wide, 2);
+  });
 }
 
 // Varied hands come from their own random stream: with varied_share 0.5 the other hands are
@@ -288,14 +268,10 @@ TEST(HumanGenerator, VariedHandsAreDrawnApartWithLongerOrShorterFingers) {
     return ((j[10].pos - j[9].pos).norm() + (j[11].pos - j[10].pos).norm() + (j[12].pos - j[11].pos).norm()) /
            (j[9].pos - j[0].pos).norm();
   };
-  int same = 0, changed = 0, longer = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const GeneratedShape a = plain.hand(seed), b = varied.hand(seed);
-    if (a.mesh.vertices == b.mesh.vertices) {
-      ++same;
-      continue;
-    }
-    ++changed;
+  const auto plain_hand = [&](std::uint64_t seed) { return plain.hand(seed); };
+  const auto varied_hand = [&](std::uint64_t seed) { return varied.hand(seed); };
+  int longer = 0;
+  test::expect_drawn_apart(10, plain_hand, varied_hand, [&](const GeneratedShape& a, const GeneratedShape& b, std::uint64_t seed) {
     const double ratio = finger_to_palm(b) / finger_to_palm(a);
     EXPECT_GT(ratio, 0.94 * kVariedFingerMin) << seed;
     EXPECT_LT(ratio, 1.06 * kVariedFingerMax) << seed;
@@ -303,9 +279,7 @@ TEST(HumanGenerator, VariedHandsAreDrawnApartWithLongerOrShorterFingers) {
     ASSERT_EQ(b.skeleton.joints.size(), 21u);
     for (std::size_t j = 0; j < b.skeleton.joints.size(); ++j)  // as HandsHave21JointsNearTheSurface
       EXPECT_LT(test::distance_to_mesh(b.mesh, b.skeleton.joints[j].pos), j > 0 && j % 4 == 0 ? 0.006 : 0.02) << j << " seed " << seed;
-  }
-  EXPECT_GE(same, 2);
-  EXPECT_GE(changed, 2);
+  });
   EXPECT_GE(longer, 1);
 }
 

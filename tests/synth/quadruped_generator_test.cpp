@@ -7,6 +7,7 @@
 #include <initializer_list>
 
 #include "../test_geometry.h"
+#include "drawn_apart.h"
 
 namespace supple {
 namespace {
@@ -78,20 +79,13 @@ TEST(QuadrupedGenerator, BushyTailsAreDrawnApartLongerAndThicker) {
   const auto tail_length = [&](const GeneratedShape& s) {
     return chain_length(s, l, {"tail1", "tail2", "tail3", "tail4", "tail5", "tail6"});
   };
-  int same = 0, brushes = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const GeneratedShape a = generate_quadruped(seed), b = generate_quadruped(seed, bushy);
-    if (a.mesh.vertices == b.mesh.vertices) {
-      ++same;
-      continue;
-    }
-    ++brushes;
+  const auto plain = [](std::uint64_t seed) { return generate_quadruped(seed); };
+  const auto brushed = [&](std::uint64_t seed) { return generate_quadruped(seed, bushy); };
+  test::expect_drawn_apart(10, plain, brushed, [&](const GeneratedShape& a, const GeneratedShape& b, std::uint64_t seed) {
     EXPECT_GE(tail_length(b), 0.999 * tail_length(a)) << "seed " << seed;
     EXPECT_GT(joint_depth(b, l, "tail3"), 1.5 * joint_depth(a, l, "tail3")) << "seed " << seed;
     for (const Joint& j : b.skeleton.joints) EXPECT_TRUE(test::inside_by_ray_parity(b.mesh, j.pos)) << j.name << " seed " << seed;
-  }
-  EXPECT_GE(same, 2);
-  EXPECT_GE(brushes, 2);
+  });
 }
 
 // Stocky animals come from their own random stream too: with stocky_share 0.5 the others are
@@ -104,20 +98,13 @@ TEST(QuadrupedGenerator, StockyAnimalsAreDrawnApartShortLeggedAndThick) {
   const auto leg_length = [&](const GeneratedShape& s) {
     return chain_length(s, l, {"front_left_lower", "front_left_ankle", "front_left_paw"});
   };
-  int same = 0, stout = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const GeneratedShape a = generate_quadruped(seed), b = generate_quadruped(seed, stocky);
-    if (a.mesh.vertices == b.mesh.vertices) {
-      ++same;
-      continue;
-    }
-    ++stout;
+  const auto plain = [](std::uint64_t seed) { return generate_quadruped(seed); };
+  const auto stout = [&](std::uint64_t seed) { return generate_quadruped(seed, stocky); };
+  test::expect_drawn_apart(10, plain, stout, [&](const GeneratedShape& a, const GeneratedShape& b, std::uint64_t seed) {
     EXPECT_LT(leg_length(b), 0.86 * leg_length(a)) << "seed " << seed;
     EXPECT_GT(joint_depth(b, l, "hind_left_lower"), 1.15 * joint_depth(a, l, "hind_left_lower")) << "seed " << seed;
     for (const Joint& j : b.skeleton.joints) EXPECT_TRUE(test::inside_by_ray_parity(b.mesh, j.pos)) << j.name << " seed " << seed;
-  }
-  EXPECT_GE(same, 2);
-  EXPECT_GE(stout, 2);
+  });
 }
 
 // Varied animals come from their own random stream: with varied_share 0.5 the others are exactly
@@ -133,22 +120,16 @@ TEST(QuadrupedGenerator, VariedAnimalsAreDrawnApartWithinTheirFactors) {
     return chain_length(s, l, {"front_left_lower", "front_left_ankle"}) /
            chain_length(s, l, {"spine1", "spine2", "spine3", "spine4", "spine5", "spine6"});
   };
-  int same = 0, changed = 0, far = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const GeneratedShape a = generate_quadruped(seed), b = generate_quadruped(seed, varied);
-    if (a.mesh.vertices == b.mesh.vertices) {
-      ++same;
-      continue;
-    }
-    ++changed;
+  const auto plain = [](std::uint64_t seed) { return generate_quadruped(seed); };
+  const auto drawn = [&](std::uint64_t seed) { return generate_quadruped(seed, varied); };
+  int far = 0;
+  test::expect_drawn_apart(10, plain, drawn, [&](const GeneratedShape& a, const GeneratedShape& b, std::uint64_t seed) {
     const double ratio = leg_to_spine(b) / leg_to_spine(a);
     EXPECT_GT(ratio, 0.99 / kVariedFactor) << "seed " << seed;
     EXPECT_LT(ratio, 1.01 * kVariedFactor) << "seed " << seed;
     if (std::abs(std::log(ratio)) > 0.05) ++far;
     for (const Joint& j : b.skeleton.joints) EXPECT_TRUE(test::inside_by_ray_parity(b.mesh, j.pos)) << j.name << " seed " << seed;
-  }
-  EXPECT_GE(same, 2);
-  EXPECT_GE(changed, 2);
+  });
   EXPECT_GE(far, 1);
 }
 
