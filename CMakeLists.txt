@@ -57,7 +57,8 @@ add_library(supple_geometry
   src/geometry/canonical_frame.cpp
   src/geometry/primitive_shapes.cpp
   src/geometry/surface_sampling.cpp
-  src/geometry/triangle_distance.cpp)
+  src/geometry/triangle_distance.cpp
+  src/geometry/winding_number.cpp)
 target_link_libraries(supple_geometry PUBLIC supple_core)
 
 # Open3D (ball pivoting, k-d trees) stays behind this one library

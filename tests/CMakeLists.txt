@@ -10,6 +10,7 @@ add_executable(supple_tests
   geometry/point_grid_test.cpp
   geometry/surface_sampling_test.cpp
   geometry/triangle_distance_test.cpp
+  geometry/winding_number_test.cpp
   io/mesh_reader_test.cpp
   metrics/skeleton_metrics_test.cpp
   io/npy_format_test.cpp

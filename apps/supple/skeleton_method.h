@@ -67,8 +67,8 @@ inline Estimator load_estimator(const MethodArgs& a, const CategoryLayout& layou
   if (a.method == "joints") {
     auto net = std::make_shared<nn::TorchJointNetwork>(dir, layout);
     const HeatmapFrame frame = heatmap_frame(net->profile_variant());
-    return {[net, layout, frame](const ImageStack& profile, AssemblyTrace* trace) {
-              return skeleton_from_joint_maps(net->joint_maps(profile), layout, trace, frame);
+    return {[net, layout, frame](const ImageStack& profile, const SurfaceWinding* shape, AssemblyTrace* trace) {
+              return skeleton_from_joint_maps(net->joint_maps(profile), layout, trace, {frame, shape});
             },
             net->profile_variant()};
   }
@@ -77,7 +77,7 @@ inline Estimator load_estimator(const MethodArgs& a, const CategoryLayout& layou
   options.counts = parse_joint_count_rule(a.counts);
   auto nets = std::make_shared<nn::TorchAssemblyNetworks>(dir, std::filesystem::path(a.models) / "eraser", layout);
   options.frame = heatmap_frame(nets->profile_variant());
-  return {[nets, layout, options](const ImageStack& profile, AssemblyTrace* trace) {
+  return {[nets, layout, options](const ImageStack& profile, const SurfaceWinding*, AssemblyTrace* trace) {
             return assemble_skeleton(profile, layout, *nets, options, trace);
           },
           nets->profile_variant()};

@@ -1,6 +1,7 @@
 #include "skeleton/extract_pipeline.h"
 
 #include <chrono>
+#include <optional>
 #include <string>
 
 #include "core/errors.h"
@@ -18,16 +19,23 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
+/// The canonical surfaces the estimator may test bones against: the shape's and its mirror
+/// image's (null for splatted point clouds).
+struct Surfaces {
+  const SurfaceWinding* shape = nullptr;
+  const SurfaceWinding* mirrored = nullptr;
+};
+
 /// The networks' part, once r.frame and r.profile are set; `full` is the unpooled profile,
 /// `mirrored` the mirror image's (null: no mirror pass) and `outer` holds the standard ray
 /// channel (the outer surface the joints are kept under).
 void assemble(ExtractResult& r, const ImageStack& full, const ImageStack* mirrored, const ImageStack& outer,
-              const SkeletonEstimator& estimate) {
+              const Surfaces& surfaces, const SkeletonEstimator& estimate) {
   const auto t1 = Clock::now();
-  r.canonical = estimate(r.profile, &r.trace);
+  r.canonical = estimate(r.profile, surfaces.shape, &r.trace);
   if (mirrored) {
     AssemblyTrace unused;
-    Skeleton second = estimate(average_pool(*mirrored, full.rows / r.profile.rows), &unused);
+    Skeleton second = estimate(average_pool(*mirrored, full.rows / r.profile.rows), surfaces.mirrored, &unused);
     for (Joint& j : second.joints) j.pos = r.frame.mirror_canonical(j.pos);
     r.canonical = average_with_mirror_pass(r.canonical, second);
   }
@@ -73,7 +81,7 @@ ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, cons
     mirrored = splat_points(canonical);
   }
   r.convert_ms = ms_since(t0);
-  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, full, estimate);
+  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, full, {}, estimate);
   return r;
 }
 
@@ -92,13 +100,17 @@ ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estima
     convert_channel(canonical, ProfileChannel::ray, ProfileOptions{}, outer);
   }
   r.profile = average_pool(full, 2);
+  const SurfaceWinding shape(canonical);
+  std::optional<SurfaceWinding> mirrored_shape;
   ImageStack mirrored;
   if (options.mirror_pass) {
     for (Vec3& v : canonical.vertices) v = r.frame.mirror_canonical(v);
     mirrored = convert_to_profile(canonical, po);
+    mirrored_shape.emplace(canonical);
   }
   r.convert_ms = ms_since(t0);
-  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, outer.data.empty() ? full : outer, estimate);
+  const Surfaces surfaces{&shape, mirrored_shape ? &*mirrored_shape : nullptr};
+  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, outer.data.empty() ? full : outer, surfaces, estimate);
   return r;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Mesh or point cloud -> skeleton in the input's own coordinates: canonicalize, convert to P_rsc
-// (Ha = Wa = 2 Hb), pool to the heatmap size, estimate the skeleton (by default twice: from the
+// (Ha = Wa = 2 Hb), pool to the heatmap size, sample the canonical surface for inside tests
+// (geometry/winding_number.h; meshes only), estimate the skeleton (by default twice: from the
 // shape and from its mirror image, averaged), keep its joints under the outer surface
 // (skeleton/joint_containment.h), uncross its mirror chains (skeleton/mirror_pass.h), map back.
 // Times each stage.
@@ -12,6 +13,7 @@
 #include "core/point_cloud.h"
 #include "core/skeleton.h"
 #include "geometry/canonical_frame.h"
+#include "geometry/winding_number.h"
 #include "profile/spherical_profile.h"
 #include "skeleton/skeleton_assembly.h"
 
@@ -30,8 +32,9 @@ struct ExtractResult {
 
 /// Any method that turns the pooled profile [3, Hb, Wb] into a canonical skeleton and fills the
 /// trace: the recurrent assembly (skeleton/skeleton_assembly.h) or the one-pass joint maps
-/// (skeleton/joint_map_skeleton.h).
-using SkeletonEstimator = std::function<Skeleton(const ImageStack& profile, AssemblyTrace* trace)>;
+/// (skeleton/joint_map_skeleton.h). `shape`: the canonical surface when the input is a mesh
+/// (for inside tests), null for a splatted point cloud.
+using SkeletonEstimator = std::function<Skeleton(const ImageStack& profile, const SurfaceWinding* shape, AssemblyTrace* trace)>;
 
 struct ExtractOptions {
   /// Estimate a second time from the shape's mirror image (CanonicalFrame::mirror_canonical)

@@ -1,8 +1,10 @@
 #include "skeleton/joint_map_skeleton.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <utility>
 
@@ -51,6 +53,26 @@ void mirror_more_confident(const PairSides& s, int j, int m, std::vector<ParsedJ
   parsed[m].position = to_spherical(x_is_j ? image : x);
 }
 
+/// Share of a bone's points at 1/4, 1/2 and 3/4 outside the shape (|winding number| < 1/2),
+/// remembered by the bone's ends; 0 without a shape.
+class BoneOutside {
+ public:
+  explicit BoneOutside(const SurfaceWinding* shape) : shape_(shape) {}
+  double operator()(const Vec3& a, const Vec3& b) {
+    if (!shape_) return 0;
+    const std::array<double, 6> key = {a.x(), a.y(), a.z(), b.x(), b.y(), b.z()};
+    const auto it = memo_.find(key);
+    if (it != memo_.end()) return it->second;
+    int outside = 0;
+    for (const double t : {0.25, 0.5, 0.75}) outside += std::abs((*shape_)(a + t * (b - a))) < 0.5;
+    return memo_[key] = outside / 3.0;
+  }
+
+ private:
+  const SurfaceWinding* shape_;
+  std::map<std::array<double, 6>, double> memo_;
+};
+
 /// One branch's choice: its joints and the score they reached.
 struct ChainChoice {
   double score = 0;
@@ -61,7 +83,7 @@ struct ChainChoice {
 /// `taken`.
 ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
                        const std::vector<std::vector<ParsedJoint>>& candidates, const std::vector<ParsedJoint>& parsed,
-                       const std::vector<Vec3>& taken, double separation) {
+                       const std::vector<Vec3>& taken, double separation, BoneOutside& outside) {
   constexpr double kFloor = 1e-3;  // the least confidence a log is taken of
   struct State {
     ParsedJoint joint;
@@ -91,7 +113,7 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
       const double own = std::log(std::max(o.confidence, kFloor));
       for (int i = 0; i < int(prev.size()); ++i) {
         const double z = ((s.x - prev[i].x).norm() - priors[j].median) / spread;
-        const double v = prev[i].score + own - kBonePriorWeight * z * z;
+        const double v = prev[i].score + own - kBonePriorWeight * z * z - kOutsideWeight * outside(prev[i].x, s.x);
         if (v > s.score) s.score = v, s.from = i;
       }
       level.push_back(s);
@@ -114,8 +136,10 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
 }  // namespace
 
 void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
-                   const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed) {
+                   const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
+                   const SurfaceWinding* shape) {
   if (priors.empty()) return;
+  BoneOutside outside(shape);
   SUPPLE_CHECK(int(priors.size()) == layout.num_joints(), "choose_chains: one bone length per joint");
   // the groups: each mirror pair of branches, the layout's alike branches, every other branch
   // alone; in layout order (by their first branch), so junctions are chosen before the chains
@@ -154,7 +178,7 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
       std::vector<std::vector<ParsedJoint>> picks(layout.num_branches());
       double total = 0;
       for (int b : order) {
-        const ChainChoice c = best_chain(layout.branches[b], priors, candidates, parsed, taken, separation);
+        const ChainChoice c = best_chain(layout.branches[b], priors, candidates, parsed, taken, separation, outside);
         total += c.score;
         for (const ParsedJoint& p : c.joints) taken.push_back(to_cartesian(p.position));
         picks[b] = c.joints;
@@ -190,7 +214,8 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
 }
 
 Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& layout, AssemblyTrace* trace,
-                                  HeatmapFrame frame) {
+                                  const JointMapOptions& options) {
+  const HeatmapFrame frame = options.frame;
   const int J = layout.num_joints(), B = layout.num_branches();
   SUPPLE_CHECK(maps.channels == 3 * J, "skeleton_from_joint_maps: need 3 channels per joint");
   std::vector<ParsedJoint> parsed(J);
@@ -200,7 +225,7 @@ Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& 
     parsed[j] = q.joint;
     candidates[j] = std::move(q.candidates);
   }
-  choose_chains(layout, bone_lengths(layout.category), candidates, parsed);
+  choose_chains(layout, bone_lengths(layout.category), candidates, parsed, options.shape);
   separate_mirror_pairs(maps, layout, parsed, frame);
   Skeleton sk;
   sk.category = category_name(layout.category);

@@ -8,6 +8,7 @@
 #include "category/category_layout.h"
 #include "core/image_stack.h"
 #include "core/skeleton.h"
+#include "geometry/winding_number.h"
 #include "heatmap/joint_heatmap.h"
 #include "skeleton/skeleton_assembly.h"
 
@@ -54,20 +55,34 @@ constexpr double kBonePriorWeight = 0.04;
 /// joint) maximizes the sum of log confidences minus kBonePriorWeight times the squared z-scores
 /// of its bone lengths against `priors` (category/bone_lengths.h; the first bone from the
 /// junction's parse), by dynamic programming; branches choose in turn, none taking a candidate
-/// that close to an earlier one's, and of every order the best total wins. A joint without an
-/// admissible candidate keeps its parse. No-op when `priors` is empty.
+/// that close to an earlier one's, and of every order the best total wins. With `shape` (the
+/// canonical surface), a bone also loses kOutsideWeight times the share of its points at 1/4,
+/// 1/2 and 3/4 that lie outside (|winding number| < 1/2): a leg's chain does not jump through
+/// the air to another leg's paw. A joint without an admissible candidate keeps its parse. No-op
+/// when `priors` is empty.
 void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
-                   const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed);
+                   const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
+                   const SurfaceWinding* shape = nullptr);
+
+/// Weight of a bone lying wholly outside the shape in choose_chains, against the candidates'
+/// log confidences. Chosen on 120 generated shapes per category of the validation seed
+/// (`supple eval`, mirror pass), CDJ at 0 / 1 / 2 / 4: quadruped 2.327 / 2.239 / 2.228 /
+/// 2.233 (8: 2.244), body 3.010 / 2.877 / 2.883 / 2.917, hand 3.707 / 3.578 / 3.561 / 3.590.
+constexpr double kOutsideWeight = 2.0;
+
+struct JointMapOptions {
+  HeatmapFrame frame = HeatmapFrame::spherical;  ///< the maps' (joint_heatmap.h)
+  const SurfaceWinding* shape = nullptr;         ///< canonical surface for choose_chains (none: no inside test)
+};
 
 /// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs
 /// separated (separate_mirror_pairs); confidence =
 /// the parsed peak value (clamped to [0, 1]). Order: parse, choose_chains (with the
-/// category's bone_lengths), separate_mirror_pairs, uncross_mirror_pairs (skeleton/mirror_pass.h:
+/// category's bone_lengths and options.shape), separate_mirror_pairs, uncross_mirror_pairs (skeleton/mirror_pass.h:
 /// no limb crosses the body). `trace` (optional) receives per-branch maps (the
 /// pixel-wise maximum of the root's and the branch joints' maps), the layout's joint counts and
-/// each joint's branch. `frame`: the maps' (joint_heatmap.h). Throws InvalidArgument unless maps
-/// has 3 J channels.
+/// each joint's branch. Throws InvalidArgument unless maps has 3 J channels.
 Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& layout, AssemblyTrace* trace = nullptr,
-                                  HeatmapFrame frame = HeatmapFrame::spherical);
+                                  const JointMapOptions& options = {});
 
 }  // namespace supple

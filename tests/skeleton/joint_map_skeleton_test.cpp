@@ -4,6 +4,7 @@
 
 #include "core/errors.h"
 #include "core/random.h"
+#include "geometry/primitive_shapes.h"
 #include "heatmap/joint_heatmap.h"
 
 namespace supple {
@@ -66,7 +67,7 @@ TEST(JointMapSkeleton, CartesianMapsGiveTheJointsInTheirFrame) {
   o.frame = HeatmapFrame::cartesian;
   ImageStack maps(3 * layout.num_joints(), 128, 128);
   for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]}, o);
-  const Skeleton s = skeleton_from_joint_maps(maps, layout, nullptr, HeatmapFrame::cartesian);
+  const Skeleton s = skeleton_from_joint_maps(maps, layout, nullptr, {HeatmapFrame::cartesian});
   const Skeleton wrong = skeleton_from_joint_maps(maps, layout);
   double worst = 0, wrong_mean = 0;
   for (int j = 0; j < layout.num_joints(); ++j) {
@@ -240,6 +241,40 @@ TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
   parsed[rk] = candidates[rk][0];
   choose_chains(layout, {}, candidates, parsed);
   EXPECT_LT((to_cartesian(parsed[rk].position) - x[lk]).norm(), 1e-12);
+}
+
+// A chain does not jump through the air: the left arm's last joint (the hand) has a stronger
+// peak as far from the wrist as the hand (the bone prior cannot tell them apart) but outside
+// the shape, a thin tube around every bone; with the shape the hand keeps its place.
+TEST(JointMapSkeleton, ChainsKeepTheirBonesInsideTheShape) {
+  const CategoryLayout layout = category_layout(Category::body);
+  const std::vector<BoneLength> prior = bone_lengths(Category::body);
+  const std::vector<Vec3> x = body_at_prior_lengths(layout, prior);
+  Mesh tubes;
+  for (int j = 0; j < layout.num_joints(); ++j) {
+    if (j == layout.root) continue;
+    CylinderOptions o;
+    o.base = x[layout.parents[j]];
+    o.axis = x[j] - o.base;
+    o.radius = 0.03;
+    o.segments = 16;
+    o.stacks = 4;
+    if (o.axis.norm() > 1e-9) append_mesh(tubes, make_cylinder(o));
+  }
+  const SurfaceWinding shape(tubes);
+  std::vector<std::vector<ParsedJoint>> candidates;
+  std::vector<ParsedJoint> parsed;
+  exact_candidates(x, candidates, parsed);
+  const int hand = layout.joint("left_hand"), wrist = layout.parents[hand];
+  ASSERT_EQ(layout.joint_names[wrist], "left_wrist");
+  const Vec3 decoy = x[wrist] + (x[hand] - x[wrist]).norm() * Vec3(0, 0, -1);
+  candidates[hand] = {{to_spherical(decoy), 0.6}, {to_spherical(x[hand]), 0.4}};
+  parsed[hand] = candidates[hand][0];
+  std::vector<ParsedJoint> blind = parsed;
+  choose_chains(layout, prior, candidates, blind);
+  EXPECT_LT((to_cartesian(blind[hand].position) - decoy).norm(), 1e-12);  // the stronger peak
+  choose_chains(layout, prior, candidates, parsed, &shape);
+  expect_at(layout, parsed, x);
 }
 
 TEST(JointMapSkeleton, FingersChooseApartFromEachOther) {
