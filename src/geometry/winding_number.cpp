@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/errors.h"
 #include "core/random.h"
@@ -35,15 +36,17 @@ SurfaceWinding::SurfaceWinding(const Mesh& mesh, const WindingOptions& o) {
   min_r2_ = float(0.25 * spacing * spacing);
 }
 
-double SurfaceWinding::operator()(const Vec3& p) const {
+SurfaceWinding::Query SurfaceWinding::query(const Vec3& p) const {
   const float px = float(p.x()), py = float(p.y()), pz = float(p.z());
-  float w = 0;
+  float w = 0, nearest2 = std::numeric_limits<float>::max();
   for (std::size_t i = 0; i < x_.size(); ++i) {
     const float dx = x_[i] - px, dy = y_[i] - py, dz = z_[i] - pz;
-    const float r2 = std::max(dx * dx + dy * dy + dz * dz, min_r2_);
+    const float d2 = dx * dx + dy * dy + dz * dz;
+    nearest2 = std::min(nearest2, d2);
+    const float r2 = std::max(d2, min_r2_);
     w += (dx * nx_[i] + dy * ny_[i] + dz * nz_[i]) / (r2 * std::sqrt(r2));
   }
-  return w;
+  return {w, std::sqrt(double(nearest2))};
 }
 
 }  // namespace supple

@@ -23,7 +23,14 @@ class SurfaceWinding {
   /// Winding number at p: about 1 inside a closed outward-facing surface, 0 outside, -1 inside
   /// an inward-facing one; in between near holes. Within half a sample spacing of a sample the
   /// kernel is flattened (no blow-up on the surface).
-  double operator()(const Vec3& p) const;
+  double operator()(const Vec3& p) const { return query(p).winding; }
+
+  struct Query {
+    double winding = 0;
+    double nearest = 0;  ///< distance from p to the nearest sample (about its distance to the surface)
+  };
+  /// The winding number and the nearest sample's distance in one pass.
+  Query query(const Vec3& p) const;
 
  private:
   std::vector<float> x_, y_, z_;     // sample positions

@@ -53,8 +53,8 @@ void mirror_more_confident(const PairSides& s, int j, int m, std::vector<ParsedJ
   parsed[m].position = to_spherical(x_is_j ? image : x);
 }
 
-/// Share of a bone's points at 1/4, 1/2 and 3/4 outside the shape (|winding number| < 1/2),
-/// remembered by the bone's ends; 0 without a shape.
+/// Share of a bone's points at 1/4, 1/2 and 3/4 outside the shape (choose_chains), remembered
+/// by the bone's ends; 0 without a shape.
 class BoneOutside {
  public:
   explicit BoneOutside(const SurfaceWinding* shape) : shape_(shape) {}
@@ -64,7 +64,10 @@ class BoneOutside {
     const auto it = memo_.find(key);
     if (it != memo_.end()) return it->second;
     int outside = 0;
-    for (const double t : {0.25, 0.5, 0.75}) outside += std::abs((*shape_)(a + t * (b - a))) < 0.5;
+    for (const double t : {0.25, 0.5, 0.75}) {
+      const SurfaceWinding::Query q = shape_->query(a + t * (b - a));
+      outside += std::abs(q.winding) < kOutsideWinding && q.nearest > kOutsideMargin;
+    }
     return memo_[key] = outside / 3.0;
   }
 

@@ -57,7 +57,8 @@ constexpr double kBonePriorWeight = 0.04;
 /// junction's parse), by dynamic programming; branches choose in turn, none taking a candidate
 /// that close to an earlier one's, and of every order the best total wins. With `shape` (the
 /// canonical surface), a bone also loses kOutsideWeight times the share of its points at 1/4,
-/// 1/2 and 3/4 that lie outside (|winding number| < 1/2): a leg's chain does not jump through
+/// 1/2 and 3/4 that lie outside (|winding number| < kOutsideWinding and farther than
+/// kOutsideMargin from the surface samples): a leg's chain does not jump through
 /// the air to another leg's paw. A joint without an admissible candidate keeps its parse. No-op
 /// when `priors` is empty.
 void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
@@ -66,9 +67,22 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
 
 /// Weight of a bone lying wholly outside the shape in choose_chains, against the candidates'
 /// log confidences. Chosen on 120 generated shapes per category of the validation seed
-/// (`supple eval`, mirror pass), CDJ at 0 / 1 / 2 / 4: quadruped 2.327 / 2.239 / 2.228 /
-/// 2.233 (8: 2.244), body 3.010 / 2.877 / 2.883 / 2.917, hand 3.707 / 3.578 / 3.561 / 3.590.
+/// (`supple eval`, mirror pass; a point outside when |winding| < 0.5, no margin), CDJ at 0 / 1
+/// / 2 / 4: quadruped 2.327 / 2.239 / 2.228 / 2.233 (8: 2.244), body 3.010 / 2.877 / 2.883 /
+/// 2.917, hand (the step-11500 model) 3.707 / 3.578 / 3.561 / 3.590.
 constexpr double kOutsideWeight = 2.0;
+
+/// A point counts as outside below this |winding number| (1 inside a closed surface, 0 outside)
+/// and farther than kOutsideMargin (canonical units) from every surface sample: open surfaces
+/// (a partial scan is about 1/2 inside) and coarse ones (a mesh decimated to 3 % of its faces,
+/// whose true bones graze out of its thinned limbs) keep their bones. Chosen with the weight
+/// at 2 on the validation shapes above (quadruped, body, hand; the hand model of step 15000)
+/// and on 40 bodies of run seed 2024 decimated to 3 %, with 20 % holes, and partially scanned
+/// (20K points, ball pivoting), CDJ: 0.5, 0: 2.228, 2.883, 3.522; 3.59, 4.95, 6.94. 0.3, 0:
+/// 2.229, 2.856, 3.557; 3.47, 4.83, 6.56. 0.3, 0.02: 2.260, 2.847, 3.538; 3.22, 4.88, 6.44.
+/// 0.5, 0.03: 2.276, 2.897, 3.588; 3.13, 4.83. No inside test: 2.327, 3.010, -; 3.32, 4.66, 6.51.
+constexpr double kOutsideWinding = 0.3;
+constexpr double kOutsideMargin = 0.02;
 
 struct JointMapOptions {
   HeatmapFrame frame = HeatmapFrame::spherical;  ///< the maps' (joint_heatmap.h)

@@ -26,11 +26,14 @@ double exact_winding(const Mesh& m, const Vec3& p) {
   return w / (4 * M_PI);
 }
 
-TEST(SurfaceWinding, OneInsideASphereZeroOutsideMinusOneFlipped) {
+TEST(SurfaceWinding, OneInsideASphereZeroOutsideMinusOneFlippedAndTheNearestSample) {
   const Mesh sphere = make_icosphere(3, Vec3(0.1, -0.2, 0.3), 0.5);
   const SurfaceWinding w(sphere);
   for (const Vec3& p : {Vec3(0.1, -0.2, 0.3), Vec3(0.4, -0.2, 0.3), Vec3(0.1, 0.05, 0.1)}) EXPECT_NEAR(w(p), 1.0, 0.03) << p.transpose();
   for (const Vec3& p : {Vec3(1.2, 0, 0), Vec3(0.1, -0.2, -0.5), Vec3(-3, 2, 1)}) EXPECT_NEAR(w(p), 0.0, 0.03) << p.transpose();
+  // the nearest sample: 0.2 from a point 0.3 from the centre, within a sample spacing
+  const double spacing = std::sqrt(M_PI / 4096);  // area pi r^2 * 4 / samples, r = 0.5
+  EXPECT_NEAR(w.query(Vec3(0.4, -0.2, 0.3)).nearest, 0.2, spacing);
   Mesh flipped = sphere;
   for (Triangle& t : flipped.faces) std::swap(t[1], t[2]);
   EXPECT_NEAR(SurfaceWinding(flipped)(Vec3(0.1, -0.2, 0.3)), -1.0, 0.03);

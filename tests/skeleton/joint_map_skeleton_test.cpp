@@ -245,7 +245,8 @@ TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
 
 // A chain does not jump through the air: the left arm's last joint (the hand) has a stronger
 // peak as far from the wrist as the hand (the bone prior cannot tell them apart) but outside
-// the shape, a thin tube around every bone; with the shape the hand keeps its place.
+// the shape, a tube of radius 0.01 around every bone (two of the decoy bone's three points lie
+// beyond kOutsideMargin); with the shape the hand keeps its place.
 TEST(JointMapSkeleton, ChainsKeepTheirBonesInsideTheShape) {
   const CategoryLayout layout = category_layout(Category::body);
   const std::vector<BoneLength> prior = bone_lengths(Category::body);
@@ -256,7 +257,7 @@ TEST(JointMapSkeleton, ChainsKeepTheirBonesInsideTheShape) {
     CylinderOptions o;
     o.base = x[layout.parents[j]];
     o.axis = x[j] - o.base;
-    o.radius = 0.03;
+    o.radius = 0.01;
     o.segments = 16;
     o.stacks = 4;
     if (o.axis.norm() > 1e-9) append_mesh(tubes, make_cylinder(o));
