@@ -24,23 +24,30 @@ double surface_area(const Mesh& mesh) {
   return a;
 }
 
-std::vector<Vec3> sample_uniform(const Mesh& mesh, std::size_t count, std::uint64_t seed) {
+std::vector<FaceSample> sample_uniform_with_faces(const Mesh& mesh, std::size_t count, std::uint64_t seed) {
   std::vector<double> cumulative(mesh.num_faces());
   double total = 0;
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) cumulative[f] = (total += face_area(mesh, f));
   if (!(total > 0) || !std::isfinite(total))
     throw InvalidArgument("cannot sample a mesh with zero or non-finite surface area");
   Random rng(seed);
-  std::vector<Vec3> points;
-  points.reserve(count);
+  std::vector<FaceSample> samples;
+  samples.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
     const double u = rng.uniform() * total;
     std::size_t f = std::size_t(std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin());
     f = std::min(f, mesh.num_faces() - 1);
     const auto c = mesh.corners(f);
     const double r1 = std::sqrt(rng.uniform()), r2 = rng.uniform();
-    points.push_back((1 - r1) * c[0] + r1 * (1 - r2) * c[1] + r1 * r2 * c[2]);
+    samples.push_back({(1 - r1) * c[0] + r1 * (1 - r2) * c[1] + r1 * r2 * c[2], f});
   }
+  return samples;
+}
+
+std::vector<Vec3> sample_uniform(const Mesh& mesh, std::size_t count, std::uint64_t seed) {
+  std::vector<Vec3> points;
+  points.reserve(count);
+  for (const FaceSample& s : sample_uniform_with_faces(mesh, count, seed)) points.push_back(s.point);
   return points;
 }
 

@@ -5,34 +5,22 @@
 #include <limits>
 
 #include "core/errors.h"
-#include "core/random.h"
+#include "geometry/surface_sampling.h"
 
 namespace supple {
 
 SurfaceWinding::SurfaceWinding(const Mesh& mesh, const WindingOptions& o) {
   SUPPLE_CHECK(o.samples > 0, "SurfaceWinding: need at least one sample");
-  std::vector<double> cumulative(mesh.num_faces());
-  double total = 0;
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    const auto c = mesh.corners(f);
-    cumulative[f] = (total += 0.5 * (c[1] - c[0]).cross(c[2] - c[0]).norm());
-  }
-  if (!(total > 0) || !std::isfinite(total))
-    throw InvalidArgument("cannot take the winding number of a mesh with zero or non-finite surface area");
-  const double weight = total / double(o.samples) / (4 * M_PI);
-  Random rng(o.seed);
-  for (std::size_t i = 0; i < o.samples; ++i) {
-    const double u = rng.uniform() * total;
-    const std::size_t f =
-        std::min(std::size_t(std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin()), mesh.num_faces() - 1);
-    const auto c = mesh.corners(f);
-    const double r1 = std::sqrt(rng.uniform()), r2 = rng.uniform();
-    const Vec3 p = (1 - r1) * c[0] + r1 * (1 - r2) * c[1] + r1 * r2 * c[2];
+  const std::vector<FaceSample> samples = sample_uniform_with_faces(mesh, o.samples, o.seed);  // throws without area
+  const double area = surface_area(mesh);
+  const double weight = area / double(o.samples) / (4 * M_PI);
+  for (const FaceSample& s : samples) {
+    const auto c = mesh.corners(s.face);
     const Vec3 n = (c[1] - c[0]).cross(c[2] - c[0]).normalized() * weight;
-    x_.push_back(float(p.x())), y_.push_back(float(p.y())), z_.push_back(float(p.z()));
+    x_.push_back(float(s.point.x())), y_.push_back(float(s.point.y())), z_.push_back(float(s.point.z()));
     nx_.push_back(float(n.x())), ny_.push_back(float(n.y())), nz_.push_back(float(n.z()));
   }
-  const double spacing = std::sqrt(total / double(o.samples));
+  const double spacing = std::sqrt(area / double(o.samples));
   min_r2_ = float(0.25 * spacing * spacing);
 }
 

@@ -142,8 +142,8 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
                    const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
                    const SurfaceWinding* shape) {
   if (priors.empty()) return;
-  BoneOutside outside(shape);
   SUPPLE_CHECK(int(priors.size()) == layout.num_joints(), "choose_chains: one bone length per joint");
+  BoneOutside outside(shape);
   // the groups: each mirror pair of branches, the layout's alike branches, every other branch
   // alone; in layout order (by their first branch), so junctions are chosen before the chains
   // that hang from them
