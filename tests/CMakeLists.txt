@@ -30,6 +30,7 @@ add_executable(supple_tests
   skeleton/joint_map_skeleton_test.cpp
   skeleton/mirror_pass_test.cpp
   skeleton/joint_containment_test.cpp
+  skeleton/extract_pipeline_test.cpp
   train/learning_rate_schedule_test.cpp
   synth/human_generator_test.cpp
   synth/makehuman_clothes_test.cpp

@@ -64,7 +64,9 @@ void add_pictures(AtomicOutput& out, const std::filesystem::path& dir, const Ext
   for (float& v : sum.data) v = std::min(v, 1.0f);
   rows.push_back(render_channels(sum, po));
   out.add(dir / "heatmaps.png", encode_png(contact_sheet(rows, 1)));
-  out.add(dir / "skeleton.png", encode_png(render_profile_with_skeleton(r.profile, r.canonical, r.trace.branch_of_joint, po, r.images)));
+  Skeleton seen = r.canonical;  // in the view the profile was made in
+  for (Joint& j : seen.joints) j.pos = r.view * j.pos;
+  out.add(dir / "skeleton.png", encode_png(render_profile_with_skeleton(r.profile, seen, r.trace.branch_of_joint, po, r.images)));
 }
 
 /// Extracts one mesh and commits its outputs atomically; returns the one-line report.

@@ -21,6 +21,7 @@ namespace supple::cli {
 struct MethodArgs {
   std::string method = "joints", counts = "layout", points = "splat", models = "models";
   bool single_pass = false;  ///< no second estimate from the mirror image
+  bool turn_test = true;     ///< also estimate from the half-turned shape (ExtractOptions::turn_test)
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
@@ -28,7 +29,9 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
   cmd->add_option("--joint-counts", a.counts, "branches: joints per branch from the layout | LocNet's peaks");
   cmd->add_option("--points", a.points, "point clouds (.xyz .pts .pcd, .ply without faces): splat | ball-pivoting");
   cmd->add_option("--models", a.models, "model directory (<category>/ and eraser/ below it)");
-  cmd->add_flag("--single-pass", a.single_pass, "one estimate (no average with the estimate from the mirror image)");
+  cmd->add_flag("--single-pass", a.single_pass, "no mirror pass (no average with the estimate from the mirror image)");
+  cmd->add_flag("--turn-test,!--no-turn-test", a.turn_test,
+                "also estimate from the shape turned head for tail and keep the more confident (default on)");
 }
 
 /// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).
@@ -56,6 +59,7 @@ struct Estimator {
 inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a, const Estimator& e) {
   ExtractOptions o;
   o.mirror_pass = !a.single_pass;
+  o.turn_test = a.turn_test;
   o.profile = e.profile;
   return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), e.estimate, o)
                    : extract_skeleton(in.mesh, e.estimate, o);

@@ -45,6 +45,18 @@ struct CanonicalFrame {
   /// A canonical point's mirror image across the plane through the origin normal to
   /// mirror_normal(). Its own inverse.
   Vec3 mirror_canonical(const Vec3& q) const { return reflect_across_plane(q, Vec3::Zero(), mirror_normal()); }
+  /// mirror_canonical as a matrix (symmetric, its own inverse).
+  Mat3 mirror_reflection() const {
+    const Vec3 n = mirror_normal();
+    return Mat3::Identity() - 2 * n * n.transpose();
+  }
+  /// The half turn about the canonical image of the second principal axis: the frame the shape
+  /// would get with the first and third axes' signs flipped (an animal turned head for tail
+  /// when its third moment points the other way). A proper rotation, its own inverse.
+  Mat3 half_turn() const {
+    const Vec3 a = rotation() * axes.col(1);
+    return 2 * a * a.transpose() - Mat3::Identity();
+  }
 };
 
 /// The matrix Lambda of paper Eqn. 5 (a proper rotation; Lambda * e_x = (1,1,1)/sqrt(3)).

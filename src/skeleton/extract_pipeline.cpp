@@ -19,31 +19,109 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-/// The canonical surfaces the estimator may test bones against: the shape's and its mirror
-/// image's (null for splatted point clouds).
-struct Surfaces {
-  const SurfaceWinding* shape = nullptr;
-  const SurfaceWinding* mirrored = nullptr;
+/// A linear map of the canonical frame that is its own inverse (the identity, the mirror
+/// reflection, the half turn, or the two together): a view of the shape through it is
+/// estimated, and its joints come back by the same map.
+Vec3 through(const Mat3& view, const Vec3& p) { return view * p; }
+
+/// How one view of the shape becomes images: a mesh converts exactly (and gives a surface for
+/// the inside tests), a point cloud is splatted (no surface).
+struct ViewSource {
+  const Mesh* mesh = nullptr;                 ///< canonical mesh, or null
+  const std::vector<Vec3>* points = nullptr;  ///< canonical points when there is no mesh
+  ProfileOptions options;
 };
 
-/// The networks' part, once r.frame and r.profile are set; `full` is the unpooled profile,
-/// `mirrored` the mirror image's (null: no mirror pass) and `outer` holds the standard ray
-/// channel (the outer surface the joints are kept under).
-void assemble(ExtractResult& r, const ImageStack& full, const ImageStack* mirrored, const ImageStack& outer,
-              const Surfaces& surfaces, const SkeletonEstimator& estimate) {
-  const auto t1 = Clock::now();
-  r.canonical = estimate(r.profile, surfaces.shape, &r.trace);
-  if (mirrored) {
-    AssemblyTrace unused;
-    Skeleton second = estimate(average_pool(*mirrored, full.rows / r.profile.rows), surfaces.mirrored, &unused);
-    for (Joint& j : second.joints) j.pos = r.frame.mirror_canonical(j.pos);
-    r.canonical = average_with_mirror_pass(r.canonical, second);
+/// One view's networks' input and surface.
+struct View {
+  Mat3 map = Mat3::Identity();
+  ImageStack full;                      ///< unpooled profile [3, Ha, Wa]
+  std::optional<SurfaceWinding> shape;  ///< canonical surface of the view (meshes only)
+};
+
+View make_view(const ViewSource& src, const Mat3& map) {
+  View v;
+  v.map = map;
+  if (src.mesh) {
+    Mesh m = *src.mesh;
+    if (map != Mat3::Identity())
+      for (Vec3& p : m.vertices) p = through(map, p);
+    v.full = convert_to_profile(m, src.options);
+    v.shape.emplace(m);
+  } else {
+    std::vector<Vec3> pts = *src.points;
+    for (Vec3& p : pts) p = through(map, p);
+    v.full = splat_points(pts);
   }
-  keep_joints_under_outer_surface(r.canonical, outer);
+  return v;
+}
+
+/// The estimate from one view, in the frame's canonical coordinates.
+Skeleton estimate_view(const View& v, int pool, const SkeletonEstimator& estimate, AssemblyTrace* trace) {
+  Skeleton s = estimate(average_pool(v.full, pool), v.shape ? &*v.shape : nullptr, trace);
+  for (Joint& j : s.joints) j.pos = through(v.map, j.pos);
+  return s;
+}
+
+double mean_confidence(const Skeleton& s) {
+  double sum = 0;
+  for (const Joint& j : s.joints) sum += j.confidence;
+  return s.joints.empty() ? 0 : sum / double(s.joints.size());
+}
+
+/// Everything after the canonical frame: the first view (and the turned one, keeping the more
+/// confident), the mirror pass, the joints kept under the outer surface (`outer`'s standard
+/// ray channel; null: the chosen view's own), uncrossed and mapped back. `convert_ms` so far is
+/// in r; the later conversions count there too.
+void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack* outer, const SkeletonEstimator& estimate,
+                       const ExtractOptions& options) {
+  auto t = Clock::now();
+  View chosen = make_view(src, Mat3::Identity());
+  double convert_ms = ms_since(t), embed_ms = 0;
+  const int pool = 2;
+  t = Clock::now();
+  r.canonical = estimate_view(chosen, pool, estimate, &r.trace);
+  embed_ms += ms_since(t);
+  if (options.turn_test) {
+    t = Clock::now();
+    View turned = make_view(src, r.frame.half_turn());
+    convert_ms += ms_since(t);
+    t = Clock::now();
+    AssemblyTrace trace;
+    Skeleton other = estimate_view(turned, pool, estimate, &trace);
+    if (mean_confidence(other) > mean_confidence(r.canonical)) {
+      r.canonical = std::move(other);
+      r.trace = std::move(trace);
+      chosen = std::move(turned);
+      r.turned = true;
+    }
+    embed_ms += ms_since(t);
+  }
+  r.view = chosen.map;
+  r.profile = average_pool(chosen.full, pool);
+  if (options.mirror_pass) {
+    t = Clock::now();
+    const View mirrored = make_view(src, r.frame.mirror_reflection() * chosen.map);
+    convert_ms += ms_since(t);
+    t = Clock::now();
+    AssemblyTrace unused;
+    r.canonical = average_with_mirror_pass(r.canonical, estimate_view(mirrored, pool, estimate, &unused));
+    embed_ms += ms_since(t);
+  }
+  t = Clock::now();
+  if (outer) {
+    keep_joints_under_outer_surface(r.canonical, *outer);
+  } else {
+    // the chosen view's ray channel, in its own coordinates
+    for (Joint& j : r.canonical.joints) j.pos = through(chosen.map, j.pos);
+    keep_joints_under_outer_surface(r.canonical, chosen.full);
+    for (Joint& j : r.canonical.joints) j.pos = through(chosen.map, j.pos);
+  }
   uncross_mirror_pairs(r.canonical);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);
-  r.embed_ms = ms_since(t1);
+  r.convert_ms += convert_ms;
+  r.embed_ms = embed_ms + ms_since(t);
 }
 
 }  // namespace
@@ -73,15 +151,10 @@ ExtractResult extract_skeleton(const PointCloud& cloud, PointMethod method, cons
   std::vector<Vec3> canonical;
   canonical.reserve(cloud.points.size());
   for (const Vec3& p : cloud.points) canonical.push_back(r.frame.to_canonical(p));
-  const ImageStack full = splat_points(canonical);
-  r.profile = average_pool(full, 2);
-  ImageStack mirrored;
-  if (options.mirror_pass) {
-    for (Vec3& p : canonical) p = r.frame.mirror_canonical(p);
-    mirrored = splat_points(canonical);
-  }
   r.convert_ms = ms_since(t0);
-  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, full, {}, estimate);
+  ViewSource src;
+  src.points = &canonical;
+  estimate_skeleton(r, src, nullptr, estimate, options);
   return r;
 }
 
@@ -90,27 +163,19 @@ ExtractResult extract_skeleton(const Mesh& mesh, const SkeletonEstimator& estima
   ExtractResult r;
   r.frame = estimate_canonical_frame(mesh);
   r.images = options.profile;
-  Mesh canonical = to_canonical(mesh, r.frame);
-  ProfileOptions po;
-  po.variant = options.profile;
-  const ImageStack full = convert_to_profile(canonical, po);
-  ImageStack outer;  // when the input images lack the standard ray channel the joints are kept under
-  if (po.variant == ProfileVariant::innermost_ray || po.variant == ProfileVariant::cartesian) {
-    outer = ImageStack(3, po.rows, po.cols);
-    convert_channel(canonical, ProfileChannel::ray, ProfileOptions{}, outer);
-  }
-  r.profile = average_pool(full, 2);
-  const SurfaceWinding shape(canonical);
-  std::optional<SurfaceWinding> mirrored_shape;
-  ImageStack mirrored;
-  if (options.mirror_pass) {
-    for (Vec3& v : canonical.vertices) v = r.frame.mirror_canonical(v);
-    mirrored = convert_to_profile(canonical, po);
-    mirrored_shape.emplace(canonical);
+  const Mesh canonical = to_canonical(mesh, r.frame);
+  ViewSource src;
+  src.mesh = &canonical;
+  src.options.variant = options.profile;
+  // when the input images lack the standard ray channel, the joints are kept under the
+  // standard one of the shape itself
+  std::optional<ImageStack> outer;
+  if (options.profile == ProfileVariant::innermost_ray || options.profile == ProfileVariant::cartesian) {
+    outer.emplace(3, src.options.rows, src.options.cols);
+    convert_channel(canonical, ProfileChannel::ray, ProfileOptions{}, *outer);
   }
   r.convert_ms = ms_since(t0);
-  const Surfaces surfaces{&shape, mirrored_shape ? &*mirrored_shape : nullptr};
-  assemble(r, full, options.mirror_pass ? &mirrored : nullptr, outer.data.empty() ? full : outer, surfaces, estimate);
+  estimate_skeleton(r, src, outer ? &*outer : nullptr, estimate, options);
   return r;
 }
 

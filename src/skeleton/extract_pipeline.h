@@ -1,8 +1,9 @@
 #pragma once
 // Mesh or point cloud -> skeleton in the input's own coordinates: canonicalize, convert to P_rsc
 // (Ha = Wa = 2 Hb), pool to the heatmap size, sample the canonical surface for inside tests
-// (geometry/winding_number.h; meshes only), estimate the skeleton (by default twice: from the
-// shape and from its mirror image, averaged), keep its joints under the outer surface
+// (geometry/winding_number.h; meshes only), estimate the skeleton (by default three times: from
+// the shape and from it turned head for tail, keeping the more confident, then from that view's
+// mirror image, averaged), keep its joints under the outer surface
 // (skeleton/joint_containment.h), uncross its mirror chains (skeleton/mirror_pass.h), map back.
 // Times each stage.
 #include <functional>
@@ -28,6 +29,10 @@ struct ExtractResult {
   AssemblyTrace trace;      ///< LocNet maps, joint counts, branch of each joint
   double convert_ms = 0;    ///< canonicalization and conversion
   double embed_ms = 0;      ///< networks and assembly
+  /// The view `profile` and `trace` were made in: canonical coordinates of the frame -> the
+  /// view's (identity, or CanonicalFrame::half_turn when the turned shape won the turn test).
+  Mat3 view = Mat3::Identity();
+  bool turned = false;      ///< the turn test chose the half-turned shape
 };
 
 /// Any method that turns the pooled profile [3, Hb, Wb] into a canonical skeleton and fills the
@@ -40,6 +45,14 @@ struct ExtractOptions {
   /// Estimate a second time from the shape's mirror image (CanonicalFrame::mirror_canonical)
   /// and average the two (skeleton/mirror_pass.h): twice the conversion and network time.
   bool mirror_pass = true;
+  /// Estimate also from the shape half-turned (CanonicalFrame::half_turn: the first and third
+  /// principal axes' signs flipped, which the third-moment rule can get wrong when a shape is
+  /// nearly balanced along them) and go on with the estimate of the higher mean joint
+  /// confidence; the mirror pass then mirrors that view. One more conversion and estimate.
+  /// On 120 generated shapes per category of the validation seed (`supple eval`, mirror pass),
+  /// CDJ without / with: body (training mix) 2.847 / 2.790, hand 3.538 / 3.507, quadruped
+  /// (training mix) 2.260 / 2.261.
+  bool turn_test = true;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are
   /// splatted into standard images only).
   ProfileVariant profile = ProfileVariant::standard;

@@ -67,6 +67,33 @@ TEST(CanonicalFrame, MirroredInputGivesTheMirroredCanonicalShape) {
   }
 }
 
+// The half turn is the frame with the first and third axes' signs flipped (what the sign rule
+// would give if those third moments pointed the other way), and the mirror matrix is
+// mirror_canonical.
+TEST(CanonicalFrame, HalfTurnIsTheFrameWithTheFirstAndThirdAxesFlipped) {
+  const Mesh m = asymmetric_blob();
+  const CanonicalFrame f = estimate_canonical_frame(m);
+  CanonicalFrame flipped = f;
+  flipped.axes.col(0) *= -1;
+  flipped.axes.col(2) *= -1;
+  const Mat3 T = f.half_turn(), M = f.mirror_reflection();
+  EXPECT_NEAR((T * T - Mat3::Identity()).norm(), 0, 1e-12);
+  EXPECT_NEAR((T * T.transpose() - Mat3::Identity()).norm(), 0, 1e-12);
+  EXPECT_NEAR(T.determinant(), 1, 1e-12);
+  EXPECT_NEAR((M * M - Mat3::Identity()).norm(), 0, 1e-12);
+  EXPECT_NEAR((T * M - M * T).norm(), 0, 1e-12);  // the turned shape's mirror image is the mirror's turn
+  double worst_turn = 0, worst_mirror = 0, moved = 0;
+  for (const Vec3& v : m.vertices) {
+    const Vec3 q = f.to_canonical(v);
+    worst_turn = std::max(worst_turn, (T * q - flipped.to_canonical(v)).norm());
+    worst_mirror = std::max(worst_mirror, (M * q - f.mirror_canonical(q)).norm());
+    moved = std::max(moved, (T * q - q).norm());
+  }
+  EXPECT_LT(worst_turn, 1e-12);
+  EXPECT_LT(worst_mirror, 1e-12);
+  EXPECT_GT(moved, 0.5);
+}
+
 TEST(CanonicalFrame, PointCloudFramesAreInvariantToo) {
   const std::vector<Vec3> pts = asymmetric_blob().vertices;
   const CanonicalFrame f0 = estimate_canonical_frame(pts);

@@ -1,0 +1,83 @@
+#include "skeleton/extract_pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "geometry/primitive_shapes.h"
+#include "profile/profile_grid.h"
+
+namespace supple {
+namespace {
+
+/// A blob with distinct principal variances and skewed along every axis.
+Mesh skewed_blob() {
+  Mesh m = make_uv_sphere(24, 48, 1.0, 0.1);
+  for (Vec3& v : m.vertices) {
+    v = Vec3(2.0 * v.x(), 1.0 * v.y(), 0.5 * v.z());
+    if (v.x() > 0) v.x() *= 1.4;
+    if (v.y() > 0) v.y() *= 1.25;
+    if (v.z() > 0) v.z() *= 1.3;
+  }
+  return m;
+}
+
+/// A network-free estimator: one joint at the view's farthest surface point (the largest P_r),
+/// confident by `confidence` of that point (view coordinates).
+SkeletonEstimator farthest_point(std::function<double(const Vec3&)> confidence) {
+  return [confidence](const ImageStack& profile, const SurfaceWinding*, AssemblyTrace*) {
+    const float* ray = profile.channel(int(ProfileChannel::ray));
+    const int n = profile.rows * profile.cols;
+    const int best = int(std::max_element(ray, ray + n) - ray);
+    Spherical s;
+    s.rho = ray[best];
+    s.phi = pixel_center(best / profile.cols, profile.rows, 2 * M_PI);
+    s.theta = pixel_center(best % profile.cols, profile.cols, M_PI);
+    Skeleton sk;
+    Joint j;
+    j.name = "tip";
+    j.pos = to_cartesian(s);
+    j.confidence = confidence(j.pos);
+    sk.joints.push_back(j);
+    return sk;
+  };
+}
+
+// The turn test keeps whichever view the estimator is surer of, and either way the joint comes
+// back to the same place on the input.
+TEST(ExtractPipeline, TurnTestKeepsTheMoreConfidentViewAndMapsItBack) {
+  const Mesh m = skewed_blob();
+  ExtractOptions o;
+  o.mirror_pass = false;
+  o.turn_test = false;
+  const ExtractResult plain = extract_skeleton(m, farthest_point([](const Vec3&) { return 0.5; }), o);
+  const Vec3 tip = plain.canonical.joints[0].pos;  // canonical; its turned image lies elsewhere
+  const Vec3 turned_tip = plain.frame.half_turn() * tip;
+  ASSERT_GT((turned_tip - tip).norm(), 0.5);
+  o.turn_test = true;
+  for (const bool prefer_turned : {false, true}) {
+    // more confident near the point the preferred view sees its tip at
+    const Vec3 target = prefer_turned ? turned_tip : tip;
+    const auto near_target = [target](const Vec3& p) { return 1.0 / (1.0 + (p - target).norm()); };
+    const ExtractResult r = extract_skeleton(m, farthest_point(near_target), o);
+    EXPECT_EQ(r.turned, prefer_turned);
+    EXPECT_NEAR((r.view - (prefer_turned ? r.frame.half_turn() : Mat3::Identity())).norm(), 0, 1e-12);
+    // within two pixels of the 128-pixel maps
+    EXPECT_LT((r.skeleton.joints[0].pos - plain.skeleton.joints[0].pos).norm(), 2 * 2 * M_PI / 128 * 3.0);
+    EXPECT_LT((r.canonical.joints[0].pos - tip).norm(), 2 * 2 * M_PI / 128);
+  }
+}
+
+// Without the turn test the first view is kept whatever the confidence.
+TEST(ExtractPipeline, WithoutTheTurnTestTheFirstViewStays) {
+  const Mesh m = skewed_blob();
+  ExtractOptions o;
+  o.mirror_pass = false;
+  o.turn_test = false;
+  const ExtractResult r = extract_skeleton(m, farthest_point([](const Vec3& p) { return 0.5 + 0.4 * p.x(); }), o);
+  EXPECT_FALSE(r.turned);
+  EXPECT_NEAR((r.view - Mat3::Identity()).norm(), 0, 1e-12);
+}
+
+}  // namespace
+}  // namespace supple
