@@ -99,20 +99,29 @@ inline AzimuthRange azimuth_range(double p0, double p1, double p2, bool on_axis)
   return r;
 }
 
-/// Calls f(k) for every azimuth sample k of n (centres at (k + 0.5) 2 pi / n) in the range.
-template <class F>
-inline void for_each_azimuth(const AzimuthRange& range, int n, F&& f) {
-  if (range.full) {
-    for (int k = 0; k < n; ++k) f(k);
-    return;
+/// The azimuth samples k of n (centres at (k + 0.5) 2 pi / n) in a range, as indices i0..i1
+/// taken modulo n: the range starts within a pad below 0 and spans less than a turn, so one
+/// wrap at most and no division per sample.
+class AzimuthSamples {
+ public:
+  AzimuthSamples(const AzimuthRange& range, int n) : n_(n) {
+    if (range.full) {
+      i1_ = n - 1;
+      return;
+    }
+    centre_range(range.lo, range.hi, n / kTwoPi, i0_, i1_);
+    if (i1_ - i0_ + 1 >= n) i0_ = 0, i1_ = n - 1;
   }
-  int i0, i1;
-  centre_range(range.lo, range.hi, n / kTwoPi, i0, i1);
-  if (i1 - i0 + 1 >= n) i0 = 0, i1 = n - 1;
-  // the range starts within a pad below 0 and spans less than a turn: one wrap at most, no
-  // division per sample
-  for (int i = i0; i <= i1; ++i) f(i < 0 ? i + n : i >= n ? i - n : i);
-}
+  bool empty() const { return i1_ < i0_; }
+  /// Calls f(k) for every sample.
+  template <class F>
+  void for_each(F&& f) const {
+    for (int i = i0_; i <= i1_; ++i) f(i < 0 ? i + n_ : i >= n_ ? i - n_ : i);
+  }
+
+ private:
+  int n_, i0_ = 0, i1_ = -1;
+};
 
 struct AzimuthTables {
   std::vector<double> c, s;
@@ -205,11 +214,14 @@ void azimuthal_channels(const Mesh& mesh, int rows, int cols, float* ray_out, fl
   auto best = reduce_over_faces<Best>(
       mesh, std::size_t(azimuths) * along,
       [&](std::size_t f, std::vector<Best>& acc) {
+        // many small faces lie between two azimuth samples: nothing to cut
+        const AzimuthSamples samples(va.of(mesh.faces[f]), azimuths);
+        if (samples.empty()) return;
         const auto c = mesh.corners(f);
         // no point of the triangle lies farther from the origin than its farthest corner (the
         // rounding of the hit's t is far below the 1e-9 margin)
         const double tmax = std::sqrt(std::max({c[0].squaredNorm(), c[1].squaredNorm(), c[2].squaredNorm()})) + 1e-9;
-        for_each_azimuth(va.of(mesh.faces[f]), azimuths, [&](int k) {
+        samples.for_each([&](int k) {
           Vec2 p, q;
           if (!halfplane_segment(c, az.c[k], az.s[k], p, q)) return;
           Best* line = acc.data() + std::size_t(k) * along;
@@ -225,10 +237,11 @@ void azimuthal_channels(const Mesh& mesh, int rows, int cols, float* ray_out, fl
               Ray& kept = line[j].ray;
               if (!kept.may_improve(tmax)) continue;
               // ray direction in (r, z): (sin theta, cos theta); solve t * dir = p + u * e
-              const double denom = st[j] * e.y() - ct[j] * e.x();
+              // (u in [0, 1] and t >= 0 tested on the numerators, one division for a hit)
+              double denom = st[j] * e.y() - ct[j] * e.x(), un = p.x() * ct[j] - p.y() * st[j], tn = pe;
               if (denom == 0) continue;
-              const double t = pe / denom, u = (p.x() * ct[j] - p.y() * st[j]) / denom;
-              if (u >= 0 && u <= 1 && t >= 0) kept.offer(t);
+              if (denom < 0) denom = -denom, un = -un, tn = -tn;
+              if (un >= 0 && un <= denom && tn >= 0) kept.offer(tn / denom);
             }
           }
           if (lon_out) {
