@@ -60,6 +60,8 @@ add_library(supple_geometry
   src/geometry/triangle_distance.cpp
   src/geometry/winding_number.cpp)
 target_link_libraries(supple_geometry PUBLIC supple_core)
+# the winding number's sums vectorize only when sqrt need not set errno (its inputs are > 0)
+set_source_files_properties(src/geometry/winding_number.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 # Open3D (ball pivoting, k-d trees) stays behind this one library
 add_library(supple_point_surface src/geometry/point_surface.cpp)
