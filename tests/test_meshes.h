@@ -2,6 +2,7 @@
 // Meshes built in code for the tests.
 #include "core/mesh.h"
 #include "core/random.h"
+#include "geometry/primitive_shapes.h"
 
 namespace supple::test {
 
@@ -34,6 +35,19 @@ inline Mesh random_triangle_soup(int count, std::uint64_t seed, double radius = 
   m.faces.push_back({o, o + 1, o + 2});
   m.faces.push_back({o + 3, o + 4, o + 1});
   m.faces.push_back({o + 5, o + 6, o + 7});
+  return m;
+}
+
+/// A blob with distinct principal variances and non-zero third moments along every axis (a
+/// canonical frame with no ties in its axes or their signs).
+inline Mesh skewed_blob() {
+  Mesh m = make_uv_sphere(24, 48, 1.0, 0.1);
+  for (Vec3& v : m.vertices) {
+    v = Vec3(2.0 * v.x(), 1.0 * v.y(), 0.5 * v.z());
+    if (v.x() > 0) v.x() *= 1.4;   // skew along x
+    if (v.y() > 0) v.y() *= 1.25;  // skew along y
+    if (v.z() > 0) v.z() *= 1.3;   // skew along z
+  }
   return m;
 }
 

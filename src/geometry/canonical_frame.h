@@ -7,7 +7,6 @@
 #include <cstdint>
 
 #include "core/mesh.h"
-#include "geometry/mirror_geometry.h"
 
 namespace supple {
 
@@ -40,12 +39,10 @@ struct CanonicalFrame {
   /// The canonical image of the third principal axis (unit). Reflecting the input along a
   /// principal axis leaves c, A (by the sign rules) and s unchanged, so the mirrored shape's
   /// canonical vertices are the canonical vertices reflected across the plane through the origin
-  /// normal to this (mirror_canonical).
+  /// normal to this (mirror_reflection).
   Vec3 mirror_normal() const { return rotation() * axes.col(2); }
-  /// A canonical point's mirror image across the plane through the origin normal to
-  /// mirror_normal(). Its own inverse.
-  Vec3 mirror_canonical(const Vec3& q) const { return reflect_across_plane(q, Vec3::Zero(), mirror_normal()); }
-  /// mirror_canonical as a matrix (symmetric, its own inverse).
+  /// The reflection of canonical points across the plane through the origin normal to
+  /// mirror_normal(): symmetric, its own inverse.
   Mat3 mirror_reflection() const {
     const Vec3 n = mirror_normal();
     return Mat3::Identity() - 2 * n * n.transpose();

@@ -19,11 +19,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-/// A linear map of the canonical frame that is its own inverse (the identity, the mirror
-/// reflection, the half turn, or the two together): a view of the shape through it is
-/// estimated, and its joints come back by the same map.
-Vec3 through(const Mat3& view, const Vec3& p) { return view * p; }
-
 /// How one view of the shape becomes images: a mesh converts exactly (and gives a surface for
 /// the inside tests), a point cloud is splatted (no surface).
 struct ViewSource {
@@ -34,6 +29,9 @@ struct ViewSource {
 
 /// One view's networks' input and surface.
 struct View {
+  /// A linear map of the canonical frame that is its own inverse (the identity, the mirror
+  /// reflection, the half turn, or the two together): the view is the shape seen through it,
+  /// and joints estimated on the view come back by the same map.
   Mat3 map = Mat3::Identity();
   ImageStack full;                      ///< unpooled profile [3, Ha, Wa]
   std::optional<SurfaceWinding> shape;  ///< canonical surface of the view (meshes only)
@@ -42,15 +40,19 @@ struct View {
 View make_view(const ViewSource& src, const Mat3& map) {
   View v;
   v.map = map;
+  const bool identity = map == Mat3::Identity();
   if (src.mesh) {
-    Mesh m = *src.mesh;
-    if (map != Mat3::Identity())
-      for (Vec3& p : m.vertices) p = through(map, p);
+    Mesh moved;  // the mapped mesh (the identity view converts the canonical mesh itself)
+    if (!identity) {
+      moved = *src.mesh;
+      for (Vec3& p : moved.vertices) p = map * p;
+    }
+    const Mesh& m = identity ? *src.mesh : moved;
     v.full = convert_to_profile(m, src.options);
     v.shape.emplace(m);
   } else {
     std::vector<Vec3> pts = *src.points;
-    for (Vec3& p : pts) p = through(map, p);
+    for (Vec3& p : pts) p = map * p;
     v.full = splat_points(pts);
   }
   return v;
@@ -59,7 +61,7 @@ View make_view(const ViewSource& src, const Mat3& map) {
 /// The estimate from one view, in the frame's canonical coordinates.
 Skeleton estimate_view(const View& v, int pool, const SkeletonEstimator& estimate, AssemblyTrace* trace) {
   Skeleton s = estimate(average_pool(v.full, pool), v.shape ? &*v.shape : nullptr, trace);
-  for (Joint& j : s.joints) j.pos = through(v.map, j.pos);
+  for (Joint& j : s.joints) j.pos = v.map * j.pos;
   return s;
 }
 
@@ -93,7 +95,6 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
       r.canonical = std::move(other);
       r.trace = std::move(trace);
       chosen = std::move(turned);
-      r.turned = true;
     }
     embed_ms += ms_since(t);
   }
@@ -113,9 +114,9 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
     keep_joints_under_outer_surface(r.canonical, *outer);
   } else {
     // the chosen view's ray channel, in its own coordinates
-    for (Joint& j : r.canonical.joints) j.pos = through(chosen.map, j.pos);
+    for (Joint& j : r.canonical.joints) j.pos = chosen.map * j.pos;
     keep_joints_under_outer_surface(r.canonical, chosen.full);
-    for (Joint& j : r.canonical.joints) j.pos = through(chosen.map, j.pos);
+    for (Joint& j : r.canonical.joints) j.pos = chosen.map * j.pos;
   }
   uncross_mirror_pairs(r.canonical);
   r.skeleton = r.canonical;

@@ -32,7 +32,8 @@ struct ExtractResult {
   /// The view `profile` and `trace` were made in: canonical coordinates of the frame -> the
   /// view's (identity, or CanonicalFrame::half_turn when the turned shape won the turn test).
   Mat3 view = Mat3::Identity();
-  bool turned = false;      ///< the turn test chose the half-turned shape
+  /// The turn test chose the half-turned shape.
+  bool turned() const { return view != Mat3::Identity(); }
 };
 
 /// Any method that turns the pooled profile [3, Hb, Wb] into a canonical skeleton and fills the
@@ -42,7 +43,7 @@ struct ExtractResult {
 using SkeletonEstimator = std::function<Skeleton(const ImageStack& profile, const SurfaceWinding* shape, AssemblyTrace* trace)>;
 
 struct ExtractOptions {
-  /// Estimate a second time from the shape's mirror image (CanonicalFrame::mirror_canonical)
+  /// Estimate a second time from the shape's mirror image (CanonicalFrame::mirror_reflection)
   /// and average the two (skeleton/mirror_pass.h): twice the conversion and network time.
   bool mirror_pass = true;
   /// Estimate also from the shape half-turned (CanonicalFrame::half_turn: the first and third

@@ -1,6 +1,6 @@
 #pragma once
 // Test-time mirroring: a second estimate from the shape's mirror image (canonical frame:
-// CanonicalFrame::mirror_canonical, the same frame the mirrored input would get), brought back
+// CanonicalFrame::mirror_reflection, the same frame the mirrored input would get), brought back
 // and averaged with the first. Left and right are the networks' guess (training compares each
 // shape with its mirrored labelling too), so each left/right pair is matched before averaging.
 #include "core/skeleton.h"

@@ -7,21 +7,12 @@
 #include "core/errors.h"
 #include "core/random.h"
 #include "geometry/primitive_shapes.h"
+#include "../test_meshes.h"
 
 namespace supple {
 namespace {
 
-/// An asymmetric blob with distinct principal variances and non-zero third moments.
-Mesh asymmetric_blob() {
-  Mesh m = make_uv_sphere(24, 48, 1.0, 0.1);
-  for (Vec3& v : m.vertices) {
-    v = Vec3(2.0 * v.x(), 1.0 * v.y(), 0.5 * v.z());
-    if (v.x() > 0) v.x() *= 1.4;   // skew along x
-    if (v.y() > 0) v.y() *= 1.25;  // skew along y
-    if (v.z() > 0) v.z() *= 1.3;   // skew along z
-  }
-  return m;
-}
+using test::skewed_blob;
 
 TEST(CanonicalFrame, LambdaIsTheRotationOfEquation5) {
   const Mat3 L = lambda_matrix();
@@ -31,7 +22,7 @@ TEST(CanonicalFrame, LambdaIsTheRotationOfEquation5) {
 }
 
 TEST(CanonicalFrame, InvariantToRigidMotionAndScale) {
-  const Mesh m = asymmetric_blob();
+  const Mesh m = skewed_blob();
   const Mesh c0 = to_canonical(m, estimate_canonical_frame(m));
   Random rng(42);
   for (int trial = 0; trial < 5; ++trial) {
@@ -51,7 +42,7 @@ TEST(CanonicalFrame, InvariantToRigidMotionAndScale) {
 // The mirror image of the input (reflected along any principal axis, then moved) has the
 // mirror image of the canonical vertices: the frame the networks see for a mirrored shape.
 TEST(CanonicalFrame, MirroredInputGivesTheMirroredCanonicalShape) {
-  const Mesh m = asymmetric_blob();
+  const Mesh m = skewed_blob();
   const CanonicalFrame f = estimate_canonical_frame(m);
   const Mesh c0 = to_canonical(m, f);
   EXPECT_NEAR(f.mirror_normal().norm(), 1, 1e-12);
@@ -62,16 +53,15 @@ TEST(CanonicalFrame, MirroredInputGivesTheMirroredCanonicalShape) {
     const Mesh c1 = to_canonical(mirrored, estimate_canonical_frame(mirrored));
     double worst = 0;
     for (std::size_t k = 0; k < m.num_vertices(); ++k)
-      worst = std::max(worst, (c1.vertices[k] - f.mirror_canonical(c0.vertices[k])).norm());
+      worst = std::max(worst, (c1.vertices[k] - f.mirror_reflection() * c0.vertices[k]).norm());
     EXPECT_LT(worst, 1e-5) << "axis " << axis;
   }
 }
 
 // The half turn is the frame with the first and third axes' signs flipped (what the sign rule
-// would give if those third moments pointed the other way), and the mirror matrix is
-// mirror_canonical.
+// would give if those third moments pointed the other way).
 TEST(CanonicalFrame, HalfTurnIsTheFrameWithTheFirstAndThirdAxesFlipped) {
-  const Mesh m = asymmetric_blob();
+  const Mesh m = skewed_blob();
   const CanonicalFrame f = estimate_canonical_frame(m);
   CanonicalFrame flipped = f;
   flipped.axes.col(0) *= -1;
@@ -82,20 +72,18 @@ TEST(CanonicalFrame, HalfTurnIsTheFrameWithTheFirstAndThirdAxesFlipped) {
   EXPECT_NEAR(T.determinant(), 1, 1e-12);
   EXPECT_NEAR((M * M - Mat3::Identity()).norm(), 0, 1e-12);
   EXPECT_NEAR((T * M - M * T).norm(), 0, 1e-12);  // the turned shape's mirror image is the mirror's turn
-  double worst_turn = 0, worst_mirror = 0, moved = 0;
+  double worst_turn = 0, moved = 0;
   for (const Vec3& v : m.vertices) {
     const Vec3 q = f.to_canonical(v);
     worst_turn = std::max(worst_turn, (T * q - flipped.to_canonical(v)).norm());
-    worst_mirror = std::max(worst_mirror, (M * q - f.mirror_canonical(q)).norm());
     moved = std::max(moved, (T * q - q).norm());
   }
   EXPECT_LT(worst_turn, 1e-12);
-  EXPECT_LT(worst_mirror, 1e-12);
   EXPECT_GT(moved, 0.5);
 }
 
 TEST(CanonicalFrame, PointCloudFramesAreInvariantToo) {
-  const std::vector<Vec3> pts = asymmetric_blob().vertices;
+  const std::vector<Vec3> pts = skewed_blob().vertices;
   const CanonicalFrame f0 = estimate_canonical_frame(pts);
   Random rng(7);
   const Mat3 R = Eigen::Quaterniond(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
@@ -113,7 +101,7 @@ TEST(CanonicalFrame, PointCloudFramesAreInvariantToo) {
 }
 
 TEST(CanonicalFrame, CanonicalMeshFitsInsideTheShrunkBall) {
-  const Mesh m = asymmetric_blob();
+  const Mesh m = skewed_blob();
   for (double eps : {0.0, 0.1, 0.3}) {
     CanonicalOptions o;
     o.epsilon = eps;
@@ -127,7 +115,7 @@ TEST(CanonicalFrame, CanonicalMeshFitsInsideTheShrunkBall) {
 }
 
 TEST(CanonicalFrame, AxesFollowTheSignRuleAndRoundTrip) {
-  const Mesh m = asymmetric_blob();
+  const Mesh m = skewed_blob();
   const CanonicalFrame f = estimate_canonical_frame(m);
   EXPECT_NEAR(f.axes.determinant(), 1, 1e-9);
   // the first axis is the long one (x, stretched by 2 and skewed toward +x)

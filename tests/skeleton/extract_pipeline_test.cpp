@@ -4,23 +4,13 @@
 
 #include <algorithm>
 
-#include "geometry/primitive_shapes.h"
 #include "profile/profile_grid.h"
+#include "../test_meshes.h"
 
 namespace supple {
 namespace {
 
-/// A blob with distinct principal variances and skewed along every axis.
-Mesh skewed_blob() {
-  Mesh m = make_uv_sphere(24, 48, 1.0, 0.1);
-  for (Vec3& v : m.vertices) {
-    v = Vec3(2.0 * v.x(), 1.0 * v.y(), 0.5 * v.z());
-    if (v.x() > 0) v.x() *= 1.4;
-    if (v.y() > 0) v.y() *= 1.25;
-    if (v.z() > 0) v.z() *= 1.3;
-  }
-  return m;
-}
+using test::skewed_blob;
 
 /// A network-free estimator: one joint at the view's farthest surface point (the largest P_r),
 /// confident by `confidence` of that point (view coordinates).
@@ -60,7 +50,7 @@ TEST(ExtractPipeline, TurnTestKeepsTheMoreConfidentViewAndMapsItBack) {
     const Vec3 target = prefer_turned ? turned_tip : tip;
     const auto near_target = [target](const Vec3& p) { return 1.0 / (1.0 + (p - target).norm()); };
     const ExtractResult r = extract_skeleton(m, farthest_point(near_target), o);
-    EXPECT_EQ(r.turned, prefer_turned);
+    EXPECT_EQ(r.turned(), prefer_turned);
     EXPECT_NEAR((r.view - (prefer_turned ? r.frame.half_turn() : Mat3::Identity())).norm(), 0, 1e-12);
     // within two pixels of the 128-pixel maps
     EXPECT_LT((r.skeleton.joints[0].pos - plain.skeleton.joints[0].pos).norm(), 2 * 2 * M_PI / 128 * 3.0);
@@ -75,7 +65,7 @@ TEST(ExtractPipeline, WithoutTheTurnTestTheFirstViewStays) {
   o.mirror_pass = false;
   o.turn_test = false;
   const ExtractResult r = extract_skeleton(m, farthest_point([](const Vec3& p) { return 0.5 + 0.4 * p.x(); }), o);
-  EXPECT_FALSE(r.turned);
+  EXPECT_FALSE(r.turned());
   EXPECT_NEAR((r.view - Mat3::Identity()).norm(), 0, 1e-12);
 }
 
