@@ -14,7 +14,7 @@ namespace supple::detail {
 /// Where the plane {signed distance = 0} meets a triangle. sd[k]: signed distance of corner k;
 /// (a[k], b[k]): its two in-plane coordinates. Writes the cut points and returns how many:
 /// 0 (no contact, or the triangle lies in the plane), 1 (touches at a corner) or 2 (a segment).
-inline int cut_triangle(const double sd[3], const double a[3], const double b[3], Vec2 out[2]) {
+[[gnu::always_inline]] inline int cut_triangle(const double sd[3], const double a[3], const double b[3], Vec2 out[2]) {
   int n = 0, zeros = 0;
   for (int k = 0; k < 3; ++k)
     if (sd[k] == 0) ++zeros;
@@ -32,7 +32,7 @@ inline int cut_triangle(const double sd[3], const double a[3], const double b[3]
 }
 
 /// Keeps the part of segment pq with x >= 0. Returns false when nothing is left.
-inline bool clip_to_right_half(Vec2& p, Vec2& q) {
+[[gnu::always_inline]] inline bool clip_to_right_half(Vec2& p, Vec2& q) {
   if (p.x() < 0 && q.x() < 0) return false;
   if (p.x() < 0 || q.x() < 0) {
     const double t = p.x() / (p.x() - q.x());
@@ -43,7 +43,7 @@ inline bool clip_to_right_half(Vec2& p, Vec2& q) {
 }
 
 /// Parameters u in [0, 1] where |p + u e| = r (r2 = r^2). Returns how many (0..2).
-inline int circle_segment(const Vec2& p, const Vec2& e, double r2, double u[2]) {
+[[gnu::always_inline]] inline int circle_segment(const Vec2& p, const Vec2& e, double r2, double u[2]) {
   const double a = e.squaredNorm();
   if (!(a > 0)) return 0;
   const double b = p.dot(e), c = p.squaredNorm() - r2;

@@ -26,7 +26,7 @@ constexpr double kPad = 2e-3;
 constexpr std::size_t kGrain = 2048;  // triangles per task
 
 /// atan2 to within 1e-5 rad, for culling only.
-inline double approx_atan2(double y, double x) {
+[[gnu::always_inline]] inline double approx_atan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double mx = std::max(ax, ay);
   if (mx == 0) return 0;
@@ -153,7 +153,7 @@ struct VertexAzimuths {
 };
 
 /// The part of triangle `c` in the half-plane of azimuth (cos, sin): a segment in (r, z), r >= 0.
-inline bool halfplane_segment(const std::array<Vec3, 3>& c, double cs, double sn, Vec2& p, Vec2& q) {
+[[gnu::always_inline]] inline bool halfplane_segment(const std::array<Vec3, 3>& c, double cs, double sn, Vec2& p, Vec2& q) {
   double sd[3], rr[3], zz[3];
   for (int k = 0; k < 3; ++k) {
     sd[k] = -sn * c[k].x() + cs * c[k].y();
