@@ -291,10 +291,23 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   return s;
 }
 
+void HumanGenerator::anatomical_knuckles(std::vector<Vec3>& joints) const {
+  for (int f = 2; f <= 5; ++f) {
+    const MakeHumanBone& proximal = model_.bones()[model_.bone("finger" + std::to_string(f) + "-1.L")];
+    const MakeHumanBone& middle = model_.bones()[model_.bone("finger" + std::to_string(f) + "-2.L")];
+    const MakeHumanBone& distal = model_.bones()[model_.bone("finger" + std::to_string(f) + "-3.L")];
+    const Vec3 pip = joints[middle.head];
+    const Vec3 back = (joints[proximal.head] - pip).normalized();
+    if (back.allFinite())
+      joints[proximal.head] = pip + kProximalToMiddlePhalanx * (joints[distal.head] - pip).norm() * back;
+  }
+}
+
 GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   Random rng(seed ^ 0x68616e64ull);
   const std::vector<Vec3> rest = model_.shape(sample_macro(rng));
-  const std::vector<Vec3> joints = model_.joint_positions(rest);
+  std::vector<Vec3> joints = model_.joint_positions(rest);
+  anatomical_knuckles(joints);
   std::vector<Mat3> rot(model_.bones().size(), Mat3::Identity());
   const Vec3 wrist = joints[model_.bones()[model_.bone("wrist.L")].head];
   const double mode = rng.uniform();

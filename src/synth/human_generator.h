@@ -48,6 +48,13 @@ struct HumanGeneratorOptions {
   double varied_share = 0;
 };
 
+/// Length of a finger's proximal phalanx over its middle one in generated hands (index to little
+/// finger; anatomy gives 1.6-1.8). MakeHuman's rig starts each finger at the web between the
+/// fingers, where the skin folds (about 1.2 here); the generator moves that joint, the knuckle,
+/// back along the proximal bone to this length before posing, so fingers bend about it and
+/// its label sits where anatomy and hand-tracking skeletons put the knuckle.
+constexpr double kProximalToMiddlePhalanx = 1.7;
+
 /// The range of a varied hand's finger factor (HumanGeneratorOptions::varied_share).
 constexpr double kVariedFingerMin = 0.9, kVariedFingerMax = 1.3;
 
@@ -64,6 +71,9 @@ class HumanGenerator {
     double x[2], y[2], z[2];  // degrees about the rest-frame axes
   };
   std::vector<double> bone_stretch(Random& rng, const std::vector<std::string>& prefixes) const;
+  /// Moves the index to little fingers' knuckles (rest joint positions, MakeHuman units) back
+  /// along their proximal bones to kProximalToMiddlePhalanx.
+  void anatomical_knuckles(std::vector<Vec3>& joints) const;
   const MakeHumanModel& model_;
   HumanGeneratorOptions options_;
   std::vector<JointLimit> body_limits_;

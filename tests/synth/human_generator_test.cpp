@@ -87,6 +87,20 @@ TEST(HumanGenerator, HandsHave21JointsNearTheSurface) {
   }
 }
 
+// The knuckles sit where anatomy puts them: in the rest pose, with no bone-length jitter, each
+// of the index to little fingers' proximal phalanges is kProximalToMiddlePhalanx times as long
+// as its middle one (MakeHuman's own rig gives about 1.2), and the fingers bend about them.
+TEST(HumanGenerator, HandKnucklesHaveAnatomicalProportions) {
+  REQUIRE_MAKEHUMAN();
+  HumanGeneratorOptions rest;
+  rest.pose_strength = 0;
+  rest.bone_jitter = 0;
+  const std::vector<Joint> j = HumanGenerator(model(), rest).hand(3).skeleton.joints;
+  for (int k = 5; k <= 17; k += 4)  // index1, middle1, ring1, pinky1
+    EXPECT_NEAR((j[k].pos - j[k + 1].pos).norm() / (j[k + 1].pos - j[k + 2].pos).norm(), kProximalToMiddlePhalanx, 1e-9)
+        << j[k].name;
+}
+
 // Rigged hand assets and scans usually come in a flat bind pose, so the pose mix keeps a share of
 // open hands whose fingers fan out from the middle one: their fingertips are further apart than
 // their knuckles (ratio about 1.7; 1.3 if the fan turned the fingers toward each other).
