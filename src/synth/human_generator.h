@@ -50,7 +50,7 @@ struct HumanGeneratorOptions {
 
 /// Length of a finger's proximal phalanx over its middle one in generated hands (index to little
 /// finger; anatomy gives 1.6-1.8). MakeHuman's rig starts each finger at the web between the
-/// fingers, where the skin folds (about 1.2 here); the generator moves that joint, the knuckle,
+/// fingers, where the skin folds (1.1-1.5 there); the generator moves that joint, the knuckle,
 /// back along the proximal bone to this length before posing, so fingers bend about it and
 /// its label sits where anatomy and hand-tracking skeletons put the knuckle.
 constexpr double kProximalToMiddlePhalanx = 1.7;
