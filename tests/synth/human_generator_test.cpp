@@ -89,7 +89,7 @@ TEST(HumanGenerator, HandsHave21JointsNearTheSurface) {
 
 // The knuckles sit where anatomy puts them: in the rest pose, with no bone-length jitter, each
 // of the index to little fingers' proximal phalanges is kProximalToMiddlePhalanx times as long
-// as its middle one (MakeHuman's own rig gives about 1.2), and the fingers bend about them.
+// as its middle one (MakeHuman's own rig gives 1.1-1.5).
 TEST(HumanGenerator, HandKnucklesHaveAnatomicalProportions) {
   REQUIRE_MAKEHUMAN();
   HumanGeneratorOptions rest;
