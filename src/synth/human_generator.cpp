@@ -293,9 +293,9 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
 
 void HumanGenerator::anatomical_knuckles(std::vector<Vec3>& joints) const {
   for (int f = 2; f <= 5; ++f) {
-    const MakeHumanBone& proximal = model_.bones()[model_.bone("finger" + std::to_string(f) + "-1.L")];
-    const MakeHumanBone& middle = model_.bones()[model_.bone("finger" + std::to_string(f) + "-2.L")];
-    const MakeHumanBone& distal = model_.bones()[model_.bone("finger" + std::to_string(f) + "-3.L")];
+    const MakeHumanBone& proximal = model_.bones()[finger_bone(f, 1)];
+    const MakeHumanBone& middle = model_.bones()[finger_bone(f, 2)];
+    const MakeHumanBone& distal = model_.bones()[finger_bone(f, 3)];
     const Vec3 pip = joints[middle.head];
     const Vec3 back = (joints[proximal.head] - pip).normalized();
     if (back.allFinite())
@@ -309,7 +309,7 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   std::vector<Vec3> joints = model_.joint_positions(rest);
   anatomical_knuckles(joints);
   std::vector<Mat3> rot(model_.bones().size(), Mat3::Identity());
-  const Vec3 wrist = joints[model_.bones()[model_.bone("wrist.L")].head];
+  const Vec3 wrist = joints[model_.bones()[wrist_bone()].head];
   const double mode = rng.uniform();
   const double k = options_.pose_strength;
   double fan = rng.uniform(0, 7);  // open hands: degrees per finger away from the middle one
@@ -320,8 +320,8 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   for (int f = 1; f <= 5; ++f) {
     // curl axis: normal of the plane through the wrist, the knuckle and the fingertip, signed so
     // that positive angles move the tip toward the palm (the side the rest pose curls to)
-    const int b1 = model_.bone("finger" + std::to_string(f) + "-1.L");
-    const int b3 = model_.bone("finger" + std::to_string(f) + "-3.L");
+    const int b1 = finger_bone(f, 1);
+    const int b3 = finger_bone(f, 3);
     const Vec3 knuckle = joints[model_.bones()[b1].head], tip = joints[model_.bones()[b3].tail];
     const Vec3 line = (knuckle - wrist).normalized();
     Vec3 palm = (tip - wrist) - line * line.dot(tip - wrist);
@@ -330,7 +330,7 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
     const bool fist = !splayed && mode < 0.2, open = splayed || (mode >= 0.2 && mode < 0.55);
     const bool pinch = !splayed && mode >= 0.55 && mode < 0.7 && f <= 2;
     for (int s = 1; s <= 3; ++s) {
-      const int b = model_.bone("finger" + std::to_string(f) + "-" + std::to_string(s) + ".L");
+      const int b = finger_bone(f, s);
       const MakeHumanBone& bone = model_.bones()[b];
       const Vec3 dir = (joints[bone.tail] - joints[bone.head]).normalized();
       Vec3 axis = dir.cross(palm).normalized();
@@ -349,7 +349,7 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   Random varied_rng(seed ^ 0x766172696564ull);
   if (options_.varied_share > 0 && varied_rng.uniform() < options_.varied_share) {
     const double hand_factor = varied_rng.uniform(kVariedFingerMin, kVariedFingerMax);
-    for (int f = 1; f <= 5; ++f) stretch[model_.bone("finger" + std::to_string(f) + "-1.L")] *= hand_factor * varied_rng.uniform(0.95, 1.05);
+    for (int f = 1; f <= 5; ++f) stretch[finger_bone(f, 1)] *= hand_factor * varied_rng.uniform(0.95, 1.05);
   }
   const auto tr = model_.bone_transforms(joints, rot, stretch);
   const std::vector<Vec3> posed = model_.skin(rest, tr);
@@ -357,7 +357,7 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   // the hand, and for 60 % of them the forearm up to 2-9 cm from the wrist (as scans and most
   // hand assets have it)
   const std::vector<double> w = model_.weight_of(hand_bones_);
-  const Vec3 wrist_posed = tr[model_.bone("wrist.L")](wrist);
+  const Vec3 wrist_posed = tr[wrist_bone()](wrist);
   const double forearm = rng.uniform() < 0.6 ? rng.uniform(0.2, 0.9) : 0.0;  // decimetres
   const auto kept = [&](int v) { return w[v] >= 0.5 || (posed[v] - wrist_posed).norm() < forearm; };
   std::vector<Triangle> faces;
@@ -368,11 +368,11 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   s.mesh = compact_mesh(posed, faces);
   const CategoryLayout layout = category_layout(Category::hand);
   s.skeleton.category = "hand";
-  const Affine& wt = tr[model_.bone("wrist.L")];
+  const Affine& wt = tr[wrist_bone()];
   s.skeleton.joints.push_back({layout.joint_names[0], -1, wt(wrist), true, 1});
   for (int f = 1; f <= 5; ++f)
     for (int q = 1; q <= 4; ++q) {
-      const int b = model_.bone("finger" + std::to_string(f) + "-" + std::to_string(std::min(q, 3)) + ".L");
+      const int b = finger_bone(f, std::min(q, 3));
       const MakeHumanBone& bone = model_.bones()[b];
       const Vec3 p = tr[b](joints[q == 4 ? bone.tail : bone.head]);
       const int j = 1 + (f - 1) * 4 + (q - 1);
