@@ -9,7 +9,7 @@ root=$2
 source "$(dirname "$0")/check.sh"
 
 # category, shapes, CDJ bound. The bounds sit ~20 % above what the shipped models measured on
-# these sets (body 3.60 with the 14000-step model, hand 4.51 with the 21000-step one, quadruped
+# these sets (body 3.60 with the 14000-step model, hand 4.47 with the 24000-step one, quadruped
 # 2.63 with the 38-joint model; chained parse), so a broken model, parser, loader or coordinate
 # mapping fails.
 while read -r category count bound; do
