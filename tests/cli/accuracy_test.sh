@@ -9,9 +9,9 @@ root=$2
 source "$(dirname "$0")/check.sh"
 
 # category, shapes, CDJ bound. The bounds sit ~20 % above what the shipped models measured on
-# these sets (body 3.60 with the 14000-step model, hand 4.47 with the 24000-step one, quadruped
-# 2.63 with the 38-joint model; chained parse), so a broken model, parser, loader or coordinate
-# mapping fails.
+# these sets (body 2.69 with the 17000-step model, hand 4.47 with the 24000-step one, quadruped
+# 1.90 with the 38-joint model of 10000 steps; the default extraction), so a broken model,
+# parser, loader or coordinate mapping fails.
 while read -r category count bound; do
   data="$tmp/$category"
   "$supple" generate --category "$category" --count "$count" --seed 4242 -o "$data" \
@@ -24,8 +24,8 @@ while read -r category count bound; do
   check "$category no failures" python3 -c 'import json,sys; sys.exit(json.loads(sys.argv[1])["failures"] != 0)' "$summary"
   check "$category mean CDJ <= $bound" python3 -c 'import json,sys; sys.exit(not json.loads(sys.argv[1])["cdj_mean"] <= float(sys.argv[2]))' "$summary" "$bound"
 done <<'EOF'
-body 16 4.4
+body 16 3.2
 hand 16 5.4
-quadruped 16 3.2
+quadruped 16 2.3
 EOF
 finish
