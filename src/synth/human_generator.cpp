@@ -69,6 +69,7 @@ HumanGenerator::HumanGenerator(const MakeHumanModel& model, HumanGeneratorOption
                           "clavicle.L", "clavicle.R", "head", "upperarm01.L", "upperarm01.R", "lowerarm01.L",
                           "lowerarm01.R", "wrist.L", "wrist.R", "finger3-1.L", "finger3-1.R"};
   for (const char* n : smpl) smpl_bones_.push_back(b(n));
+  head_bone_ = b("head");
   hand_bones_.push_back(b("wrist.L"));
   for (int k = 1; k <= 4; ++k) hand_bones_.push_back(b("metacarpal" + std::to_string(k) + ".L"));
   for (int f = 1; f <= 5; ++f)
@@ -77,7 +78,7 @@ HumanGenerator::HumanGenerator(const MakeHumanModel& model, HumanGeneratorOption
   std::vector<char> below_head(model_.bones().size(), 0);
   for (std::size_t k = 0; k < model_.bones().size(); ++k) {  // parents precede children
     const int parent = model_.bones()[k].parent;
-    below_head[k] = int(k) == b("head") || (parent >= 0 && below_head[parent]);
+    below_head[k] = int(k) == head_bone_ || (parent >= 0 && below_head[parent]);
     if (below_head[k]) head_bones.push_back(int(k));
   }
   head_weight_ = model_.weight_of(head_bones);
@@ -158,9 +159,8 @@ void HumanGenerator::dress(Random& rng, const std::vector<Vec3>& rest, std::vect
 
 HeadFrame HumanGenerator::head_frame(const std::vector<Vec3>& posed, const std::vector<Affine>& tr,
                                      const std::vector<Vec3>& joints) const {
-  const int head_bone = model_.bone("head");
-  const MakeHumanBone& head = model_.bones()[head_bone];
-  const Affine& ht = tr[head_bone];
+  const MakeHumanBone& head = model_.bones()[head_bone_];
+  const Affine& ht = tr[head_bone_];
   HeadFrame f;
   f.up = (ht(joints[head.tail]) - ht(joints[head.head])).normalized();
   const Vec3 facing = ht.A * Vec3::UnitZ();  // the base mesh faces +z
@@ -247,9 +247,8 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
     thicken_limbs(posed, tr, joints, arms, legs);
   }
   if (stylised) {
-    const int head_bone = model_.bone("head");
-    const MakeHumanBone& head = model_.bones()[head_bone];
-    const Affine& ht = tr[head_bone];
+    const MakeHumanBone& head = model_.bones()[head_bone_];
+    const Affine& ht = tr[head_bone_];
     const Vec3 base = ht(joints[head.head]), up = (ht(joints[head.tail]) - base).normalized();
     const Vec3 anchor = base - chin_drop_ * up;
     // a chibi head grows by far more, and a skin weight below 1 would shear it into a funnel:

@@ -78,6 +78,7 @@ class HumanGenerator {
   HumanGeneratorOptions options_;
   std::vector<JointLimit> body_limits_;
   std::vector<int> smpl_bones_;   // bone whose head is each SMPL joint (-1: special)
+  int head_bone_ = -1;            // the head's bone (its head: the neck's top; its tail: the crown)
   std::vector<int> hand_bones_;   // bones of the left hand: wrist, metacarpals 1-4, fingers 1-5 x segments 1-3
   /// The left hand's bone of finger f (1 thumb .. 5 little), segment k (1 proximal .. 3 distal).
   int finger_bone(int f, int k) const { return hand_bones_[5 + 3 * (f - 1) + (k - 1)]; }
