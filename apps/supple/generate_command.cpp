@@ -95,6 +95,9 @@ void add_generate_command(CLI::App& app) {
                   "quadrupeds: share with proportions beyond the breeds (each up to 1.45 times larger or smaller); "
                   "hands: share with fingers 0.9-1.3 times as long against the palm")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--tail-carriage-share", args->shapes.tail_carriage_share,
+                  "quadrupeds: share whose tail hangs (a horse's) or curls up over the back (a Shiba's), half each")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--augment", args->augment,
                   "surface augmentations, e.g. subdivide=1,decimate=0.01,normal_offset=0.002,delete_vertices=0.05,"
                   "holes=0.1,extra_components=3,partial_scan,rigid");

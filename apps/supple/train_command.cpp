@@ -46,6 +46,8 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--varied-share", o->shapes.varied_share, "quadrupeds: share of training animals with proportions beyond the breeds; hands: share with longer or shorter fingers")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--tail-carriage-share", o->shapes.tail_carriage_share, "quadrupeds: share of training animals with a hanging or curled-up tail")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--validate-every", o->validate_every, "steps between validations")->check(CLI::PositiveNumber);
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")->check(CLI::PositiveNumber);
   cmd->add_option("--validation-shapes", o->validation_shapes, "size of the fixed validation set")->check(CLI::Range(1, 10000));

@@ -149,6 +149,23 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   const bool curled = rng.uniform() < 0.3;
   for (int k = 1; k <= 6; ++k)
     rot[J("tail" + std::to_string(k))] = curled ? ry(-10, 10) * rx(-55, -35) : ry(-25, 25) * rx(-35, 25);
+  // a tail carried as real breeds carry it replaces those draws (rx(+) raises the tail)
+  Random carriage_rng(seed ^ 0x636172726961ull);
+  if (carriage_rng.uniform() < o.tail_carriage_share) {
+    const auto turn = [&](double side_deg, double lo, double hi) {
+      return (Eigen::AngleAxisd(s * carriage_rng.uniform(-side_deg, side_deg) * kDeg, Vec3::UnitY()) *
+              Eigen::AngleAxisd(s * carriage_rng.uniform(lo, hi) * kDeg, Vec3::UnitX()))
+          .toRotationMatrix();
+    };
+    const bool hanging = carriage_rng.uniform() < 0.5;
+    for (int k = 1; k <= 6; ++k) {
+      Mat3& r = rot[J("tail" + std::to_string(k))];
+      if (!hanging) r = k == 1 ? turn(5, 30, 50) : turn(5, 25, 40);
+      else if (k == 1) r = turn(5, 5, 25);
+      else if (k <= 3) r = turn(5, -55, -30);
+      else r = turn(8, -10, 10);
+    }
+  }
   for (const char* leg : {"front_left", "front_right", "hind_left", "hind_right"}) {
     const std::string n(leg);
     const bool front = leg[0] == 'f';

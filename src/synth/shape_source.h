@@ -20,6 +20,7 @@ struct ShapeSourceOptions {
   double bushy_tail_share = QuadrupedGeneratorOptions{}.bushy_tail_share;  ///< quadrupeds: share of bushy tails
   double stocky_share = QuadrupedGeneratorOptions{}.stocky_share;          ///< quadrupeds: share of stocky animals
   double varied_share = QuadrupedGeneratorOptions{}.varied_share;          ///< quadrupeds and hands: share beyond the usual proportions
+  double tail_carriage_share = QuadrupedGeneratorOptions{}.tail_carriage_share;  ///< quadrupeds: share of hanging or curled-up tails
 };
 
 class ShapeSource {
@@ -30,6 +31,7 @@ class ShapeSource {
     quadruped_.bushy_tail_share = options.bushy_tail_share;
     quadruped_.stocky_share = options.stocky_share;
     quadruped_.varied_share = options.varied_share;
+    quadruped_.tail_carriage_share = options.tail_carriage_share;
     if (category == Category::quadruped) return;
     if (!std::filesystem::exists(makehuman / "base.obj"))
       throw InputError(makehuman.string(), "MakeHuman data not found (set --makehuman DIR)");

@@ -335,7 +335,8 @@ TrainSummary train(const TrainOptions& o) {
                          {"splayed_share", o.shapes.splayed_share},
                          {"bushy_tail_share", o.shapes.bushy_tail_share},
                          {"stocky_share", o.shapes.stocky_share},
-                         {"varied_share", o.shapes.varied_share}, {"ema", o.ema}};
+                         {"varied_share", o.shapes.varied_share},
+                         {"tail_carriage_share", o.shapes.tail_carriage_share}, {"ema", o.ema}};
     if (!outputs.empty()) st["outputs"] = outputs;
     if (!init_from.empty()) st["init"] = init_from;
     std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";

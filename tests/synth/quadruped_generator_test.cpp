@@ -107,6 +107,37 @@ TEST(QuadrupedGenerator, StockyAnimalsAreDrawnApartShortLeggedAndThick) {
   });
 }
 
+// Carried tails come from their own random stream too: with tail_carriage_share 0.5 the others
+// are exactly the plain generator's; a carried tail turns, from its first bone to its last, about
+// the animal's left axis: down by 40-130 degrees (hanging: tail2-tail5 turn 50-120 down) or up by
+// 90-170 (curled: 100-160 up), both kinds appear, and every joint stays inside.
+TEST(QuadrupedGenerator, CarriedTailsAreDrawnApartHangingOrCurledUp) {
+  const CategoryLayout l = category_layout(Category::quadruped);
+  QuadrupedGeneratorOptions carried;
+  carried.tail_carriage_share = 0.5;
+  const auto at = [&](const GeneratedShape& s, const char* j) { return s.skeleton.joints[l.joint(j)].pos; };
+  const auto plain = [](std::uint64_t seed) { return generate_quadruped(seed); };
+  const auto drawn = [&](std::uint64_t seed) { return generate_quadruped(seed, carried); };
+  int hanging = 0, curled = 0;
+  test::expect_drawn_apart(16, plain, drawn, [&](const GeneratedShape&, const GeneratedShape& b, std::uint64_t seed) {
+    const Vec3 first = (at(b, "tail2") - at(b, "tail1")).normalized(), last = (at(b, "tail6") - at(b, "tail5")).normalized();
+    const Vec3 left = (at(b, "hind_left_upper") - at(b, "hind_right_upper")).normalized();
+    const double turn = std::atan2(first.cross(last).dot(left), first.dot(last)) * 180 / M_PI;
+    if (turn < 0) {
+      ++hanging;
+      EXPECT_GT(turn, -130) << "seed " << seed;
+      EXPECT_LT(turn, -40) << "seed " << seed;
+    } else {
+      ++curled;
+      EXPECT_GT(turn, 90) << "seed " << seed;
+      EXPECT_LT(turn, 170) << "seed " << seed;
+    }
+    for (const Joint& j : b.skeleton.joints) EXPECT_TRUE(test::inside_by_ray_parity(b.mesh, j.pos)) << j.name << " seed " << seed;
+  });
+  EXPECT_GE(hanging, 1);
+  EXPECT_GE(curled, 1);
+}
+
 // Varied animals come from their own random stream: with varied_share 0.5 the others are exactly
 // the plain generator's; a varied animal keeps its pose but its legs' length relative to its
 // spine changes by a factor within [1 / kVariedFactor, kVariedFactor] (the leg and body length
