@@ -97,7 +97,7 @@ SUITES
     echo "Quadrupeds of the same seed, $n each:"
     echo
     echo "$header"
-    for share in bushy-tail stocky; do
+    for share in bushy-tail stocky varied tail-carriage; do
       "$supple" generate --category quadruped --count "$n" --seed 2024 -o "$work/q_$share" --$share-share 1 -q
       summary_row "$share animals (--$share-share 1)" "$(eval_json quadruped "$work/q_$share")"
     done
