@@ -10,6 +10,7 @@
 #include "io/png_writer.h"
 #include "io/skeleton_json.h"
 #include "progress_bar.h"
+#include "shape_options.h"
 #include "synth/shape_source.h"
 #include "geometry/surface_sampling.h"
 #include "synth/mesh_augment.h"
@@ -72,32 +73,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--sheet", args->sheet, "contact sheet PNG of the first shapes (front and side views)");
   cmd->add_option("--makehuman", args->makehuman, "MakeHuman data directory");
   cmd->add_option("--pose-strength", args->shapes.pose_strength, "scale of joint ranges (0: rest pose)")->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--stylised-share", args->shapes.stylised_share,
-                  "bodies: share of stylised game characters (large head, short limbs)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--clothed-share", args->shapes.clothed_share,
-                  "bodies: share wearing MakeHuman clothes (suit, shoes, hat)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--hair-share", args->shapes.hair_share,
-                  "bodies: share with hair (a cap over the head; long hair, a ponytail or buns)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--splayed-share", args->shapes.splayed_share,
-                  "hands: share drawn open with the fingers splayed wide (8-15 degrees apart)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--chibi-share", args->shapes.chibi_share,
-                  "bodies: share of chibi characters (bind pose, very large head, short thick limbs)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--bushy-tail-share", args->shapes.bushy_tail_share, "quadrupeds: share of animals with a bushy tail (a fox's brush)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--stocky-share", args->shapes.stocky_share, "quadrupeds: share of stocky animals (short thick legs, thick torso, large head)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--varied-share", args->shapes.varied_share,
-                  "quadrupeds: share with proportions beyond the breeds (each up to 1.45 times larger or smaller); "
-                  "hands: share with fingers 0.9-1.3 times as long against the palm")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--tail-carriage-share", args->shapes.tail_carriage_share,
-                  "quadrupeds: share whose tail hangs (a horse's) or curls up over the back (a Shiba's), half each")
-      ->check(CLI::Range(0.0, 1.0));
+  add_shape_share_options(cmd, args->shapes);
   cmd->add_option("--augment", args->augment,
                   "surface augmentations, e.g. subdivide=1,decimate=0.01,normal_offset=0.002,delete_vertices=0.05,"
                   "holes=0.1,extra_components=3,partial_scan,rigid");

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "shape_options.h"
 #include "train/trainer.h"
 
 namespace supple::cli {
@@ -32,22 +33,7 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--sigma", o->sigma, "target Gaussians' standard deviation, heatmap pixels (128^2)")->check(CLI::Range(0.25, 16.0));
   cmd->add_option("--profile", *profile,
                   "input images (ablations): standard | innermost-ray | mean-longitude | mean-latitude (SUPPLE variants) | cartesian (P_xyz)");
-  cmd->add_option("--clothed-share", o->shapes.clothed_share, "bodies: share of training shapes wearing MakeHuman clothes")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--hair-share", o->shapes.hair_share, "bodies: share of training shapes with hair shells")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--splayed-share", o->shapes.splayed_share, "hands: share of training hands splayed wide open")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--chibi-share", o->shapes.chibi_share, "bodies: share of chibi training shapes (large head, short thick limbs)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--bushy-tail-share", o->shapes.bushy_tail_share, "quadrupeds: share of training animals with a bushy tail")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--stocky-share", o->shapes.stocky_share, "quadrupeds: share of stocky training animals (short thick legs, large head)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--varied-share", o->shapes.varied_share, "quadrupeds: share of training animals with proportions beyond the breeds; hands: share with longer or shorter fingers")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--tail-carriage-share", o->shapes.tail_carriage_share, "quadrupeds: share of training animals with a hanging or curled-up tail")
-      ->check(CLI::Range(0.0, 1.0));
+  add_shape_share_options(cmd, o->shapes);
   cmd->add_option("--validate-every", o->validate_every, "steps between validations")->check(CLI::PositiveNumber);
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")->check(CLI::PositiveNumber);
   cmd->add_option("--validation-shapes", o->validation_shapes, "size of the fixed validation set")->check(CLI::Range(1, 10000));

@@ -3,8 +3,9 @@
 // dog, fox, wolf, deer and horse (body length, leg, neck, head and muzzle lengths, torso and limb
 // thickness, ears, tail length and thickness), left/right asymmetry, and a pose within joint
 // limits (the square stance of rigged assets, walking, sitting, lying, head up or down, straight
-// or curled tails; hanging or curled-up tails on request). The surface is a smooth union of tapered capsules and ellipsoids around the
-// skeleton, meshed by marching cubes, so every joint lies inside it. Skeleton: the 38-joint quadruped layout (ears included).
+// or curled tails; hanging or curled-up tails on request). The surface is a smooth union of
+// tapered capsules and ellipsoids around the skeleton, meshed by marching cubes, so every joint
+// lies inside it. Skeleton: the 38-joint quadruped layout (ears included).
 // Frame: metres, +y up, +z forward (head), +x the animal's left. Deterministic by seed.
 #include <cstdint>
 
@@ -33,7 +34,8 @@ struct QuadrupedGeneratorOptions {
   /// Fraction of animals whose tail is carried as real breeds carry it: half of them hanging (a
   /// horse's or a resting wolf's: up 5-25 degrees at the root, then down through 60-110 degrees
   /// over the next two joints, nearly straight after), half curled up over the back (a Shiba's or
-  /// a husky's: 30-50 degrees up at the root, 25-40 at each joint after). Own random stream, like the others; 0 by default.
+  /// a husky's: 30-50 degrees up at the root, 25-40 at each joint after). Own random stream,
+  /// like the others; 0 by default.
   double tail_carriage_share = 0;
 };
 

@@ -75,6 +75,15 @@ if [ -f "$root/../shared/makehuman/base.obj" ]; then
   check "unknown category named" grep -q "dragon" "$tmp/stderr"
 fi
 
+# the share options reach the generator (a carried tail changes the animal) and are range-checked
+"$supple" generate --category quadruped --count 1 --seed 7 -o "$tmp/q_plain" -q
+"$supple" generate --category quadruped --count 1 --seed 7 -o "$tmp/q_tail" --tail-carriage-share 1 -q
+check "a share changes the shapes" bash -c "! cmp -s '$tmp/q_plain/quadruped_000000.ply' '$tmp/q_tail/quadruped_000000.ply'"
+"$supple" generate --category quadruped --count 1 --seed 7 -o "$tmp/q_bad" --stocky-share 1.5 -q 2> "$tmp/stderr"
+check "a share out of range fails" test $? -ne 0
+check "the share out of range is named" grep -q "stocky-share" "$tmp/stderr"
+check "nothing written for a bad share" test ! -e "$tmp/q_bad"
+
 # extract: end to end with (barely) trained models; clear errors without them
 if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/base.obj" ]; then
   for m in locnet filter mounter joints; do
@@ -130,9 +139,10 @@ if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/ba
   # P_xyz modules with a SUPPLE eraser is refused, naming the file, and writes nothing
   for m in joints locnet filter mounter; do
     "$supple" train --category hand --module $m --profile cartesian --steps 2 --batch 2 --validate-every 2 --validation-shapes 2 -q \
-      --makehuman "$root/../shared/makehuman" -o "$tmp/xyz/hand" > /dev/null 2>&1
+      --splayed-share 0.25 --makehuman "$root/../shared/makehuman" -o "$tmp/xyz/hand" > /dev/null 2>&1
   done
   check "train --profile cartesian records it" grep -q '"profile": "cartesian"' "$tmp/xyz/hand/joints.json"
+  check "train records its shares" grep -q '"splayed_share": 0.25' "$tmp/xyz/hand/joints.json"
   "$supple" extract "$root/examples/base_character.obj" --category hand --models "$tmp/xyz" -o "$tmp/xyz.json" --png "$tmp/xyzpics" > /dev/null 2>&1
   check "extract with a P_xyz model exits 0" test $? -eq 0
   check "extract with a P_xyz model writes joints" grep -q '"joints"' "$tmp/xyz.json"

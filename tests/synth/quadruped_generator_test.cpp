@@ -109,8 +109,9 @@ TEST(QuadrupedGenerator, StockyAnimalsAreDrawnApartShortLeggedAndThick) {
 
 // Carried tails come from their own random stream too: with tail_carriage_share 0.5 the others
 // are exactly the plain generator's; a carried tail turns, from its first bone to its last, about
-// the animal's left axis: down by 40-130 degrees (hanging: tail2-tail5 turn 50-120 down) or up by
-// 90-170 (curled: 100-160 up), both kinds appear, and every joint stays inside.
+// the animal's left axis: down by 40-130 degrees (hanging: tail2 and tail3 turn 60-110 down,
+// tail4 and tail5 within 10 each way) or up by 90-170 (curled: tail2-tail5 turn 25-40 up each,
+// 100-160 in all, with a few degrees aside), both kinds appear, and every joint stays inside.
 TEST(QuadrupedGenerator, CarriedTailsAreDrawnApartHangingOrCurledUp) {
   const CategoryLayout l = category_layout(Category::quadruped);
   QuadrupedGeneratorOptions carried;
