@@ -8,10 +8,10 @@ supple=$1
 root=$2
 source "$(dirname "$0")/check.sh"
 
-# category, shapes, CDJ bound. The bounds sit ~20 % above what the shipped models measured on
+# category, shapes, CDJ bound. The bounds sit 13-20 % above what the shipped models measured on
 # these sets (body 2.69 with the 17000-step model, hand 4.47 with the 24000-step one, quadruped
-# 1.90 with the 38-joint model of 10000 steps; the default extraction), so a broken model,
-# parser, loader or coordinate mapping fails.
+# 2.04 with the 38-joint model of 12000 steps, whose bound was set at 1.90 for the 10000-step
+# one; the default extraction), so a broken model, parser, loader or coordinate mapping fails.
 while read -r category count bound; do
   data="$tmp/$category"
   "$supple" generate --category "$category" --count "$count" --seed 4242 -o "$data" \
