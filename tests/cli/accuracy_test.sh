@@ -2,7 +2,8 @@
 # End-to-end accuracy of the shipped models: generate held-out shapes (run seed 4242, disjoint
 # from the training run seed 1 and the validation seed 0x56414c) with holes and a random rigid
 # transform, extract with the default method, and require the mean CDJ (% of the bounding
-# radius) to stay under a per-category bound, with no failure.
+# radius) to stay under a per-category bound, with no failure; then every bundled example
+# extracts with its category's full layout.
 # Usage: accuracy_test.sh SUPPLE_BINARY SOURCE_DIR
 supple=$1
 root=$2
@@ -27,5 +28,18 @@ done <<'EOF'
 body 16 3.2
 hand 16 5.4
 quadruped 16 2.3
+EOF
+
+# every bundled example (examples/README.md) runs out of the box with its category's shipped
+# model and gets the category's full layout
+while read -r example category joints; do
+  "$supple" extract "$root/examples/$example.obj" --category "$category" --models "$root/models" \
+    -o "$tmp/$example.json" > /dev/null 2> "$tmp/$example.err"
+  check "example $example extracts" test $? -eq 0
+  check "example $example has $joints joints" test "$(grep -c '"parent"' "$tmp/$example.json")" -eq "$joints"
+done <<'EOF'
+base_character body 24
+hand_left hand 21
+wolf quadruped 38
 EOF
 finish
