@@ -153,8 +153,10 @@ GeneratedShape generate_quadruped(std::uint64_t seed, const QuadrupedGeneratorOp
   Random carriage_rng(seed ^ 0x636172726961ull);
   if (carriage_rng.uniform() < o.tail_carriage_share) {
     const auto turn = [&](double side_deg, double lo, double hi) {
-      return (Eigen::AngleAxisd(s * carriage_rng.uniform(-side_deg, side_deg) * kDeg, Vec3::UnitY()) *
-              Eigen::AngleAxisd(s * carriage_rng.uniform(lo, hi) * kDeg, Vec3::UnitX()))
+      // drawn in order, lift then side: drawn inside the unsequenced operands of *, their order
+      // would be the compiler's
+      const double lift = carriage_rng.uniform(lo, hi), side = carriage_rng.uniform(-side_deg, side_deg);
+      return (Eigen::AngleAxisd(s * side * kDeg, Vec3::UnitY()) * Eigen::AngleAxisd(s * lift * kDeg, Vec3::UnitX()))
           .toRotationMatrix();
     };
     const bool hanging = carriage_rng.uniform() < 0.5;
