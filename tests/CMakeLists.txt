@@ -31,6 +31,7 @@ add_executable(supple_tests
   skeleton/mirror_pass_test.cpp
   skeleton/anatomical_sides_test.cpp
   skeleton/joint_containment_test.cpp
+  skeleton/collapsed_tips_test.cpp
   skeleton/extract_pipeline_test.cpp
   train/learning_rate_schedule_test.cpp
   synth/human_generator_test.cpp

@@ -22,6 +22,7 @@ struct MethodArgs {
   std::string method = "joints", counts = "layout", points = "splat", models = "models";
   bool single_pass = false;  ///< no second estimate from the mirror image
   bool turn_test = true;     ///< also estimate from the half-turned shape (ExtractOptions::turn_test)
+  bool stretch_tips = true;  ///< lay collapsed chain ends along the surface (ExtractOptions::stretch_tips)
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
@@ -32,6 +33,8 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
   cmd->add_flag("--single-pass", a.single_pass, "no mirror pass (no average with the estimate from the mirror image)");
   cmd->add_flag("--turn-test,!--no-turn-test", a.turn_test,
                 "also estimate from the shape turned head for tail and keep the more confident (default on)");
+  cmd->add_flag("--stretch-tips,!--no-stretch-tips", a.stretch_tips,
+                "quadrupeds: lay ears, tail tips and paws the maps collapsed onto their base along the surface (default on)");
 }
 
 /// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).
@@ -60,6 +63,7 @@ inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a,
   ExtractOptions o;
   o.mirror_pass = !a.single_pass;
   o.turn_test = a.turn_test;
+  o.stretch_tips = a.stretch_tips;
   o.profile = e.profile;
   return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), e.estimate, o)
                    : extract_skeleton(in.mesh, e.estimate, o);

@@ -10,6 +10,7 @@
 #include "profile/point_splat.h"
 #include "profile/spherical_profile.h"
 #include "skeleton/anatomical_sides.h"
+#include "skeleton/collapsed_tips.h"
 #include "skeleton/joint_containment.h"
 #include "skeleton/mirror_pass.h"
 
@@ -120,6 +121,10 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
     for (Joint& j : r.canonical.joints) j.pos = chosen.map * j.pos;
   }
   uncross_mirror_pairs(r.canonical);
+  if (options.stretch_tips && stretches_collapsed_tips(r.canonical.category)) {
+    if (src.mesh) stretch_collapsed_tips(r.canonical, src.mesh->vertices);
+    else stretch_collapsed_tips(r.canonical, *src.points);
+  }
   name_sides_anatomically(r.canonical);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);

@@ -4,8 +4,9 @@
 // (geometry/winding_number.h; meshes only), estimate the skeleton (by default three times: from
 // the shape and from it turned head for tail, keeping the more confident, then from that view's
 // mirror image, averaged), keep its joints under the outer surface
-// (skeleton/joint_containment.h), uncross its mirror chains (skeleton/mirror_pass.h), name left
-// and right by the character's own sides (skeleton/anatomical_sides.h), map back.
+// (skeleton/joint_containment.h), uncross its mirror chains (skeleton/mirror_pass.h), lay chain
+// ends the maps collapsed along the surface (skeleton/collapsed_tips.h), name left and right by
+// the character's own sides (skeleton/anatomical_sides.h), map back.
 // Times each stage.
 #include <functional>
 #include <string>
@@ -55,6 +56,9 @@ struct ExtractOptions {
   /// CDJ without / with: body (training mix) 2.847 / 2.790, hand 3.538 / 3.507, quadruped
   /// (training mix) 2.260 / 2.261.
   bool turn_test = true;
+  /// Lay collapsed chain ends along the surface (skeleton/collapsed_tips.h), for the categories
+  /// stretches_collapsed_tips names.
+  bool stretch_tips = true;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are
   /// splatted into standard images only).
   ProfileVariant profile = ProfileVariant::standard;

@@ -1,0 +1,107 @@
+#include "skeleton/collapsed_tips.h"
+
+#include <algorithm>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "category/bone_lengths.h"
+#include "category/category_layout.h"
+
+namespace supple {
+
+namespace {
+
+std::optional<Category> known_category(const std::string& name) {
+  for (Category c : {Category::body, Category::hand, Category::quadruped})
+    if (name == category_name(c)) return c;
+  return std::nullopt;
+}
+
+double segment_distance2(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).squaredNorm();
+}
+
+}  // namespace
+
+int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const CollapsedTipOptions& options) {
+  const std::optional<Category> category = known_category(s.category);
+  if (!category || surface.empty()) return 0;
+  const CategoryLayout layout = category_layout(*category);
+  const std::vector<BoneLength> priors = bone_lengths(*category);
+  std::vector<int> branch_of(layout.num_joints(), -1);
+  for (int b = 0; b < layout.num_branches(); ++b)
+    for (int j : layout.branches[b].joints) branch_of[j] = b;
+  const int n = int(s.joints.size());
+  std::vector<int> layout_index(n, -1);
+  std::vector<bool> has_child(n, false);
+  for (int j = 0; j < n; ++j) {
+    const auto& names = layout.joint_names;
+    const auto it = std::find(names.begin(), names.end(), s.joints[j].name);
+    if (it != names.end()) layout_index[j] = int(it - names.begin());
+    const int p = s.joints[j].parent;
+    if (p >= 0 && p < n) has_child[p] = true;
+  }
+  const auto prior = [&](int j) { return layout_index[j] < 0 ? 0.0 : priors[layout_index[j]].median; };
+  const auto bone_length = [&](int j) { return (s.joints[j].pos - s.joints[s.joints[j].parent].pos).norm(); };
+  int moved = 0;
+  for (int leaf = 0; leaf < n; ++leaf) {
+    if (has_child[leaf] || layout_index[leaf] < 0) continue;
+    const int branch = branch_of[layout_index[leaf]];
+    std::vector<int> suffix;  // distal first
+    int anchor = leaf;
+    while (anchor >= 0 && layout_index[anchor] >= 0 && branch_of[layout_index[anchor]] == branch &&
+           s.joints[anchor].parent >= 0 && s.joints[anchor].parent < n && prior(anchor) > 0 &&
+           bone_length(anchor) < options.collapsed * prior(anchor)) {
+      suffix.push_back(anchor);
+      anchor = s.joints[anchor].parent;
+    }
+    if (suffix.empty()) continue;
+    std::reverse(suffix.begin(), suffix.end());  // proximal first
+    double total = 0;
+    for (int j : suffix) total += prior(j);
+    const Vec3 base = s.joints[anchor].pos;
+    const double radius2 = 9 * total * total;
+    const std::unordered_set<int> in_suffix(suffix.begin(), suffix.end());
+    const int above = s.joints[anchor].parent;
+    const Vec3 onward = above >= 0 && above < n ? (base - s.joints[above].pos).normalized() : Vec3::Zero();
+    double far2 = (s.joints[leaf].pos - base).squaredNorm();
+    std::optional<Vec3> tip;
+    for (const Vec3& p : surface) {
+      const double d2 = (p - base).squaredNorm();
+      if (d2 > radius2 || d2 <= far2 || (p - base).dot(onward) < options.cone * std::sqrt(d2)) continue;
+      double best = std::numeric_limits<double>::infinity();
+      int nearest = -1;
+      for (int j = 0; j < n; ++j) {
+        const int q = s.joints[j].parent;
+        if (q < 0 || q >= n) continue;
+        const double e = segment_distance2(p, s.joints[q].pos, s.joints[j].pos);
+        if (e < best) best = e, nearest = j;
+      }
+      if (in_suffix.count(nearest)) far2 = d2, tip = p;
+    }
+    if (!tip) continue;
+    const double reach = std::min(total, options.reach * std::sqrt(far2));
+    if (reach <= (s.joints[leaf].pos - base).norm()) continue;
+    const Vec3 u = (*tip - base).normalized();
+    double along = 0;
+    for (int j : suffix) {
+      along += prior(j);
+      s.joints[j].pos = base + u * (along * reach / total);
+      ++moved;
+    }
+  }
+  return moved;
+}
+
+}  // namespace supple
+
+namespace supple {
+
+bool stretches_collapsed_tips(const std::string& category) { return category == category_name(Category::quadruped); }
+
+}  // namespace supple

@@ -1,0 +1,48 @@
+#pragma once
+// Chain ends the maps cannot resolve: an animal's ear or tail tip spans a pixel or two of the
+// heatmaps, so its joints parse onto one blob at its base (on 120 validation-seed animals the
+// ears' last bone comes out under 0.3 of its true length in 80-90 % of shapes, the hind paws on
+// their ankles in 45 %). The surface still shows how far the chain reaches: this lays such a
+// collapsed end along it. Canonical frame (1 = the bounding radius).
+#include <string>
+#include <vector>
+
+#include "core/skeleton.h"
+
+namespace supple {
+
+/// Chosen on 120 validation-seed animals of the training mix (`supple eval`, all passes): CDJ
+/// 2.26 without; collapsed 0.3 / 0.5 / 0.7 / 1 with reach 0.65: 2.21 / 2.19 / 2.19 / 2.23;
+/// collapsed 0.5 with reach 0.5 / 0.65 / 0.8: 2.19 / 2.19 / 2.21 (IoU 66.6 % without, 71.7 %
+/// at 0.5 and 0.65); cone 0.3 / 0.5 / 0.8 (collapsed 0.3, reach 0.8): 2.23 / 2.23 / 2.25, none
+/// 2.29.
+struct CollapsedTipOptions {
+  /// A bone counts as collapsed when shorter than this fraction of its prior median length
+  /// (category/bone_lengths.h).
+  double collapsed = 0.5;
+  /// The re-laid end reaches at most this fraction of the way to the chain's farthest surface
+  /// point (its last joint lies inside, short of the extremity).
+  double reach = 0.65;
+  /// Only surface points within this cosine of the chain's onward direction (the anchor's parent
+  /// -> the anchor) count: the head's own surface around an ear's base does not.
+  double cone = 0.5;
+};
+
+/// For `skeleton.category` "body", "hand" or "quadruped" (joints named as in the layout; others
+/// are left alone): each leaf's collapsed suffix (the leaf and its ancestors up the leaf's
+/// branch whose bones are collapsed) is laid out from its anchor (the first joint above it that
+/// is not collapsed, at most the branch's junction) toward the farthest point of `surface` from
+/// the anchor among those in the cone whose nearest bone of the skeleton is one of the
+/// suffix's, at the prior median bone lengths, scaled down to `reach` of that distance when the
+/// surface ends sooner. Nothing moves when no such point lies beyond the current leaf.
+/// `surface`: points on the shape (mesh vertices or a cloud), canonical frame. Returns how many
+/// joints moved.
+int stretch_collapsed_tips(Skeleton& skeleton, const std::vector<Vec3>& surface, const CollapsedTipOptions& options = {});
+
+/// The categories extraction stretches (skeleton/extract_pipeline.h): quadrupeds only. On 120
+/// validation-seed shapes (`supple eval`), CDJ without -> with: quadrupeds 2.26 -> 2.19, bodies
+/// 2.78 -> 2.84 (their hands, laid out toward the finger tips, came out worse; 2.80 at collapsed
+/// 0.2 or reach 0.4), hands 3.74 -> 3.74.
+bool stretches_collapsed_tips(const std::string& category);
+
+}  // namespace supple
