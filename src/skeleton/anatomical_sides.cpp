@@ -61,14 +61,15 @@ std::optional<Vec3> quadruped_left(const Skeleton& s, const Index& at) {
   return left_of(*spine - *paws, s.joints[at.at("neck1")].pos - s.joints[at.at("pelvis")].pos);
 }
 
-}  // namespace
-
-std::optional<Vec3> anatomical_left(const Skeleton& s) {
-  const Index at = index_by_name(s);
+std::optional<Vec3> anatomical_left(const Skeleton& s, const Index& at) {
   if (s.category == "body") return body_left(s, at);
   if (s.category == "quadruped") return quadruped_left(s, at);
   return std::nullopt;
 }
+
+}  // namespace
+
+std::optional<Vec3> anatomical_left(const Skeleton& s) { return anatomical_left(s, index_by_name(s)); }
 
 std::optional<Handedness> hand_handedness(const Skeleton& s) {
   if (s.category != "hand") return std::nullopt;
@@ -92,9 +93,9 @@ std::optional<Handedness> hand_handedness(const Skeleton& s) {
 const char* handedness_name(Handedness h) { return h == Handedness::left ? "left" : "right"; }
 
 int name_sides_anatomically(Skeleton& s) {
-  const std::optional<Vec3> left = anatomical_left(s);
-  if (!left) return 0;
   const Index at = index_by_name(s);
+  const std::optional<Vec3> left = anatomical_left(s, at);
+  if (!left) return 0;
   const int n = int(s.joints.size());
   std::vector<std::vector<int>> children(n);
   for (int j = 0; j < n; ++j)

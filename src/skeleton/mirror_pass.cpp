@@ -4,10 +4,52 @@
 #include <utility>
 #include <vector>
 
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "category/bone_lengths.h"
 #include "category/category_layout.h"
 #include "geometry/mirror_geometry.h"
 
 namespace supple {
+
+namespace {
+
+/// Per joint of `s`, the prior length of its bone to its parent (nullopt: no prior), by name
+/// through the layout of s.category.
+std::vector<std::optional<BoneLength>> priors_by_joint(const Skeleton& s) {
+  std::vector<std::optional<BoneLength>> out(s.joints.size());
+  for (Category c : {Category::body, Category::hand, Category::quadruped}) {
+    if (s.category != category_name(c)) continue;
+    const CategoryLayout layout = category_layout(c);
+    const std::vector<BoneLength> lengths = bone_lengths(c);
+    for (std::size_t j = 0; j < s.joints.size(); ++j) {
+      const auto it = std::find(layout.joint_names.begin(), layout.joint_names.end(), s.joints[j].name);
+      if (it != layout.joint_names.end() && lengths[it - layout.joint_names.begin()].median > 0)
+        out[j] = lengths[it - layout.joint_names.begin()];
+    }
+  }
+  return out;
+}
+
+/// Sum of squared z-scores of the bones joint k makes with its parent and children in s.
+double bone_misfit(const Skeleton& s, std::size_t k, const std::vector<std::optional<BoneLength>>& priors) {
+  const std::size_t n = s.joints.size();
+  const auto z2 = [&](std::size_t child) {
+    const int p = s.joints[child].parent;
+    if (p < 0 || std::size_t(p) >= n || !priors[child]) return 0.0;
+    const double z = ((s.joints[child].pos - s.joints[p].pos).norm() - priors[child]->median) /
+                     std::max(priors[child]->spread, 1e-3);
+    return z * z;
+  };
+  double sum = z2(k);
+  for (std::size_t c = 0; c < n; ++c)
+    if (s.joints[c].parent == int(k)) sum += z2(c);
+  return sum;
+}
+
+}  // namespace
 
 Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second) {
   const std::size_t n = first.joints.size();
@@ -20,6 +62,10 @@ Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second)
     return n;
   };
   Skeleton out = first;
+  const std::vector<std::optional<BoneLength>> priors = priors_by_joint(first);
+  const auto score = [&](const Skeleton& s, std::size_t k) {
+    return std::log(std::max(s.joints[k].confidence, 1e-6)) - kMirrorPassBoneWeight * bone_misfit(s, k, priors);
+  };
   for (std::size_t j = 0; j < n; ++j) {
     std::size_t from = j;
     const std::size_t m = index_of(mirrored_name(first.joints[j].name));
@@ -30,7 +76,7 @@ Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second)
     if ((a.pos - b.pos).norm() < kMirrorPassAgreement) {
       out.joints[j].pos = 0.5 * (a.pos + b.pos);
       out.joints[j].confidence = 0.5 * (a.confidence + b.confidence);
-    } else if (b.confidence > a.confidence) {
+    } else if (score(second, from) > score(first, j)) {
       out.joints[j].pos = b.pos;
       out.joints[j].confidence = b.confidence;
     }

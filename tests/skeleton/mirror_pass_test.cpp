@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "category/bone_lengths.h"
+#include "category/category_layout.h"
+
 namespace supple {
 namespace {
 
@@ -33,6 +36,25 @@ TEST(MirrorPass, KeepsTheMoreConfidentWhereThePassesDisagree) {
   EXPECT_EQ(out.joints[1].pos, Vec3(1, 0.3, 0));
   EXPECT_DOUBLE_EQ(out.joints[1].confidence, 0.9);
   EXPECT_EQ(out.joints[2].pos, Vec3(-1, 0, 0));  // the first's 0.4 ties the second's: the first stays
+}
+
+// A knee parsed onto its ankle makes one bone too long and the next none: the other pass's knee,
+// at the prior lengths, wins although less confident.
+TEST(MirrorPass, WhereThePassesDisagreeBonesThatFitThePriorsWin) {
+  const CategoryLayout layout = category_layout(Category::body);
+  const std::vector<BoneLength> priors = bone_lengths(Category::body);
+  const double knee = priors[layout.joint("left_knee")].median, ankle = priors[layout.joint("left_ankle")].median;
+  Skeleton first;
+  first.category = "body";
+  first.joints = {{"left_hip", -1, Vec3(0, 0, 0), true, 0.9},
+                  {"left_knee", 0, Vec3(0, -knee - ankle, 0), true, 0.6},
+                  {"left_ankle", 1, Vec3(0, -knee - ankle, 0), true, 0.9}};
+  Skeleton second = first;
+  second.joints[1].pos = Vec3(0, -knee, 0);
+  second.joints[1].confidence = 0.4;
+  EXPECT_EQ(average_with_mirror_pass(first, second).joints[1].pos, Vec3(0, -knee, 0));
+  first.category = second.category = "";  // no priors: the more confident
+  EXPECT_EQ(average_with_mirror_pass(first, second).joints[1].pos, Vec3(0, -knee - ankle, 0));
 }
 
 TEST(MirrorPass, KeepsTheFirstWhenTheSkeletonsDiffer) {
