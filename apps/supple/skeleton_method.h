@@ -56,6 +56,7 @@ inline ShapeInput read_shape_input(const std::filesystem::path& path, const Inpu
 struct Estimator {
   SkeletonEstimator estimate;
   ProfileVariant profile = ProfileVariant::standard;
+  double mirror_bone_weight = kMirrorPassBoneWeight;  ///< ExtractOptions::mirror_bone_weight for this method
 };
 
 /// The skeleton of either kind of input; point clouds by the method of --points.
@@ -65,6 +66,7 @@ inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a,
   o.turn_test = a.turn_test;
   o.stretch_tips = a.stretch_tips;
   o.profile = e.profile;
+  o.mirror_bone_weight = e.mirror_bone_weight;
   return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), e.estimate, o)
                    : extract_skeleton(in.mesh, e.estimate, o);
 }
@@ -88,7 +90,7 @@ inline Estimator load_estimator(const MethodArgs& a, const CategoryLayout& layou
   return {[nets, layout, options](const ImageStack& profile, const SurfaceWinding*, AssemblyTrace* trace) {
             return assemble_skeleton(profile, layout, *nets, options, trace);
           },
-          nets->profile_variant()};
+          nets->profile_variant(), 0.0};
 }
 
 }  // namespace supple::cli

@@ -108,7 +108,7 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
     convert_ms += ms_since(t);
     t = Clock::now();
     AssemblyTrace unused;
-    r.canonical = average_with_mirror_pass(r.canonical, estimate_view(mirrored, pool, estimate, &unused));
+    r.canonical = average_with_mirror_pass(r.canonical, estimate_view(mirrored, pool, estimate, &unused), options.mirror_bone_weight);
     embed_ms += ms_since(t);
   }
   t = Clock::now();

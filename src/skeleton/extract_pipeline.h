@@ -18,6 +18,7 @@
 #include "geometry/canonical_frame.h"
 #include "geometry/winding_number.h"
 #include "profile/spherical_profile.h"
+#include "skeleton/mirror_pass.h"
 #include "skeleton/skeleton_assembly.h"
 
 namespace supple {
@@ -48,6 +49,11 @@ struct ExtractOptions {
   /// Estimate a second time from the shape's mirror image (CanonicalFrame::mirror_reflection)
   /// and average the two (skeleton/mirror_pass.h): twice the conversion and network time.
   bool mirror_pass = true;
+  /// Where the two passes disagree, the weight of how a joint's bones fit the priors against its
+  /// confidence (average_with_mirror_pass; 0: the more confident). The one-pass joint maps take
+  /// kMirrorPassBoneWeight; the recurrent assembly 0 (30 validation-seed bodies, `supple eval
+  /// --method branches`: CDJ 11.86 at 0, 12.24 at kMirrorPassBoneWeight).
+  double mirror_bone_weight = kMirrorPassBoneWeight;
   /// Estimate also from the shape half-turned (CanonicalFrame::half_turn: the first and third
   /// principal axes' signs flipped, which the third-moment rule can get wrong when a shape is
   /// nearly balanced along them) and go on with the estimate of the higher mean joint

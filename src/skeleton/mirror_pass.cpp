@@ -51,7 +51,7 @@ double bone_misfit(const Skeleton& s, std::size_t k, const std::vector<std::opti
 
 }  // namespace
 
-Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second) {
+Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second, double bone_weight) {
   const std::size_t n = first.joints.size();
   if (second.joints.size() != n) return first;
   for (std::size_t j = 0; j < n; ++j)
@@ -64,7 +64,7 @@ Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second)
   Skeleton out = first;
   const std::vector<std::optional<BoneLength>> priors = priors_by_joint(first);
   const auto score = [&](const Skeleton& s, std::size_t k) {
-    return std::log(std::max(s.joints[k].confidence, 1e-6)) - kMirrorPassBoneWeight * bone_misfit(s, k, priors);
+    return std::log(std::max(s.joints[k].confidence, 1e-6)) - bone_weight * bone_misfit(s, k, priors);
   };
   for (std::size_t j = 0; j < n; ++j) {
     std::size_t from = j;
