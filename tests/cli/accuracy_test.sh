@@ -11,13 +11,13 @@ source "$(dirname "$0")/check.sh"
 
 # category, shapes, CDJ bound, bound on the percent of left/right joints named on their true side
 # (the networks alone name about half of them right, the skeleton's own up and forward
-# (skeleton/anatomical_sides.h) the rest: body 96.4 (93.2 with the 17000-step model) and
-# quadruped 96.0 here; for the hand the percent of hands told the hand they are, from the palm:
-# 100 here). The CDJ bounds sit 13-20 % above what the shipped models measured on these sets
-# (body 2.66 with the 20000-step model, 2.69 with the 17000-step one; hand 4.47 with the
-# 24000-step one; quadruped 2.04 with the 38-joint model of 12000 steps, whose bound was set at
-# 1.90 for the 10000-step one; the default extraction), so a broken model, parser, loader or
-# coordinate mapping fails.
+# (skeleton/anatomical_sides.h) the rest: body 96.4 and quadruped 98.3 here; for the hand the
+# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 13-18 %
+# above what the shipped models measured on these sets with the default extraction (body 2.82
+# with the 20000-step model, hand 4.57 with the 24000-step one, quadruped 1.89 with the
+# 38-joint model of 12000 steps; before the mirror pass weighed bone fits and animals' collapsed
+# chain ends were laid along the surface: 2.66, 4.47, 2.04), so a broken model, parser, loader
+# or coordinate mapping fails.
 while read -r category count bound sides; do
   data="$tmp/$category"
   "$supple" generate --category "$category" --count "$count" --seed 4242 -o "$data" \
@@ -34,7 +34,7 @@ while read -r category count bound sides; do
 done <<'EOF'
 body 16 3.2 85
 hand 16 5.4 85
-quadruped 16 2.3 90
+quadruped 16 2.2 90
 EOF
 
 # every bundled example (examples/README.md) runs out of the box with its category's shipped
