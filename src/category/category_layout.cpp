@@ -132,10 +132,15 @@ CategoryLayout category_layout(Category c) {
   throw InvalidArgument("unknown category");
 }
 
-Category parse_category(const std::string& name) {
+std::optional<Category> find_category(const std::string& name) {
   if (name == "body") return Category::body;
   if (name == "hand") return Category::hand;
   if (name == "quadruped") return Category::quadruped;
+  return std::nullopt;
+}
+
+Category parse_category(const std::string& name) {
+  if (const std::optional<Category> c = find_category(name)) return *c;
   throw InvalidArgument("unknown category '" + name + "' (expected body, hand or quadruped)");
 }
 

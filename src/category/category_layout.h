@@ -6,6 +6,7 @@
 //   quadruped: a SMAL-style 38-joint layout (spine, neck and head, 4 legs with paws, tail,
 //              two ears of 3 joints, as game rigs have them; no joint in the muzzle, which no
 //              rig of real animals has), root at the pelvis, 9 branches; the tail's length is free
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,8 @@ CategoryLayout category_layout(Category category);
 
 /// "body" | "hand" | "quadruped" -> Category; throws InvalidArgument naming the accepted values.
 Category parse_category(const std::string& name);
+/// The same without throwing: nullopt for any other name (a skeleton's empty category).
+std::optional<Category> find_category(const std::string& name);
 const char* category_name(Category category);
 
 /// Checks the layout's invariants (tree rooted at `root`, branches cover every non-root joint

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <limits>
 #include <optional>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "category/bone_lengths.h"
@@ -12,12 +11,6 @@
 namespace supple {
 
 namespace {
-
-std::optional<Category> known_category(const std::string& name) {
-  for (Category c : {Category::body, Category::hand, Category::quadruped})
-    if (name == category_name(c)) return c;
-  return std::nullopt;
-}
 
 double segment_distance2(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
@@ -29,7 +22,7 @@ double segment_distance2(const Vec3& p, const Vec3& a, const Vec3& b) {
 }  // namespace
 
 int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const CollapsedTipOptions& options) {
-  const std::optional<Category> category = known_category(s.category);
+  const std::optional<Category> category = find_category(s.category);
   if (!category || surface.empty()) return 0;
   const CategoryLayout layout = category_layout(*category);
   const std::vector<BoneLength> priors = bone_lengths(*category);
@@ -97,10 +90,6 @@ int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const 
   }
   return moved;
 }
-
-}  // namespace supple
-
-namespace supple {
 
 bool stretches_collapsed_tips(const std::string& category) { return category == category_name(Category::quadruped); }
 

@@ -1,12 +1,11 @@
 #include "skeleton/mirror_pass.h"
 
-#include <unordered_map>
-#include <utility>
-#include <vector>
-
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "category/bone_lengths.h"
 #include "category/category_layout.h"
@@ -20,15 +19,14 @@ namespace {
 /// through the layout of s.category.
 std::vector<std::optional<BoneLength>> priors_by_joint(const Skeleton& s) {
   std::vector<std::optional<BoneLength>> out(s.joints.size());
-  for (Category c : {Category::body, Category::hand, Category::quadruped}) {
-    if (s.category != category_name(c)) continue;
-    const CategoryLayout layout = category_layout(c);
-    const std::vector<BoneLength> lengths = bone_lengths(c);
-    for (std::size_t j = 0; j < s.joints.size(); ++j) {
-      const auto it = std::find(layout.joint_names.begin(), layout.joint_names.end(), s.joints[j].name);
-      if (it != layout.joint_names.end() && lengths[it - layout.joint_names.begin()].median > 0)
-        out[j] = lengths[it - layout.joint_names.begin()];
-    }
+  const std::optional<Category> c = find_category(s.category);
+  if (!c) return out;
+  const CategoryLayout layout = category_layout(*c);
+  const std::vector<BoneLength> lengths = bone_lengths(*c);
+  for (std::size_t j = 0; j < s.joints.size(); ++j) {
+    const auto it = std::find(layout.joint_names.begin(), layout.joint_names.end(), s.joints[j].name);
+    if (it != layout.joint_names.end() && lengths[it - layout.joint_names.begin()].median > 0)
+      out[j] = lengths[it - layout.joint_names.begin()];
   }
   return out;
 }
