@@ -23,9 +23,10 @@ constexpr double kMirrorPassBoneWeight = 0.04;
 /// The joint-wise average of `first` and `second` (the mirror pass, its joints already mapped
 /// back into the first's frame), confidences averaged; where they disagree, the higher scoring
 /// estimate (`bone_weight`, kMirrorPassBoneWeight by default; by confidence alone when 0, for a
-/// skeleton without a known category or for names outside its layout). For each left/right pair (mirrored_name) the second's two
-/// joints are taken in the order nearer the first's. `first` unchanged when the two differ in
-/// joint count or names (a branch assembly may give other chain lengths).
+/// skeleton without a known category or for names outside its layout). For each left/right
+/// pair (mirrored_name) the second's two joints are taken in the order nearer the first's.
+/// `first` unchanged when the two differ in joint count or names (a branch assembly may give
+/// other chain lengths).
 Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second,
                                   double bone_weight = kMirrorPassBoneWeight);
 
