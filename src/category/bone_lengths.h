@@ -19,4 +19,12 @@ struct BoneLength {
 /// One per joint in layout order (the root's is {0, 0}).
 std::vector<BoneLength> bone_lengths(Category category);
 
+/// The least spread a z-score divides by (canonical units), so a prior of no spread stays finite.
+inline constexpr double kBoneSpreadFloor = 1e-3;
+
+/// How many spreads a bone of `length` (canonical units) lies from its prior's median.
+inline double bone_z(const BoneLength& prior, double length) {
+  return (length - prior.median) / (prior.spread > kBoneSpreadFloor ? prior.spread : kBoneSpreadFloor);
+}
+
 }  // namespace supple

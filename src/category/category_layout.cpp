@@ -110,17 +110,21 @@ std::string mirrored_name(std::string name) {
 std::vector<int> mirror_joints(const CategoryLayout& layout) {
   std::vector<int> mirror(layout.num_joints());
   for (int j = 0; j < layout.num_joints(); ++j) {
-    const std::string name = mirrored_name(layout.joint_names[j]);
-    const auto it = std::find(layout.joint_names.begin(), layout.joint_names.end(), name);
-    mirror[j] = it == layout.joint_names.end() ? j : int(it - layout.joint_names.begin());
+    const int m = layout.find_joint(mirrored_name(layout.joint_names[j]));
+    mirror[j] = m < 0 ? j : m;
   }
   return mirror;
 }
 
-int CategoryLayout::joint(const std::string& name) const {
+int CategoryLayout::find_joint(const std::string& name) const {
   const auto it = std::find(joint_names.begin(), joint_names.end(), name);
-  if (it == joint_names.end()) throw InvalidArgument("no joint named '" + name + "' in the layout");
-  return int(it - joint_names.begin());
+  return it == joint_names.end() ? -1 : int(it - joint_names.begin());
+}
+
+int CategoryLayout::joint(const std::string& name) const {
+  const int j = find_joint(name);
+  if (j < 0) throw InvalidArgument("no joint named '" + name + "' in the layout");
+  return j;
 }
 
 CategoryLayout category_layout(Category c) {

@@ -38,6 +38,8 @@ struct CategoryLayout {
   std::vector<std::string> branch_names() const;
   /// Index of a joint by name; throws InvalidArgument if absent.
   int joint(const std::string& name) const;
+  /// The same without throwing: -1 if absent (a generic name of an adaptive chain).
+  int find_joint(const std::string& name) const;
 };
 
 /// The name of a joint's mirror image: the first "left" becomes "right" or the first "right"

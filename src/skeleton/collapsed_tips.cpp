@@ -33,9 +33,7 @@ int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const 
   std::vector<int> layout_index(n, -1);
   std::vector<bool> has_child(n, false);
   for (int j = 0; j < n; ++j) {
-    const auto& names = layout.joint_names;
-    const auto it = std::find(names.begin(), names.end(), s.joints[j].name);
-    if (it != names.end()) layout_index[j] = int(it - names.begin());
+    layout_index[j] = layout.find_joint(s.joints[j].name);
     const int p = s.joints[j].parent;
     if (p >= 0 && p < n) has_child[p] = true;
   }

@@ -109,13 +109,12 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
         options.push_back({c, x, c.confidence});
     }
     if (options.empty()) options.push_back({parsed[j], position(parsed, j), kFloor});
-    const double spread = std::max(priors[j].spread, kFloor);
     std::vector<State> level;
     for (const Option& o : options) {
       State s{o.joint, o.x, -std::numeric_limits<double>::infinity(), -1};
       const double own = std::log(std::max(o.confidence, kFloor));
       for (int i = 0; i < int(prev.size()); ++i) {
-        const double z = ((s.x - prev[i].x).norm() - priors[j].median) / spread;
+        const double z = bone_z(priors[j], (s.x - prev[i].x).norm());
         const double v = prev[i].score + own - kBonePriorWeight * z * z - kOutsideWeight * outside(prev[i].x, s.x);
         if (v > s.score) s.score = v, s.from = i;
       }

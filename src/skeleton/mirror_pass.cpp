@@ -24,9 +24,8 @@ std::vector<std::optional<BoneLength>> priors_by_joint(const Skeleton& s) {
   const CategoryLayout layout = category_layout(*c);
   const std::vector<BoneLength> lengths = bone_lengths(*c);
   for (std::size_t j = 0; j < s.joints.size(); ++j) {
-    const auto it = std::find(layout.joint_names.begin(), layout.joint_names.end(), s.joints[j].name);
-    if (it != layout.joint_names.end() && lengths[it - layout.joint_names.begin()].median > 0)
-      out[j] = lengths[it - layout.joint_names.begin()];
+    const int i = layout.find_joint(s.joints[j].name);
+    if (i >= 0 && lengths[i].median > 0) out[j] = lengths[i];
   }
   return out;
 }
@@ -37,8 +36,7 @@ double bone_misfit(const Skeleton& s, std::size_t k, const std::vector<std::opti
   const auto z2 = [&](std::size_t child) {
     const int p = s.joints[child].parent;
     if (p < 0 || std::size_t(p) >= n || !priors[child]) return 0.0;
-    const double z = ((s.joints[child].pos - s.joints[p].pos).norm() - priors[child]->median) /
-                     std::max(priors[child]->spread, 1e-3);
+    const double z = bone_z(*priors[child], (s.joints[child].pos - s.joints[p].pos).norm());
     return z * z;
   };
   double sum = z2(k);

@@ -32,5 +32,11 @@ TEST(BoneLengths, ABodysLimbsAreLongerThanItsTrunkSegments) {
   EXPECT_GT(b[l.joint("left_elbow")].median, b[l.joint("left_hand")].median);
 }
 
+TEST(BoneLengths, ZScoreCountsSpreadsFromTheMedianWithTheSpreadFloored) {
+  EXPECT_DOUBLE_EQ(bone_z({0.2, 0.05}, 0.3), 2.0);
+  EXPECT_DOUBLE_EQ(bone_z({0.2, 0.05}, 0.1), -2.0);
+  EXPECT_DOUBLE_EQ(bone_z({0.2, 0.0}, 0.201), (0.201 - 0.2) / kBoneSpreadFloor);
+}
+
 }  // namespace
 }  // namespace supple

@@ -29,6 +29,14 @@ TEST(CategoryLayout, SizesRootsAndBranches) {
   EXPECT_EQ(quad.parents[quad.joint("left_ear1")], quad.joint("head"));
 }
 
+TEST(CategoryLayout, FindJointIsMinusOneForAnUnknownName) {
+  const CategoryLayout body = category_layout(Category::body);
+  EXPECT_EQ(body.find_joint("left_wrist"), 20);
+  EXPECT_EQ(body.find_joint("left_arm2_3"), -1);
+  EXPECT_EQ(body.find_joint(""), -1);
+  EXPECT_THROW(body.joint("left_arm2_3"), InvalidArgument);
+}
+
 TEST(CategoryLayout, BranchesCoverEveryJointExactlyOnce) {
   for (Category c : {Category::body, Category::hand, Category::quadruped}) {
     const CategoryLayout l = category_layout(c);
