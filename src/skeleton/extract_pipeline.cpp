@@ -112,13 +112,20 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
     embed_ms += ms_since(t);
   }
   t = Clock::now();
-  if (outer) {
-    keep_joints_under_outer_surface(r.canonical, *outer);
-  } else {
-    // the chosen view's ray channel, in its own coordinates
-    for (Joint& j : r.canonical.joints) j.pos = chosen.map * j.pos;
-    keep_joints_under_outer_surface(r.canonical, chosen.full);
-    for (Joint& j : r.canonical.joints) j.pos = chosen.map * j.pos;
+  // the bound needs a surface: a splatted cloud has no inside test, and open or partial clouds
+  // lost more to it than closed ones gained (skeleton/joint_containment.h)
+  if (chosen.shape) {
+    ContainmentOptions containment;
+    containment.shape = &*chosen.shape;
+    if (outer) {
+      containment.shape_map = chosen.map;
+      keep_joints_under_outer_surface(r.canonical, *outer, containment);
+    } else {
+      // the chosen view's ray channel, in its own coordinates
+      for (Joint& j : r.canonical.joints) j.pos = chosen.map * j.pos;
+      keep_joints_under_outer_surface(r.canonical, chosen.full, containment);
+      for (Joint& j : r.canonical.joints) j.pos = chosen.map * j.pos;
+    }
   }
   uncross_mirror_pairs(r.canonical);
   if (options.stretch_tips && stretches_collapsed_tips(r.canonical.category)) {

@@ -3,8 +3,8 @@
 // (Ha = Wa = 2 Hb), pool to the heatmap size, sample the canonical surface for inside tests
 // (geometry/winding_number.h; meshes only), estimate the skeleton (by default three times: from
 // the shape and from it turned head for tail, keeping the more confident, then from that view's
-// mirror image, averaged), keep its joints under the outer surface
-// (skeleton/joint_containment.h), uncross its mirror chains (skeleton/mirror_pass.h), lay chain
+// mirror image, averaged), keep its joints under the outer surface where they lie outside it
+// (skeleton/joint_containment.h; meshes only), uncross its mirror chains (skeleton/mirror_pass.h), lay chain
 // ends the maps collapsed along the surface (skeleton/collapsed_tips.h), name left and right by
 // the character's own sides (skeleton/anatomical_sides.h), map back.
 // Times each stage.

@@ -9,12 +9,13 @@
 
 namespace supple {
 
-void keep_joints_under_outer_surface(Skeleton& canonical, const ImageStack& profile) {
+void keep_joints_under_outer_surface(Skeleton& canonical, const ImageStack& profile, const ContainmentOptions& options) {
   SUPPLE_CHECK(profile.channels == 3, "keep_joints_under_outer_surface: need a [3, H, W] profile");
   const int rows = profile.rows, cols = profile.cols;  // rows phi, cols theta
   const float* ray = profile.channel(int(ProfileChannel::ray));
   if (std::none_of(ray, ray + std::size_t(rows) * cols, [](float v) { return v > 0; })) return;
   for (Joint& j : canonical.joints) {
+    if (options.shape && std::abs((*options.shape)(options.shape_map * j.pos)) >= options.inside_winding) continue;
     Spherical s = to_spherical(j.pos);
     const PixelPosition px = channel_pixel(ProfileChannel::ray, s, rows, cols);
     const int r = ((int(std::lround(px.y)) % rows) + rows) % rows, c = std::clamp(int(std::lround(px.x)), 0, cols - 1);

@@ -244,6 +244,7 @@ TrainSummary train(const TrainOptions& o) {
   const Module module = parse_module(o.module);
   SUPPLE_CHECK(o.steps > 0 && o.batch > 0 && o.learning_rate > 0 && o.sigma > 0,
                "train: steps, batch, learning rate and sigma must be positive");
+  SUPPLE_CHECK(o.partial_scan_share >= 0.1 && o.partial_scan_share <= 0.4, "train: the partial-scan share must lie in [0.1, 0.4]");
   SUPPLE_CHECK(o.ema >= 0 && o.ema < 1, "train: the weight average's decay must lie in [0, 1)");
   SUPPLE_CHECK(o.lr_final < 0 || o.lr_final <= o.learning_rate, "train: the final learning rate must not exceed the initial one");
   SUPPLE_CHECK(o.lr_decay_start >= 0, "train: the decay's start step must not be negative");
@@ -259,6 +260,7 @@ TrainSummary train(const TrainOptions& o) {
   SampleOptions so;
   so.sigma = o.sigma;
   so.profile = o.profile;
+  so.partial_scan_share = o.partial_scan_share;
 
   nn::BackboneOptions bo;
   bo.in_channels = module_input_channels(module, layout);
@@ -330,7 +332,8 @@ TrainSummary train(const TrainOptions& o) {
                          {"lr_decay_start", o.lr_decay_start}, {"foreground_weight", o.foreground_weight}, {"seed", o.seed},
                          {"widths", bo.widths}, {"in_channels", bo.in_channels}, {"out_channels", bo.out_channels}, {"wall_seconds", wall},
                          {"heatmap_size", so.heatmap_size}, {"profile_size", so.profile_size}, {"sigma", so.sigma},
-                         {"profile", profile_variant_name(so.profile)}, {"ema", o.ema}};
+                         {"profile", profile_variant_name(so.profile)}, {"ema", o.ema},
+                         {"partial_scan_share", so.partial_scan_share}};
     ShapeSourceOptions shapes = o.shapes;
     for (const ShapeShare& s : shape_shares(shapes)) st[s.name] = *s.value;
     if (!outputs.empty()) st["outputs"] = outputs;

@@ -22,17 +22,7 @@ struct CanonicalShape {
 
 CanonicalShape canonical_shape(const ShapeSource& source, std::uint64_t seed, const SampleOptions& o, Random& rng) {
   GeneratedShape shape = source(seed);
-  if (o.augment) {
-    AugmentOptions a;
-    const double r = rng.uniform();
-    if (r < 0.15) a.holes = rng.uniform(0.02, 0.12);
-    else if (r < 0.3) a.normal_offset = rng.uniform(0.0005, 0.003);
-    else if (r < 0.4) a.partial_scan = true;
-    else if (r < 0.5) a.extra_components = int(rng.index(4)) + 1;
-    else if (r < 0.6) a.delete_vertices = rng.uniform(0.02, 0.1);
-    else if (r < 0.7) a.decimate = rng.uniform(0.008, 0.025);  // low-poly assets: ~5K down to ~1K vertices
-    augment_shape(shape.mesh, shape.skeleton, a, seed);
-  }
+  if (o.augment) augment_shape(shape.mesh, shape.skeleton, draw_augmentation(o, rng), seed);
   const CanonicalFrame frame = estimate_canonical_frame(shape.mesh);
   Vec3 axis;
   for (int c = 2; c >= 0; --c) axis[c] = rng.normal();  // z first: the order these draws have always had
@@ -90,6 +80,19 @@ Spherical random_ball_point(Random& rng) {
 }
 
 }  // namespace
+
+AugmentOptions draw_augmentation(const SampleOptions& o, Random& rng) {
+  AugmentOptions a;
+  const double r = rng.uniform();
+  if (r < 0.15) a.holes = rng.uniform(0.02, 0.12);
+  else if (r < 0.3) a.normal_offset = rng.uniform(0.0005, 0.003);
+  else if (r < 0.4) a.partial_scan = true;
+  else if (r < 0.5) a.extra_components = int(rng.index(4)) + 1;
+  else if (r < 0.6) a.delete_vertices = rng.uniform(0.02, 0.1);
+  else if (r < 0.7) a.decimate = rng.uniform(0.008, 0.025);  // low-poly assets: ~5K down to ~1K vertices
+  else if (r < 0.6 + o.partial_scan_share) a.partial_scan = true;
+  return a;
+}
 
 Module parse_module(const std::string& n) {
   if (n == "locnet") return Module::locnet;

@@ -16,9 +16,11 @@
 #include <vector>
 
 #include "category/category_layout.h"
+#include "core/random.h"
 #include "core/image_stack.h"
 #include "heatmap/joint_heatmap.h"
 #include "profile/spherical_profile.h"
+#include "synth/mesh_augment.h"
 #include "synth/shape_source.h"
 
 namespace supple {
@@ -33,8 +35,18 @@ struct SampleOptions {
   double sigma = 2.0;              ///< the targets' Gaussian standard deviation, heatmap pixels
   double frame_jitter_deg = 10;    ///< random rotation of the canonical frame
   bool augment = true;             ///< random surface, image and heatmap augmentations
+  /// With augment: the share of shapes cut to what a depth camera sees from a random direction
+  /// (synth/mesh_augment.h partial_scan), in [0.1, 0.4]; beyond 0.1 the extra share is taken
+  /// from the shapes otherwise left unaugmented (at 0.1 every draw is as it always was).
+  double partial_scan_share = 0.1;
   ProfileVariant profile = ProfileVariant::standard;  ///< the input images' variant (ablations)
 };
+
+/// One shape's surface augmentation (with options.augment): holes (15 %), normal offsets
+/// (15 %), a partial scan (options.partial_scan_share), extra components, deleted vertices,
+/// decimation (10 % each), none (the rest). One uniform draw decides which, then its own
+/// parameters.
+AugmentOptions draw_augmentation(const SampleOptions& options, Random& rng);
 
 /// The targets' heatmaps: heatmap_size², sigma, in the frame of the input images' variant
 /// (heatmap_frame(profile)).

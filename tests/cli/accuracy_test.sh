@@ -12,11 +12,11 @@ source "$(dirname "$0")/check.sh"
 # category, shapes, CDJ bound, bound on the percent of left/right joints named on their true side
 # (the networks alone name about half of them right, the skeleton's own up and forward
 # (skeleton/anatomical_sides.h) the rest: body 96.4 and quadruped 98.3 here; for the hand the
-# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 13-18 %
-# above what the shipped models measured on these sets with the default extraction (body 2.82
-# with the 20000-step model, hand 4.57 with the 24000-step one, quadruped 1.89 with the
-# 38-joint model of 12000 steps; before the mirror pass weighed bone fits and animals' collapsed
-# chain ends were laid along the surface: 2.66, 4.47, 2.04), so a broken model, parser, loader
+# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 14-16 %
+# above what the shipped models measured on these sets with the default extraction (body 2.72
+# with the 20000-step model, hand 3.94 with the 24000-step one, quadruped 1.82 with the
+# 38-joint model of 12000 steps; before a joint inside an open surface was left where it lies:
+# 2.82, 4.57, 1.89), so a broken model, parser, loader
 # or coordinate mapping fails.
 while read -r category count bound sides; do
   data="$tmp/$category"
@@ -32,9 +32,9 @@ while read -r category count bound sides; do
   [ "$sides" = - ] || check "$category sides named right >= $sides %" python3 -c \
     'import json,sys; s=json.loads(sys.argv[1]); sys.exit(not (s["sides_meshes"] == s["meshes"] and s["sides_mean"] >= float(sys.argv[2])))' "$summary" "$sides"
 done <<'EOF'
-body 16 3.2 85
-hand 16 5.4 85
-quadruped 16 2.2 90
+body 16 3.1 85
+hand 16 4.5 85
+quadruped 16 2.1 90
 EOF
 
 # every bundled example (examples/README.md) runs out of the box with its category's shipped
