@@ -18,7 +18,7 @@
 namespace supple {
 
 struct ContainmentOptions {
-  /// The canonical surface (null: none, every joint is bounded, as for a point cloud).
+  /// The canonical surface (null: none, every joint is bounded).
   const SurfaceWinding* shape = nullptr;
   /// `shape` is the surface seen through this map: a joint at p is looked up at shape_map * p.
   Mat3 shape_map = Mat3::Identity();
