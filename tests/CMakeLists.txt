@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(supple_tests
   category/category_layout_test.cpp
+  core/skeleton_test.cpp
   category/bone_lengths_test.cpp
   geometry/canonical_frame_test.cpp
   geometry/mirror_geometry_test.cpp

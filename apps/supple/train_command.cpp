@@ -35,8 +35,9 @@ void add_train_command(CLI::App& app) {
                   "input images (ablations): standard | innermost-ray | mean-longitude | mean-latitude (SUPPLE variants) | cartesian (P_xyz)");
   add_shape_share_options(cmd, o->shapes);
   cmd->add_option("--partial-scan-share", o->partial_scan_share,
-                  "share of training shapes cut to what a depth camera sees from a random direction (default 0.1)")
-      ->check(CLI::Range(0.1, 0.4));
+                  "share of training shapes cut to what a depth camera sees from a random direction")
+      ->capture_default_str()
+      ->check(CLI::Range(kMinPartialScanShare, kMaxPartialScanShare));
   cmd->add_option("--validate-every", o->validate_every, "steps between validations")->check(CLI::PositiveNumber);
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")->check(CLI::PositiveNumber);
   cmd->add_option("--validation-shapes", o->validation_shapes, "size of the fixed validation set")->check(CLI::Range(1, 10000));

@@ -18,6 +18,13 @@ struct Joint {
 struct Skeleton {
   std::string category;   ///< "body", "hand", "quadruped" or empty
   std::vector<Joint> joints;
+
+  /// Index of the first joint named `name`; -1 when there is none.
+  int find_joint(const std::string& name) const {
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      if (joints[j].name == name) return int(j);
+    return -1;
+  }
 };
 
 }  // namespace supple

@@ -1,8 +1,9 @@
 #include "skeleton/anatomical_sides.h"
 
 #include <algorithm>
+#include <initializer_list>
+#include <limits>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "category/category_layout.h"
@@ -10,14 +11,6 @@
 namespace supple {
 
 namespace {
-
-using Index = std::unordered_map<std::string, int>;
-
-Index index_by_name(const Skeleton& s) {
-  Index index;
-  for (std::size_t j = 0; j < s.joints.size(); ++j) index.emplace(s.joints[j].name, int(j));
-  return index;
-}
 
 /// Mean position of the joints whose name passes `keep`; nullopt when there are none.
 template <class Keep>
@@ -39,51 +32,95 @@ std::optional<Vec3> left_of(const Vec3& up_raw, const Vec3& forward_raw) {
   return up.cross(forward).normalized();
 }
 
-std::optional<Vec3> body_left(const Skeleton& s, const Index& at) {
-  for (const char* name : {"pelvis", "spine3"})
-    if (!at.count(name)) return std::nullopt;
-  const auto pos = [&](const std::string& name) { return s.joints[at.at(name)].pos; };
-  Vec3 forward = Vec3::Zero();
-  for (const std::string side : {"left_", "right_"}) {
-    for (const char* leg : {"hip", "knee", "ankle", "foot"})
-      if (!at.count(side + leg)) return std::nullopt;
-    forward += pos(side + "foot") - pos(side + "ankle");
-    forward += pos(side + "knee") - 0.5 * (pos(side + "hip") + pos(side + "ankle"));
+/// Each point's nearest joint (index into s.joints).
+std::vector<int> nearest_joints(const Skeleton& s, const std::vector<Vec3>& points) {
+  std::vector<int> nearest(points.size(), -1);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < s.joints.size(); ++j)
+      if (const double d = (points[i] - s.joints[j].pos).squaredNorm(); d < best) best = d, nearest[i] = int(j);
   }
-  return left_of(pos("spine3") - pos("pelvis"), forward);
+  return nearest;
 }
 
-std::optional<Vec3> quadruped_left(const Skeleton& s, const Index& at) {
-  if (!at.count("pelvis") || !at.count("neck1")) return std::nullopt;
+/// The mean, across the unit `axis`, of the offsets from `origin` of the points whose nearest
+/// joint is one of `owners` and that lie beyond the plane through `origin` normal to `axis`
+/// (`beyond`) or before it (!`beyond`); nullopt when there are none.
+std::optional<Vec3> mean_offset_across(const std::vector<Vec3>& points, const std::vector<int>& nearest,
+                                       std::initializer_list<int> owners, const Vec3& origin, const Vec3& axis,
+                                       bool beyond) {
+  Vec3 sum = Vec3::Zero();
+  int n = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (std::find(owners.begin(), owners.end(), nearest[i]) == owners.end()) continue;
+    const Vec3 d = points[i] - origin;
+    if ((d.dot(axis) >= 0) != beyond) continue;
+    sum += d - d.dot(axis) * axis, ++n;
+  }
+  if (n == 0) return std::nullopt;
+  return Vec3(sum / n);
+}
+
+/// The unit vector from a to b; zero when they coincide.
+Vec3 direction(const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  return d.norm() > 0 ? Vec3(d.normalized()) : Vec3::Zero();
+}
+
+std::optional<Vec3> body_left(const Skeleton& s, const std::vector<Vec3>& surface) {
+  const int pelvis = s.find_joint("pelvis"), spine3 = s.find_joint("spine3");
+  if (pelvis < 0 || spine3 < 0) return std::nullopt;
+  const auto pos = [&](int j) { return s.joints[j].pos; };
+  const Vec3 up = direction(pos(pelvis), pos(spine3));
+  const auto across_up = [&](const Vec3& v) { return Vec3(v - v.dot(up) * up); };
+  Vec3 feet = Vec3::Zero(), knees = Vec3::Zero(), feet_surface = Vec3::Zero();
+  const std::vector<int> nearest = nearest_joints(s, surface);
+  for (const std::string side : {"left_", "right_"}) {
+    const int hip = s.find_joint(side + "hip"), knee = s.find_joint(side + "knee");
+    const int ankle = s.find_joint(side + "ankle"), foot = s.find_joint(side + "foot");
+    if (hip < 0 || knee < 0 || ankle < 0 || foot < 0) return std::nullopt;
+    feet += pos(foot) - pos(ankle);
+    knees += pos(knee) - 0.5 * (pos(hip) + pos(ankle));
+    // the foot's surface against the shin's just above the ankle, so that a joint off the limb's
+    // axis does not count
+    const Vec3 shin = direction(pos(knee), pos(ankle));
+    const auto foot_part = mean_offset_across(surface, nearest, {ankle, foot}, pos(ankle), shin, true);
+    const auto shin_part = mean_offset_across(surface, nearest, {ankle}, pos(ankle), shin, false);
+    if (foot_part && shin_part) feet_surface += *foot_part - *shin_part;
+  }
+  const bool joints_agree = across_up(feet).dot(across_up(knees)) > 0;
+  return left_of(pos(spine3) - pos(pelvis), joints_agree ? Vec3(feet + knees) : Vec3(feet + knees + feet_surface));
+}
+
+std::optional<Vec3> quadruped_left(const Skeleton& s) {
+  const int pelvis = s.find_joint("pelvis"), neck1 = s.find_joint("neck1");
+  if (pelvis < 0 || neck1 < 0) return std::nullopt;
   const auto spine = mean_of(s, [](const std::string& n) { return n.rfind("spine", 0) == 0; });
   const auto paws = mean_of(s, [](const std::string& n) { return n.size() > 4 && n.compare(n.size() - 4, 4, "_paw") == 0; });
   if (!spine || !paws) return std::nullopt;
-  return left_of(*spine - *paws, s.joints[at.at("neck1")].pos - s.joints[at.at("pelvis")].pos);
-}
-
-std::optional<Vec3> anatomical_left(const Skeleton& s, const Index& at) {
-  if (s.category == "body") return body_left(s, at);
-  if (s.category == "quadruped") return quadruped_left(s, at);
-  return std::nullopt;
+  return left_of(*spine - *paws, s.joints[neck1].pos - s.joints[pelvis].pos);
 }
 
 }  // namespace
 
-std::optional<Vec3> anatomical_left(const Skeleton& s) { return anatomical_left(s, index_by_name(s)); }
+std::optional<Vec3> anatomical_left(const Skeleton& s, const std::vector<Vec3>& surface) {
+  if (s.category == "body") return body_left(s, surface);
+  if (s.category == "quadruped") return quadruped_left(s);
+  return std::nullopt;
+}
 
 std::optional<Handedness> hand_handedness(const Skeleton& s) {
   if (s.category != "hand") return std::nullopt;
-  const Index at = index_by_name(s);
   for (const char* name : {"wrist", "thumb2", "index1", "middle1", "pinky1"})
-    if (!at.count(name)) return std::nullopt;
-  const auto pos = [&](const std::string& name) { return s.joints[at.at(name)].pos; };
+    if (s.find_joint(name) < 0) return std::nullopt;
+  const auto pos = [&](const std::string& name) { return s.joints[s.find_joint(name)].pos; };
   const Vec3 wrist = pos("wrist");
   const Vec3 normal = (pos("middle1") - wrist).cross(pos("index1") - pos("pinky1"));
   if (normal.norm() < 1e-12) return std::nullopt;
   const Vec3 n = normal.normalized();
   double sum = (pos("thumb2") - wrist).dot(n);
   for (const std::string finger : {"index", "middle", "ring", "pinky"}) {
-    if (!at.count(finger + "1") || !at.count(finger + "4")) return std::nullopt;
+    if (s.find_joint(finger + "1") < 0 || s.find_joint(finger + "4") < 0) return std::nullopt;
     sum += (pos(finger + "4") - pos(finger + "1")).dot(n);
   }
   if (sum == 0) return std::nullopt;
@@ -92,17 +129,16 @@ std::optional<Handedness> hand_handedness(const Skeleton& s) {
 
 const char* handedness_name(Handedness h) { return h == Handedness::left ? "left" : "right"; }
 
-int name_sides_anatomically(Skeleton& s) {
-  const Index at = index_by_name(s);
-  const std::optional<Vec3> left = anatomical_left(s, at);
+int name_sides_anatomically(Skeleton& s, const std::vector<Vec3>& surface) {
+  const std::optional<Vec3> left = anatomical_left(s, surface);
   if (!left) return 0;
   const int n = int(s.joints.size());
   std::vector<std::vector<int>> children(n);
   for (int j = 0; j < n; ++j)
     if (s.joints[j].parent >= 0 && s.joints[j].parent < n) children[s.joints[j].parent].push_back(j);
   const auto partner = [&](int j) {
-    const auto it = at.find(mirrored_name(s.joints[j].name));
-    return it == at.end() || it->second == j ? -1 : it->second;
+    const int m = s.find_joint(mirrored_name(s.joints[j].name));
+    return m == j ? -1 : m;
   };
   int swapped = 0;
   for (int a = 0; a < n; ++a) {

@@ -128,11 +128,9 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
     }
   }
   uncross_mirror_pairs(r.canonical);
-  if (options.stretch_tips && stretches_collapsed_tips(r.canonical.category)) {
-    if (src.mesh) stretch_collapsed_tips(r.canonical, src.mesh->vertices);
-    else stretch_collapsed_tips(r.canonical, *src.points);
-  }
-  name_sides_anatomically(r.canonical);
+  const std::vector<Vec3>& surface = src.mesh ? src.mesh->vertices : *src.points;
+  if (options.stretch_tips && stretches_collapsed_tips(r.canonical.category)) stretch_collapsed_tips(r.canonical, surface);
+  name_sides_anatomically(r.canonical, surface);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);
   r.convert_ms += convert_ms;

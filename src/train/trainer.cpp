@@ -12,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -28,6 +29,12 @@ namespace supple {
 namespace {
 
 using Batch = std::vector<NetSample>;
+
+std::string share_text(double share) {
+  std::ostringstream text;
+  text << share;
+  return text.str();
+}
 
 torch::Tensor stack_images(const std::vector<const ImageStack*>& images) {
   const ImageStack& f = *images[0];
@@ -244,7 +251,9 @@ TrainSummary train(const TrainOptions& o) {
   const Module module = parse_module(o.module);
   SUPPLE_CHECK(o.steps > 0 && o.batch > 0 && o.learning_rate > 0 && o.sigma > 0,
                "train: steps, batch, learning rate and sigma must be positive");
-  SUPPLE_CHECK(o.partial_scan_share >= 0.1 && o.partial_scan_share <= 0.4, "train: the partial-scan share must lie in [0.1, 0.4]");
+  SUPPLE_CHECK(o.partial_scan_share >= kMinPartialScanShare && o.partial_scan_share <= kMaxPartialScanShare,
+               "train: the partial-scan share must lie in [" + share_text(kMinPartialScanShare) + ", " +
+                   share_text(kMaxPartialScanShare) + "]");
   SUPPLE_CHECK(o.ema >= 0 && o.ema < 1, "train: the weight average's decay must lie in [0, 1)");
   SUPPLE_CHECK(o.lr_final < 0 || o.lr_final <= o.learning_rate, "train: the final learning rate must not exceed the initial one");
   SUPPLE_CHECK(o.lr_decay_start >= 0, "train: the decay's start step must not be negative");

@@ -14,6 +14,7 @@
 #include "io/model_description.h"
 #include "profile/spherical_profile.h"
 #include "synth/shape_source.h"
+#include "train/training_sample.h"
 
 namespace supple {
 
@@ -27,7 +28,7 @@ struct TrainOptions {
   std::int64_t lr_decay_start = 0;     ///< last step at learning_rate (train/learning_rate_schedule.h)
   double foreground_weight = 0;        ///< MSE weight 1 + w * target: stresses the Gaussians over the empty background
   double sigma = HeatmapOptions{}.sigma;  ///< target Gaussians' standard deviation, heatmap pixels
-  double partial_scan_share = 0.1;     ///< share of training shapes cut to one depth camera's view (train/training_sample.h)
+  double partial_scan_share = kMinPartialScanShare;  ///< share of training shapes cut to one depth camera's view (train/training_sample.h)
   ProfileVariant profile = ProfileVariant::standard;  ///< the input images (the ablations of paper Tables 4 and 5)
   std::uint64_t seed = 1;              ///< training shapes: seeds drawn from this run seed
   std::uint64_t validation_seed = 0x56414c;  ///< a different run seed: disjoint shapes

@@ -86,11 +86,11 @@ AugmentOptions draw_augmentation(const SampleOptions& o, Random& rng) {
   const double r = rng.uniform();
   if (r < 0.15) a.holes = rng.uniform(0.02, 0.12);
   else if (r < 0.3) a.normal_offset = rng.uniform(0.0005, 0.003);
-  else if (r < 0.4) a.partial_scan = true;
+  else if (r < 0.3 + kMinPartialScanShare) a.partial_scan = true;
   else if (r < 0.5) a.extra_components = int(rng.index(4)) + 1;
   else if (r < 0.6) a.delete_vertices = rng.uniform(0.02, 0.1);
   else if (r < 0.7) a.decimate = rng.uniform(0.008, 0.025);  // low-poly assets: ~5K down to ~1K vertices
-  else if (r < 0.6 + o.partial_scan_share) a.partial_scan = true;
+  else if (r < 0.7 + o.partial_scan_share - kMinPartialScanShare) a.partial_scan = true;
   return a;
 }
 

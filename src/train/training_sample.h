@@ -29,6 +29,10 @@ enum class Module { locnet, eraser, filter, mounter, joints };
 Module parse_module(const std::string& name);  ///< throws InvalidArgument naming the accepted values
 const char* module_name(Module m);
 
+/// The range of SampleOptions::partial_scan_share: the share draw_augmentation cuts anyway, and
+/// the most it can take from the unaugmented shapes.
+constexpr double kMinPartialScanShare = 0.1, kMaxPartialScanShare = 0.4;
+
 struct SampleOptions {
   int profile_size = 256;          ///< Ha = Wa (pooled to the heatmap size for the networks)
   int heatmap_size = 128;          ///< Hb = Wb, the networks' resolution
@@ -36,9 +40,10 @@ struct SampleOptions {
   double frame_jitter_deg = 10;    ///< random rotation of the canonical frame
   bool augment = true;             ///< random surface, image and heatmap augmentations
   /// With augment: the share of shapes cut to what a depth camera sees from a random direction
-  /// (synth/mesh_augment.h partial_scan), in [0.1, 0.4]; beyond 0.1 the extra share is taken
-  /// from the shapes otherwise left unaugmented (at 0.1 every draw is as it always was).
-  double partial_scan_share = 0.1;
+  /// (synth/mesh_augment.h partial_scan), in [kMinPartialScanShare, kMaxPartialScanShare]; beyond
+  /// the minimum the extra share is taken from the shapes otherwise left unaugmented (at the
+  /// minimum every draw is as it always was).
+  double partial_scan_share = kMinPartialScanShare;
   ProfileVariant profile = ProfileVariant::standard;  ///< the input images' variant (ablations)
 };
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <map>
+#include <vector>
 
 #include "category/category_layout.h"
 #include "core/random.h"
@@ -134,6 +135,76 @@ TEST(AnatomicalSides, AReflectedSkeletonSwapsItsLimbs) {
   for (Joint& j : t.joints) j.pos.x() = -j.pos.x();
   EXPECT_EQ(name_sides_anatomically(t), 2);
   EXPECT_GT(t.joints[category_layout(Category::body).joint("left_hip")].pos.x(), 0);
+}
+
+/// A chibi-like body: nearly straight legs, knees a hair ahead of the hip-ankle line, and the foot
+/// joints under the ankles, a little behind them: the two joint cues disagree and together point
+/// backwards (-z).
+Skeleton body_with_misleading_feet() {
+  Skeleton s = standing_body();
+  for (const std::string side : {"left_", "right_"}) {
+    const CategoryLayout layout = category_layout(Category::body);
+    Joint& knee = s.joints[layout.joint(side + "knee")];
+    Joint& ankle = s.joints[layout.joint(side + "ankle")];
+    knee.pos.z() = 0.005;
+    s.joints[layout.joint(side + "foot")].pos = ankle.pos + Vec3(0, -0.06, -0.01);
+  }
+  return s;
+}
+
+/// Its surface: per leg a block for the foot reaching from behind the ankle to the toes (+z) and a
+/// column for the shin above the ankle, the shin's a little behind the joints (points on a grid,
+/// metres).
+std::vector<Vec3> feet_and_shins_surface() {
+  std::vector<Vec3> points;
+  for (const double x : {-0.1, 0.1}) {
+    for (int i = -2; i <= 2; ++i)  // foot: x +-0.04, y 0..0.06, z -0.04..0.16
+      for (int j = 0; j <= 3; ++j)
+        for (int k = -2; k <= 8; ++k) points.emplace_back(x + 0.02 * i, 0.02 * j, 0.02 * k);
+    for (int i = -1; i <= 1; ++i)  // shin: x +-0.03, y 0.1..0.24, z -0.05..0.01
+      for (int j = 0; j <= 7; ++j)
+        for (int k = 0; k <= 3; ++k) points.emplace_back(x + 0.03 * i, 0.1 + 0.02 * j, -0.05 + 0.02 * k);
+  }
+  return points;
+}
+
+// The joint cues disagree and alone would put the left at -x (the failure on chibi characters);
+// the feet's surface ahead of the shins' puts it back at +x, in any proper frame, and renames a mirror-named skeleton.
+TEST(AnatomicalSides, TheFeetsSurfaceOutweighsFootJointsUnderTheAnkles) {
+  const Skeleton s = body_with_misleading_feet();
+  const std::vector<Vec3> surface = feet_and_shins_surface();
+  const auto joints_only = anatomical_left(s);
+  ASSERT_TRUE(joints_only.has_value());
+  EXPECT_LT(joints_only->x(), -0.9);
+  Random rng(11);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::Quaterniond q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
+    const Mat3 r = q.normalized().toRotationMatrix();
+    const double scale = rng.uniform(0.1, 10);
+    const Vec3 shift(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-5, 5));
+    Skeleton moved = s;
+    for (Joint& j : moved.joints) j.pos = scale * (r * j.pos) + shift;
+    std::vector<Vec3> moved_surface = surface;
+    for (Vec3& p : moved_surface) p = scale * (r * p) + shift;
+    const auto left = anatomical_left(moved, moved_surface);
+    ASSERT_TRUE(left.has_value());
+    EXPECT_GT(left->dot(r * Vec3(1, 0, 0)), 0.99);
+    Skeleton t = moved;
+    EXPECT_EQ(name_sides_anatomically(t, moved_surface), 0);
+    expect_same(t, moved);
+    t = mirror_named(moved);
+    EXPECT_EQ(name_sides_anatomically(t, moved_surface), 2);
+    expect_same(t, moved);
+  }
+}
+
+// Where the feet and the knees agree the surface is not asked: toes drawn backwards change nothing.
+TEST(AnatomicalSides, AgreeingJointCuesOutweighTheSurface) {
+  std::vector<Vec3> backwards = feet_and_shins_surface();
+  for (Vec3& p : backwards) p.z() = -p.z();
+  const auto left = anatomical_left(standing_body(), backwards);
+  ASSERT_TRUE(left.has_value());
+  EXPECT_LT((*left - Vec3(1, 0, 0)).norm(), 1e-9);
 }
 
 /// A left hand held up, palm towards +z, fingers up (+y) and bent a little towards the palm, the
