@@ -1,6 +1,7 @@
 #include "skeleton/anatomical_sides.h"
 
 #include <algorithm>
+#include <array>
 #include <initializer_list>
 #include <limits>
 #include <string>
@@ -67,29 +68,42 @@ Vec3 direction(const Vec3& a, const Vec3& b) {
   return d.norm() > 0 ? Vec3(d.normalized()) : Vec3::Zero();
 }
 
+/// Where the feet's surface lies off the shins' (`legs`: knee, ankle, foot per leg): per leg
+/// the mean offset across knee -> ankle of the points nearest the ankle or foot joint beyond the
+/// ankle, less that of the points nearest the ankle before it (so that a joint off the limb's
+/// axis does not count), summed.
+Vec3 feet_surface_lean(const Skeleton& s, const std::vector<std::array<int, 3>>& legs, const std::vector<Vec3>& surface) {
+  const std::vector<int> nearest = nearest_joints(s, surface);
+  Vec3 lean = Vec3::Zero();
+  for (const auto& [knee, ankle, foot] : legs) {
+    const Vec3& at = s.joints[ankle].pos;
+    const Vec3 shin = direction(s.joints[knee].pos, at);
+    const auto foot_part = mean_offset_across(surface, nearest, {ankle, foot}, at, shin, true);
+    const auto shin_part = mean_offset_across(surface, nearest, {ankle}, at, shin, false);
+    if (foot_part && shin_part) lean += *foot_part - *shin_part;
+  }
+  return lean;
+}
+
 std::optional<Vec3> body_left(const Skeleton& s, const std::vector<Vec3>& surface) {
   const int pelvis = s.find_joint("pelvis"), spine3 = s.find_joint("spine3");
   if (pelvis < 0 || spine3 < 0) return std::nullopt;
   const auto pos = [&](int j) { return s.joints[j].pos; };
-  const Vec3 up = direction(pos(pelvis), pos(spine3));
-  const auto across_up = [&](const Vec3& v) { return Vec3(v - v.dot(up) * up); };
-  Vec3 feet = Vec3::Zero(), knees = Vec3::Zero(), feet_surface = Vec3::Zero();
-  const std::vector<int> nearest = nearest_joints(s, surface);
+  std::vector<std::array<int, 3>> legs;
+  Vec3 feet = Vec3::Zero(), knees = Vec3::Zero();
   for (const std::string side : {"left_", "right_"}) {
     const int hip = s.find_joint(side + "hip"), knee = s.find_joint(side + "knee");
     const int ankle = s.find_joint(side + "ankle"), foot = s.find_joint(side + "foot");
     if (hip < 0 || knee < 0 || ankle < 0 || foot < 0) return std::nullopt;
+    legs.push_back({knee, ankle, foot});
     feet += pos(foot) - pos(ankle);
     knees += pos(knee) - 0.5 * (pos(hip) + pos(ankle));
-    // the foot's surface against the shin's just above the ankle, so that a joint off the limb's
-    // axis does not count
-    const Vec3 shin = direction(pos(knee), pos(ankle));
-    const auto foot_part = mean_offset_across(surface, nearest, {ankle, foot}, pos(ankle), shin, true);
-    const auto shin_part = mean_offset_across(surface, nearest, {ankle}, pos(ankle), shin, false);
-    if (foot_part && shin_part) feet_surface += *foot_part - *shin_part;
   }
-  const bool joints_agree = across_up(feet).dot(across_up(knees)) > 0;
-  return left_of(pos(spine3) - pos(pelvis), joints_agree ? Vec3(feet + knees) : Vec3(feet + knees + feet_surface));
+  const Vec3 up = direction(pos(pelvis), pos(spine3));
+  const auto across_up = [&](const Vec3& v) { return Vec3(v - v.dot(up) * up); };
+  Vec3 forward = feet + knees;
+  if (across_up(feet).dot(across_up(knees)) <= 0) forward += feet_surface_lean(s, legs, surface);
+  return left_of(pos(spine3) - pos(pelvis), forward);
 }
 
 std::optional<Vec3> quadruped_left(const Skeleton& s) {
