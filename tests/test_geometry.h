@@ -2,7 +2,10 @@
 // Geometric predicates for the tests (brute force).
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "core/mesh.h"
+#include "core/random.h"
 #include "geometry/triangle_distance.h"
 
 namespace supple::test {
@@ -31,6 +34,12 @@ inline bool inside_by_ray_parity(const Mesh& m, const Vec3& p) {
     votes += hits % 2;
   }
   return votes >= 2;
+}
+
+/// A uniformly random rotation (a normalised quaternion of four normal draws).
+inline Mat3 random_rotation(Random& rng) {
+  const Eigen::Quaterniond q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
+  return q.normalized().toRotationMatrix();
 }
 
 inline double distance_to_mesh(const Mesh& m, const Vec3& p) { return distance_to_mesh_brute_force(p, m); }

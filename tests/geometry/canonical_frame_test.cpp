@@ -2,11 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
-
 #include "core/errors.h"
 #include "core/random.h"
 #include "geometry/primitive_shapes.h"
+#include "../test_geometry.h"
 #include "../test_meshes.h"
 
 namespace supple {
@@ -26,8 +25,7 @@ TEST(CanonicalFrame, InvariantToRigidMotionAndScale) {
   const Mesh c0 = to_canonical(m, estimate_canonical_frame(m));
   Random rng(42);
   for (int trial = 0; trial < 5; ++trial) {
-    const Eigen::Quaterniond q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
-    const Mat3 R = q.normalized().toRotationMatrix();
+    const Mat3 R = test::random_rotation(rng);
     const Vec3 t(rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-50, 50));
     const double s = rng.uniform(0.01, 100);
     Mesh moved = m;
@@ -86,7 +84,7 @@ TEST(CanonicalFrame, PointCloudFramesAreInvariantToo) {
   const std::vector<Vec3> pts = skewed_blob().vertices;
   const CanonicalFrame f0 = estimate_canonical_frame(pts);
   Random rng(7);
-  const Mat3 R = Eigen::Quaterniond(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
+  const Mat3 R = test::random_rotation(rng);
   std::vector<Vec3> moved;
   for (const Vec3& p : pts) moved.push_back(3.5 * (R * p) + Vec3(1, -2, 7));
   const CanonicalFrame f1 = estimate_canonical_frame(moved);

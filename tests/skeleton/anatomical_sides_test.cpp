@@ -2,12 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <map>
 #include <vector>
 
 #include "category/category_layout.h"
 #include "core/random.h"
+#include "../test_geometry.h"
 
 namespace supple {
 namespace {
@@ -59,6 +59,22 @@ Skeleton standing_animal() {
   return layout_skeleton(Category::quadruped, at);
 }
 
+/// A random proper similarity of space: rotation, scale 0.1-10, shift within +-5.
+struct Similarity {
+  Mat3 rotation;
+  double scale;
+  Vec3 shift;
+  Vec3 operator()(const Vec3& p) const { return scale * (rotation * p) + shift; }
+};
+
+Similarity random_similarity(Random& rng) {
+  Similarity m;
+  m.rotation = test::random_rotation(rng);
+  m.scale = rng.uniform(0.1, 10);
+  m.shift = Vec3(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-5, 5));
+  return m;
+}
+
 /// The skeleton with every left/right pair's positions and confidences swapped (mirror-named).
 Skeleton mirror_named(Skeleton s) {
   const Skeleton original = s;
@@ -101,13 +117,10 @@ TEST(AnatomicalSides, RightlyNamedSkeletonsStayAsTheyAre) {
 TEST(AnatomicalSides, MirrorNamedSkeletonsAreRenamedInAnyFrame) {
   Random rng(5);
   for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::Quaterniond q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
-    const Mat3 r = q.normalized().toRotationMatrix();
-    const double scale = rng.uniform(0.1, 10);
-    const Vec3 shift(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-5, 5));
+    const Similarity move = random_similarity(rng);
     for (const auto& [s, pairs] : {std::pair{standing_body(), 2}, {standing_animal(), 3}}) {
       Skeleton moved = s;
-      for (Joint& j : moved.joints) j.pos = scale * (r * j.pos) + shift;
+      for (Joint& j : moved.joints) j.pos = move(j.pos);
       Skeleton t = mirror_named(moved);
       EXPECT_EQ(name_sides_anatomically(t), pairs) << s.category;
       expect_same(t, moved);
@@ -178,17 +191,14 @@ TEST(AnatomicalSides, TheFeetsSurfaceOutweighsFootJointsUnderTheAnkles) {
   EXPECT_LT(joints_only->x(), -0.9);
   Random rng(11);
   for (int trial = 0; trial < 10; ++trial) {
-    const Eigen::Quaterniond q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
-    const Mat3 r = q.normalized().toRotationMatrix();
-    const double scale = rng.uniform(0.1, 10);
-    const Vec3 shift(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-5, 5));
+    const Similarity move = random_similarity(rng);
     Skeleton moved = s;
-    for (Joint& j : moved.joints) j.pos = scale * (r * j.pos) + shift;
+    for (Joint& j : moved.joints) j.pos = move(j.pos);
     std::vector<Vec3> moved_surface = surface;
-    for (Vec3& p : moved_surface) p = scale * (r * p) + shift;
+    for (Vec3& p : moved_surface) p = move(p);
     const auto left = anatomical_left(moved, moved_surface);
     ASSERT_TRUE(left.has_value());
-    EXPECT_GT(left->dot(r * Vec3(1, 0, 0)), 0.99);
+    EXPECT_GT(left->dot(move.rotation * Vec3(1, 0, 0)), 0.99);
     Skeleton t = moved;
     EXPECT_EQ(name_sides_anatomically(t, moved_surface), 0);
     expect_same(t, moved);
@@ -221,8 +231,7 @@ Skeleton left_hand() {
 TEST(AnatomicalSides, WhichHandInAnyFrame) {
   Random rng(8);
   for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::Quaterniond q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
-    const Mat3 r = q.normalized().toRotationMatrix();
+    const Mat3 r = test::random_rotation(rng);
     Skeleton left = left_hand(), right = left_hand();
     for (Joint& j : left.joints) j.pos = 3 * (r * j.pos) + Vec3(1, 2, 3);
     for (Joint& j : right.joints) j.pos = 3 * (r * Vec3(-j.pos.x(), j.pos.y(), j.pos.z())) + Vec3(1, 2, 3);
