@@ -160,13 +160,19 @@ int name_sides_anatomically(Skeleton& s, const std::vector<Vec3>& surface) {
     const int b = partner(a);
     if (b < 0 || ja.name.find("left") == std::string::npos || ja.parent < 0 || ja.parent >= n) continue;
     if (partner(ja.parent) >= 0 || s.joints[b].parent != ja.parent) continue;  // not a limb's first joint
-    // the limb's first two joints against the partner's
-    Vec3 side = ja.pos - s.joints[b].pos;
-    for (int c : children[a])
-      if (const int d = partner(c); d >= 0 && s.joints[d].parent == b) {
-        side += s.joints[c].pos - s.joints[d].pos;
-        break;
-      }
+    // the limb's first two joints against the partner's (an animal's: the whole chains)
+    const int depth = s.category == "quadruped" ? n : 2;
+    Vec3 side = Vec3::Zero();
+    for (int x = a, y = b, k = 0; x >= 0 && y >= 0 && k < depth; ++k) {
+      side += s.joints[x].pos - s.joints[y].pos;
+      int next_x = -1, next_y = -1;
+      for (int c : children[x])
+        if (const int d = partner(c); d >= 0 && s.joints[d].parent == y) {
+          next_x = c, next_y = d;
+          break;
+        }
+      x = next_x, y = next_y;
+    }
     if (side.dot(*left) >= 0) continue;
     // swap the chains, parents first
     std::vector<int> stack = {a};

@@ -141,6 +141,18 @@ TEST(AnatomicalSides, EachLimbPairIsJudgedOnItsOwn) {
   for (std::size_t j = 0; j < s.joints.size(); ++j) EXPECT_LT((t.joints[j].pos - s.joints[j].pos).norm(), 1e-12);
 }
 
+// An animal's front lower legs parsed across each other, the rest of the legs where they belong:
+// judged by the whole chains, nothing swaps (by the first two joints alone the pair would).
+TEST(AnatomicalSides, AnAnimalsLegPairIsJudgedByItsWholeChains) {
+  Skeleton s = standing_animal();
+  const CategoryLayout layout = category_layout(Category::quadruped);
+  s.joints[layout.joint("front_left_lower")].pos.x() = -0.15;
+  s.joints[layout.joint("front_right_lower")].pos.x() = 0.15;
+  Skeleton t = s;
+  EXPECT_EQ(name_sides_anatomically(t), 0);
+  expect_same(t, s);
+}
+
 // Mirror images (a reflection, not a rotation) are a character whose left limbs lie on the other
 // side: they swap.
 TEST(AnatomicalSides, AReflectedSkeletonSwapsItsLimbs) {
