@@ -51,6 +51,11 @@ double from_pixel(const FrameAxes& a, double p, int c, int n) {
   return x + a.lo[c];
 }
 
+/// Coordinate k's value x brought into its range when the axis is periodic.
+double wrapped(const FrameAxes& a, double x, int k) {
+  return a.wrap[k] ? a.lo[k] + std::fmod(std::fmod(x - a.lo[k], a.range[k]) + a.range[k], a.range[k]) : x;
+}
+
 /// Signed offset i - u, wrapped to the nearest copy when the axis is periodic.
 double offset(double i, double u, int n, bool wrap) {
   double d = i - u;
@@ -306,6 +311,49 @@ std::vector<ParsedJoint> distinct_candidates(const std::vector<Completion>& comp
 }
 
 }  // namespace
+
+ParsedJoint refine_joint(const ImageStack& h, const ParsedJoint& start, double max_pixels, HeatmapFrame frame) {
+  SUPPLE_CHECK(h.channels == 3 && h.rows > 0 && h.cols > 0, "refine_joint: expected a [3, H, W] heatmap");
+  const FrameAxes& a = axes_of(frame);
+  const Coords x0 = coords_of(start.position, frame);
+  Coords x = x0;
+  const auto pixels = [&](int c, int k) { return a.axes[c].row_coord == k ? h.rows : h.cols; };
+  for (int round = 0; round < 3; ++round) {
+    for (int k = 0; k < 3; ++k) {
+      double sum_w = 0, sum_wd = 0;
+      for (int c = 0; c < 3; ++c) {
+        const int rc = a.axes[c].row_coord, cc = a.axes[c].col_coord;
+        if (rc != k && cc != k) continue;
+        const ChannelView view{h, c, a};
+        const int n = pixels(c, k);
+        const double u = to_pixel(a, x[k], k, n);
+        const int i = int(std::lround(u));
+        if (!a.wrap[k] && (i < 1 || i + 1 >= n)) continue;
+        const int other = rc == k ? cc : rc;
+        const int j = int(std::lround(to_pixel(a, x[other], other, pixels(c, other))));
+        const auto at = [&](int along) { return rc == k ? view.at(along, j) : view.at(j, along); };
+        constexpr double eps = 1e-12;
+        const double la = std::log(std::max(at(i - 1), eps)), lb = std::log(std::max(at(i), eps)),
+                     lc = std::log(std::max(at(i + 1), eps));
+        const double curvature = la - 2 * lb + lc;
+        if (!(curvature < 0) || lb <= std::log(eps)) continue;
+        const double vertex = std::clamp(0.5 * (la - lc) / curvature, -1.0, 1.0);
+        const double per_pixel = a.range[k] / n;  // coordinate units per pixel
+        const double w = -curvature / (per_pixel * per_pixel);
+        sum_w += w;
+        sum_wd += w * (offset(i + vertex, u, n, a.wrap[k]) * per_pixel);
+      }
+      if (sum_w > 0) x[k] = wrapped(a, x[k] + sum_wd / sum_w, k);
+    }
+    x = FrameMaps{h, frame}.clamped(x);
+  }
+  const int finest = std::max(h.rows, h.cols);
+  for (int k = 0; k < 3; ++k) {
+    const double moved = offset(to_pixel(a, x[k], k, finest), to_pixel(a, x0[k], k, finest), finest, a.wrap[k]);
+    if (std::abs(moved) > max_pixels) return start;
+  }
+  return {spherical_of(x, frame), start.confidence};
+}
 
 ParsedJoint parse_joint(const ImageStack& h, HeatmapFrame frame) { return *best_supported({h, frame}, {}); }
 

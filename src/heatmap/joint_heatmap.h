@@ -50,6 +50,17 @@ struct ParsedJoint {
 /// single blob the result is Eqn. 8's. Cartesian points come back as their spherical coordinates.
 ParsedJoint parse_joint(const ImageStack& heatmap, HeatmapFrame frame = HeatmapFrame::spherical);
 
+/// A point moved to the nearest maximum of the product of its three channels (Gaussian fusion):
+/// each coordinate appears in two channels, and each gives a log-parabola vertex along it
+/// through the point's nearest pixel; the coordinate becomes their mean weighted by the
+/// parabolas' curvatures (precisions), three rounds. Eqn. 8 keeps one channel's estimate of each
+/// coordinate; for one Gaussian blob both agree and nothing moves. `start` comes back unchanged
+/// when it would move more than `max_pixels` along any axis (pixels of the larger image side: a
+/// point between blobs).
+/// Confidence kept.
+ParsedJoint refine_joint(const ImageStack& heatmap, const ParsedJoint& start, double max_pixels = 1.5,
+                         HeatmapFrame frame = HeatmapFrame::spherical);
+
 /// Points a parse must not return: those within `radius` of `centre` (canonical Cartesian).
 struct ExcludedRegion {
   Vec3 centre = Vec3::Zero();

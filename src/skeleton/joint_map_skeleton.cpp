@@ -228,6 +228,7 @@ Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& 
     candidates[j] = std::move(q.candidates);
   }
   choose_chains(layout, bone_lengths(layout.category), candidates, parsed, options.shape);
+  for (int j = 0; j < J; ++j) parsed[j] = refine_joint(channel_group(maps, j), parsed[j], kRefineReach, frame);
   separate_mirror_pairs(maps, layout, parsed, frame);
   Skeleton sk;
   sk.category = category_name(layout.category);

@@ -84,6 +84,12 @@ constexpr double kOutsideWeight = 2.0;
 constexpr double kOutsideWinding = 0.3;
 constexpr double kOutsideMargin = 0.02;
 
+/// How far (pixels) refine_joint may move a chosen joint. Chosen on 120 validation-seed shapes
+/// per category (`supple eval`, mirror pass), CDJ without refinement / 0.75 / 1.5 / 3: hands
+/// 3.123 / 3.091 / 3.072 / 3.063, bodies with hair and clothes 2.763 / 2.742 / 2.736 / 2.729,
+/// chibi bodies 2.235 / 2.203 / 2.194 / 2.214, animals 2.003 / 1.967 / 1.946 / 1.939.
+constexpr double kRefineReach = 1.5;
+
 struct JointMapOptions {
   HeatmapFrame frame = HeatmapFrame::spherical;  ///< the maps' (joint_heatmap.h)
   const SurfaceWinding* shape = nullptr;         ///< canonical surface for choose_chains (none: no inside test)
@@ -92,7 +98,8 @@ struct JointMapOptions {
 /// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs
 /// separated (separate_mirror_pairs); confidence =
 /// the parsed peak value (clamped to [0, 1]). Order: parse, choose_chains (with the
-/// category's bone_lengths and options.shape), separate_mirror_pairs, uncross_mirror_pairs (skeleton/mirror_pass.h:
+/// category's bone_lengths and options.shape), refine_joint on each joint's maps (kRefineReach),
+/// separate_mirror_pairs, uncross_mirror_pairs (skeleton/mirror_pass.h:
 /// no limb crosses the body). `trace` (optional) receives per-branch maps (the
 /// pixel-wise maximum of the root's and the branch joints' maps), the layout's joint counts and
 /// each joint's branch. Throws InvalidArgument unless maps has 3 J channels.

@@ -11,13 +11,13 @@ source "$(dirname "$0")/check.sh"
 
 # category, shapes, CDJ bound, bound on the percent of left/right joints named on their true side
 # (the networks alone name about half of them right, the skeleton's own up and forward
-# (skeleton/anatomical_sides.h) the rest: body 96.4 and quadruped 98.3 here; for the hand the
-# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 14-16 %
-# above what the shipped models measured on these sets with the default extraction (body 2.72
-# with the 20000-step model, hand 3.94 with the 24000-step one, quadruped 1.82 with the
-# 38-joint model of 12000 steps; before a joint inside an open surface was left where it lies:
-# 2.82, 4.57, 1.89), so a broken model, parser, loader
-# or coordinate mapping fails.
+# (skeleton/anatomical_sides.h) the rest: body 95.6 and quadruped 97.7 here; for the hand the
+# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 16-23 %
+# above what the shipped models measured on these sets with the default extraction (body 2.64
+# with the 20000-step model, hand 3.87 with the 24000-step one, quadruped 1.71 with the
+# 38-joint model of 12000 steps; before the chosen joints were refined on their maps: 2.72,
+# 3.94, 1.82; before a joint inside an open surface was left where it lies: 2.82, 4.57, 1.89),
+# so a broken model, parser, loader or coordinate mapping fails.
 while read -r category count bound sides; do
   data="$tmp/$category"
   "$supple" generate --category "$category" --count "$count" --seed 4242 -o "$data" \

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+
 #include "core/random.h"
 #include "geometry/primitive_shapes.h"
 #include "profile/cartesian_profile.h"
@@ -54,6 +57,62 @@ TEST(JointHeatmap, ChannelsThatDisagreeGiveTheBestSupportedPoint) {
   EXPECT_LT(std::abs(p.position.theta - a.theta) / M_PI * o.rows, 0.25);
   EXPECT_LT(wrapped(p.position.phi, a.phi, 2 * M_PI) / (2 * M_PI) * o.rows, 0.25);
   EXPECT_NEAR(p.confidence, 0.9, 0.03);  // nearest-pixel values, a little under the peaks
+}
+
+/// Pixel offsets of a from b per coordinate (rho, theta, phi) on o's grid, phi wrapped.
+std::array<double, 3> pixel_offsets(const Spherical& a, const Spherical& b, const HeatmapOptions& o) {
+  return {std::abs(a.rho - b.rho) * o.rows, std::abs(a.theta - b.theta) / M_PI * o.rows,
+          wrapped(a.phi, b.phi, 2 * M_PI) / (2 * M_PI) * o.rows};
+}
+
+// One blob: from a point up to a pixel off in each coordinate (across the phi seam too), the
+// refinement lands on the joint.
+TEST(JointHeatmap, RefinementLandsOnASingleBlob) {
+  Random rng(23);
+  const HeatmapOptions o;
+  for (int trial = 0; trial < 200; ++trial) {
+    Spherical j{rng.uniform(0.05, 0.95), rng.uniform(0.1, M_PI - 0.1), rng.uniform(0, 2 * M_PI)};
+    if (trial < 10) j.phi = trial % 2 ? 0.002 * trial : 2 * M_PI - 0.002 * trial;
+    const double px = 1.0 / o.rows;
+    const Spherical start{j.rho + rng.uniform(-1, 1) * px, j.theta + rng.uniform(-1, 1) * px * M_PI,
+                          std::fmod(j.phi + rng.uniform(-1, 1) * px * 2 * M_PI + 2 * M_PI, 2 * M_PI)};
+    const ParsedJoint r = refine_joint(joint_heatmap({j}, o), {start, 0.7});
+    for (const double d : pixel_offsets(r.position, j, o)) EXPECT_LT(d, 0.02) << trial;
+    EXPECT_EQ(r.confidence, 0.7);
+  }
+}
+
+// Channels that place a coordinate differently: it ends at their precision-weighted mean (the
+// maximum of the product of two Gaussians, sigma 2 and 3 pixels), where Eqn. 8 takes one.
+TEST(JointHeatmap, RefinementWeighsTheTwoChannelsOfACoordinateByTheirSharpness) {
+  HeatmapOptions sharp, wide;
+  wide.sigma = 3;
+  const double px = 1.0 / sharp.rows;
+  const Spherical a{0.5, 1.5, 3.0}, b{0.5, 1.5 + 0.8 * px * M_PI, 3.0 + 0.9 * px * 2 * M_PI};
+  // channel 0 (phi, theta) sharp at a; channels 1 (rho, phi) and 2 (theta, rho) wide at b
+  const ImageStack ha = joint_heatmap({a}, sharp), hb = joint_heatmap({b}, wide);
+  ImageStack h = hb;
+  std::copy(ha.channel(0), ha.channel(0) + std::size_t(h.rows) * h.cols, h.channel(0));
+  const ParsedJoint r = refine_joint(h, {a, 1.0});
+  const double wa = 1 / (2.0 * 2.0), wb = 1 / (3.0 * 3.0);
+  EXPECT_NEAR(r.position.rho, 0.5, 0.01 * px);
+  EXPECT_NEAR(r.position.theta, (wa * a.theta + wb * b.theta) / (wa + wb), 0.02 * px * M_PI);
+  EXPECT_NEAR(r.position.phi, (wa * a.phi + wb * b.phi) / (wa + wb), 0.02 * px * 2 * M_PI);
+}
+
+// A point whose refinement would move it farther than max_pixels (one between blobs) comes back
+// unchanged; within reach it lands on the blob.
+TEST(JointHeatmap, RefinementBeyondItsReachLeavesThePoint) {
+  const HeatmapOptions o;
+  const double px = 1.0 / o.rows;
+  const Spherical a{0.5, 1.5, 3.0}, start{0.5 + 1.2 * px, 1.5 + 0.3 * px * M_PI, 3.0};
+  const ImageStack h = joint_heatmap({a}, o);
+  const ParsedJoint kept = refine_joint(h, {start, 0.4}, 1.0);
+  EXPECT_EQ(kept.position.rho, start.rho);
+  EXPECT_EQ(kept.position.theta, start.theta);
+  EXPECT_EQ(kept.position.phi, start.phi);
+  const ParsedJoint moved = refine_joint(h, {start, 0.4}, 1.5);
+  for (const double d : pixel_offsets(moved.position, a, o)) EXPECT_LT(d, 0.02);
 }
 
 TEST(JointHeatmap, PeaksSitAtTheChannelPixelOfTheGrid) {
