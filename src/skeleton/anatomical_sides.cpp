@@ -154,14 +154,15 @@ int name_sides_anatomically(Skeleton& s, const std::vector<Vec3>& surface) {
     const int m = s.find_joint(mirrored_name(s.joints[j].name));
     return m == j ? -1 : m;
   };
+  // joints compared per limb: a body's first two (its arms may cross the midline further down),
+  // an animal's whole chains
+  const int depth = s.category == "quadruped" ? n : 2;
   int swapped = 0;
   for (int a = 0; a < n; ++a) {
     const Joint& ja = s.joints[a];
     const int b = partner(a);
     if (b < 0 || ja.name.find("left") == std::string::npos || ja.parent < 0 || ja.parent >= n) continue;
     if (partner(ja.parent) >= 0 || s.joints[b].parent != ja.parent) continue;  // not a limb's first joint
-    // the limb's first two joints against the partner's (an animal's: the whole chains)
-    const int depth = s.category == "quadruped" ? n : 2;
     Vec3 side = Vec3::Zero();
     for (int x = a, y = b, k = 0; x >= 0 && y >= 0 && k < depth; ++k) {
       side += s.joints[x].pos - s.joints[y].pos;

@@ -46,8 +46,8 @@ const char* handedness_name(Handedness h);
 /// Swaps mirror chains so each limb pair's left joint lies on the character's left, judged by the
 /// limb's first two joints against its partner's (a body's arms may cross the midline further
 /// down), for an animal by the whole chains (its legs do not; a lower leg parsed astray does not
-/// turn the pair). Returns how many limb pairs were swapped; 0
-/// and the skeleton unchanged when anatomical_left (of `surface`, as there) has no answer.
+/// turn the pair). Returns how many limb pairs were swapped; 0 and the skeleton unchanged when
+/// anatomical_left (of `surface`, as there) has no answer.
 int name_sides_anatomically(Skeleton& skeleton, const std::vector<Vec3>& surface = {});
 
 }  // namespace supple
