@@ -63,13 +63,26 @@ double offset(double i, double u, int n, bool wrap) {
   return d;
 }
 
+/// The parabola through the logs of three samples at -1, 0, 1 (exact for a sampled Gaussian).
+struct LogParabola {
+  double vertex = 0;     ///< its vertex, pixels from the middle sample (meaningful when peaked)
+  double curvature = 0;  ///< its second difference: < 0 at a peak, -1 / sigma^2 for a Gaussian
+  bool peaked = false;   ///< curvature < 0 and the middle sample above the floor of the logs
+};
+LogParabola log_parabola(double a, double b, double c) {
+  constexpr double eps = 1e-12;
+  const double la = std::log(std::max(a, eps)), lb = std::log(std::max(b, eps)), lc = std::log(std::max(c, eps));
+  LogParabola p;
+  p.curvature = la - 2 * lb + lc;
+  p.peaked = p.curvature < 0 && b > eps;
+  if (p.peaked) p.vertex = 0.5 * (la - lc) / p.curvature;
+  return p;
+}
+
 /// Sub-pixel offset of a peak from three samples (log-parabola), in [-0.5, 0.5].
 double refine(double a, double b, double c) {
-  const double eps = 1e-12;
-  const double la = std::log(std::max(a, eps)), lb = std::log(std::max(b, eps)), lc = std::log(std::max(c, eps));
-  const double den = la - 2 * lb + lc;
-  if (!(den < 0)) return 0;
-  return std::clamp(0.5 * (la - lc) / den, -0.5, 0.5);
+  const LogParabola p = log_parabola(a, b, c);
+  return p.curvature < 0 ? std::clamp(p.vertex, -0.5, 0.5) : 0.0;
 }
 
 struct ChannelPeak {
@@ -332,14 +345,11 @@ ParsedJoint refine_joint(const ImageStack& h, const ParsedJoint& start, double m
         const int other = rc == k ? cc : rc;
         const int j = int(std::lround(to_pixel(a, x[other], other, pixels(c, other))));
         const auto at = [&](int along) { return rc == k ? view.at(along, j) : view.at(j, along); };
-        constexpr double eps = 1e-12;
-        const double la = std::log(std::max(at(i - 1), eps)), lb = std::log(std::max(at(i), eps)),
-                     lc = std::log(std::max(at(i + 1), eps));
-        const double curvature = la - 2 * lb + lc;
-        if (!(curvature < 0) || lb <= std::log(eps)) continue;
-        const double vertex = std::clamp(0.5 * (la - lc) / curvature, -1.0, 1.0);
+        const LogParabola p = log_parabola(at(i - 1), at(i), at(i + 1));
+        if (!p.peaked) continue;
+        const double vertex = std::clamp(p.vertex, -1.0, 1.0);
         const double per_pixel = a.range[k] / n;  // coordinate units per pixel
-        const double w = -curvature / (per_pixel * per_pixel);
+        const double w = -p.curvature / (per_pixel * per_pixel);
         sum_w += w;
         sum_wd += w * (offset(i + vertex, u, n, a.wrap[k]) * per_pixel);
       }
