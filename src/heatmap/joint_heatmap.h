@@ -56,8 +56,7 @@ ParsedJoint parse_joint(const ImageStack& heatmap, HeatmapFrame frame = HeatmapF
 /// parabolas' curvatures (precisions), three rounds. Eqn. 8 keeps one channel's estimate of each
 /// coordinate; for one Gaussian blob both agree and nothing moves. `start` comes back unchanged
 /// when it would move more than `max_pixels` along any axis (pixels of the larger image side: a
-/// point between blobs).
-/// Confidence kept.
+/// point between blobs). Confidence kept.
 ParsedJoint refine_joint(const ImageStack& heatmap, const ParsedJoint& start, double max_pixels = 1.5,
                          HeatmapFrame frame = HeatmapFrame::spherical);
 

@@ -246,6 +246,23 @@ TEST(JointHeatmap, CartesianRoundTripWithinAQuarterPixel) {
   }
 }
 
+// The refinement in the Cartesian frame: from a point up to a pixel off along each axis it
+// lands on the blob (no axis wraps).
+TEST(JointHeatmap, CartesianRefinementLandsOnASingleBlob) {
+  Random rng(13);
+  HeatmapOptions o;
+  o.frame = HeatmapFrame::cartesian;
+  const double px = 2.0 / o.rows;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 x(rng.uniform(-0.9, 0.9), rng.uniform(-0.9, 0.9), rng.uniform(-0.9, 0.9));
+    const Vec3 start = x + px * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const ParsedJoint r =
+        refine_joint(joint_heatmap({to_spherical(x)}, o), {to_spherical(start), 0.5}, 1.5, HeatmapFrame::cartesian);
+    const Vec3 y = to_cartesian(r.position);
+    for (int k = 0; k < 3; ++k) EXPECT_LT(std::abs(y[k] - x[k]) / px, 0.02) << trial << " axis " << k;
+  }
+}
+
 // The heatmap of a point sits where P_xyz images a small sphere around it: each channel's
 // peak pixel is within half a pixel of the centroid of that channel's non-empty pixels.
 TEST(JointHeatmap, CartesianPeaksSitWhereTheDepthImagesSeeThePoint) {
