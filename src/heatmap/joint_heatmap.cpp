@@ -45,16 +45,11 @@ Vec3 point_of(const Coords& c, HeatmapFrame f) {
 
 /// Continuous pixel position of coordinate value x along an axis of n pixels.
 double to_pixel(const FrameAxes& a, double x, int c, int n) { return (x - a.lo[c]) / a.range[c] * n - 0.5; }
-double from_pixel(const FrameAxes& a, double p, int c, int n) {
-  double x = (p + 0.5) / n * a.range[c];
-  if (a.wrap[c]) x = std::fmod(std::fmod(x, a.range[c]) + a.range[c], a.range[c]);
-  return x + a.lo[c];
-}
-
 /// Coordinate k's value x brought into its range when the axis is periodic.
 double wrapped(const FrameAxes& a, double x, int k) {
   return a.wrap[k] ? a.lo[k] + std::fmod(std::fmod(x - a.lo[k], a.range[k]) + a.range[k], a.range[k]) : x;
 }
+double from_pixel(const FrameAxes& a, double p, int c, int n) { return wrapped(a, (p + 0.5) / n * a.range[c] + a.lo[c], c); }
 
 /// Signed offset i - u, wrapped to the nearest copy when the axis is periodic.
 double offset(double i, double u, int n, bool wrap) {
@@ -67,14 +62,14 @@ double offset(double i, double u, int n, bool wrap) {
 struct LogParabola {
   double vertex = 0;     ///< its vertex, pixels from the middle sample (meaningful when peaked)
   double curvature = 0;  ///< its second difference: < 0 at a peak, -1 / sigma^2 for a Gaussian
-  bool peaked = false;   ///< curvature < 0 and the middle sample above the floor of the logs
+  bool peaked = false;   ///< curvature < 0 (never so when the middle sample is at the floor)
 };
 LogParabola log_parabola(double a, double b, double c) {
   constexpr double eps = 1e-12;
   const double la = std::log(std::max(a, eps)), lb = std::log(std::max(b, eps)), lc = std::log(std::max(c, eps));
   LogParabola p;
   p.curvature = la - 2 * lb + lc;
-  p.peaked = p.curvature < 0 && b > eps;
+  p.peaked = p.curvature < 0;
   if (p.peaked) p.vertex = 0.5 * (la - lc) / p.curvature;
   return p;
 }
@@ -82,7 +77,7 @@ LogParabola log_parabola(double a, double b, double c) {
 /// Sub-pixel offset of a peak from three samples (log-parabola), in [-0.5, 0.5].
 double refine(double a, double b, double c) {
   const LogParabola p = log_parabola(a, b, c);
-  return p.curvature < 0 ? std::clamp(p.vertex, -0.5, 0.5) : 0.0;
+  return p.peaked ? std::clamp(p.vertex, -0.5, 0.5) : 0.0;
 }
 
 struct ChannelPeak {

@@ -26,6 +26,12 @@ std::pair<Spherical, Spherical> two_points(Random& rng, double apart) {
   return {a, b};
 }
 
+/// Pixel offsets of a from b per coordinate (rho, theta, phi) on o's grid, phi wrapped.
+std::array<double, 3> pixel_offsets(const Spherical& a, const Spherical& b, const HeatmapOptions& o) {
+  return {std::abs(a.rho - b.rho) * o.rows, std::abs(a.theta - b.theta) / M_PI * o.rows,
+          wrapped(a.phi, b.phi, 2 * M_PI) / (2 * M_PI) * o.rows};
+}
+
 TEST(JointHeatmap, RoundTripWithinAQuarterPixel) {
   Random rng(11);
   const HeatmapOptions o;  // 128 x 128, sigma 2
@@ -33,9 +39,7 @@ TEST(JointHeatmap, RoundTripWithinAQuarterPixel) {
     Spherical j{rng.uniform(0.03, 0.97), rng.uniform(0.05, M_PI - 0.05), rng.uniform(0, 2 * M_PI)};
     if (trial < 10) j.phi = trial % 2 ? 0.001 * trial : 2 * M_PI - 0.001 * trial;  // across the seam
     const ParsedJoint p = parse_joint(joint_heatmap({j}, o));
-    EXPECT_LT(std::abs(p.position.rho - j.rho) * o.rows, 0.25) << trial;
-    EXPECT_LT(std::abs(p.position.theta - j.theta) / M_PI * o.rows, 0.25) << trial;
-    EXPECT_LT(wrapped(p.position.phi, j.phi, 2 * M_PI) / (2 * M_PI) * o.rows, 0.25) << trial;
+    for (const double d : pixel_offsets(p.position, j, o)) EXPECT_LT(d, 0.25) << trial;
     EXPECT_GT(p.confidence, 0.85);
   }
 }
@@ -53,16 +57,8 @@ TEST(JointHeatmap, ChannelsThatDisagreeGiveTheBestSupportedPoint) {
     for (std::size_t k = 0; k < std::size_t(o.rows) * o.cols; ++k)
       h.channel(c)[k] = std::max(0.9f * ha.channel(c)[k], wb[c] * hb.channel(c)[k]);
   const ParsedJoint p = parse_joint(h);
-  EXPECT_LT(std::abs(p.position.rho - a.rho) * o.rows, 0.25);
-  EXPECT_LT(std::abs(p.position.theta - a.theta) / M_PI * o.rows, 0.25);
-  EXPECT_LT(wrapped(p.position.phi, a.phi, 2 * M_PI) / (2 * M_PI) * o.rows, 0.25);
+  for (const double d : pixel_offsets(p.position, a, o)) EXPECT_LT(d, 0.25);
   EXPECT_NEAR(p.confidence, 0.9, 0.03);  // nearest-pixel values, a little under the peaks
-}
-
-/// Pixel offsets of a from b per coordinate (rho, theta, phi) on o's grid, phi wrapped.
-std::array<double, 3> pixel_offsets(const Spherical& a, const Spherical& b, const HeatmapOptions& o) {
-  return {std::abs(a.rho - b.rho) * o.rows, std::abs(a.theta - b.theta) / M_PI * o.rows,
-          wrapped(a.phi, b.phi, 2 * M_PI) / (2 * M_PI) * o.rows};
 }
 
 // One blob: from a point up to a pixel off in each coordinate (across the phi seam too), the
@@ -167,9 +163,7 @@ TEST(JointHeatmap, ParseOutsideARegionFindsTheOtherBlob) {
     const ImageStack h = joint_heatmap({a, b}, o);
     const std::optional<ParsedJoint> p = parse_joint_outside(h, {to_cartesian(a), 0.05});
     ASSERT_TRUE(p.has_value()) << trial;
-    EXPECT_LT(std::abs(p->position.rho - b.rho) * o.rows, 0.25) << trial;
-    EXPECT_LT(std::abs(p->position.theta - b.theta) / M_PI * o.rows, 0.25) << trial;
-    EXPECT_LT(wrapped(p->position.phi, b.phi, 2 * M_PI) / (2 * M_PI) * o.rows, 0.25) << trial;
+    for (const double d : pixel_offsets(p->position, b, o)) EXPECT_LT(d, 0.25) << trial;
     EXPECT_GT(p->confidence, 0.85) << trial;
   }
   EXPECT_FALSE(parse_joint_outside(joint_heatmap({{0.5, 1.0, 1.0}}, o), {Vec3::Zero(), 2.0}).has_value());
