@@ -23,6 +23,7 @@ struct MethodArgs {
   bool single_pass = false;  ///< no second estimate from the mirror image
   bool turn_test = true;     ///< also estimate from the half-turned shape (ExtractOptions::turn_test)
   bool stretch_tips = true;  ///< lay collapsed chain ends along the surface (ExtractOptions::stretch_tips)
+  bool centre_limbs = true;  ///< centre limb joints in their cross-sections (ExtractOptions::centre_limbs)
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
@@ -35,6 +36,8 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
                 "also estimate from the shape turned head for tail and keep the more confident (default on)");
   cmd->add_flag("--stretch-tips,!--no-stretch-tips", a.stretch_tips,
                 "quadrupeds: lay ears, tail tips and paws the maps collapsed onto their base along the surface (default on)");
+  cmd->add_flag("--centre-limbs,!--no-centre-limbs", a.centre_limbs,
+                "meshes: move limb joints (knees, wrists, fingers, legs, tails) to the centres of their cross-sections (default on)");
 }
 
 /// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).
@@ -65,6 +68,7 @@ inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a,
   o.mirror_pass = !a.single_pass;
   o.turn_test = a.turn_test;
   o.stretch_tips = a.stretch_tips;
+  o.centre_limbs = a.centre_limbs;
   o.profile = e.profile;
   o.mirror_bone_weight = e.mirror_bone_weight;
   return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), e.estimate, o)

@@ -12,6 +12,7 @@
 #include "skeleton/anatomical_sides.h"
 #include "skeleton/collapsed_tips.h"
 #include "skeleton/joint_containment.h"
+#include "skeleton/limb_centring.h"
 #include "skeleton/mirror_pass.h"
 
 namespace supple {
@@ -128,6 +129,8 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
     }
   }
   uncross_mirror_pairs(r.canonical);
+  // the cross-sections need a surface: a splatted cloud has none
+  if (options.centre_limbs && src.mesh) centre_joints_in_limbs(r.canonical, *src.mesh);
   const std::vector<Vec3>& surface = src.mesh ? src.mesh->vertices : *src.points;
   if (options.stretch_tips && stretches_collapsed_tips(r.canonical.category)) stretch_collapsed_tips(r.canonical, surface);
   name_sides_anatomically(r.canonical, surface);

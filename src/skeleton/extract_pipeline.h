@@ -4,7 +4,8 @@
 // (geometry/winding_number.h; meshes only), estimate the skeleton (by default three times: from
 // the shape and from it turned head for tail, keeping the more confident, then from that view's
 // mirror image, averaged), keep its joints under the outer surface where they lie outside it
-// (skeleton/joint_containment.h; meshes only), uncross its mirror chains (skeleton/mirror_pass.h), lay chain
+// (skeleton/joint_containment.h; meshes only), uncross its mirror chains (skeleton/mirror_pass.h),
+// centre limb joints in their cross-sections (skeleton/limb_centring.h; meshes only), lay chain
 // ends the maps collapsed along the surface (skeleton/collapsed_tips.h), name left and right by
 // the character's own sides (skeleton/anatomical_sides.h), map back.
 // Times each stage.
@@ -65,6 +66,12 @@ struct ExtractOptions {
   /// Lay collapsed chain ends along the surface (skeleton/collapsed_tips.h), for the categories
   /// stretches_collapsed_tips names.
   bool stretch_tips = true;
+  /// Move the joints of limbs (skeleton/limb_centring.h, axial_joints) to the centres of their
+  /// cross-sections; meshes only (a splatted cloud has no surface to cut). On 120 validation-seed
+  /// shapes per category (`supple eval`), CDJ without / with: hands 3.072 / 3.001, bodies (hair
+  /// 0.3, clothed 0.3) 2.736 / 2.702, chibi bodies 2.194 / 2.158, animals (bushy tails 0.2,
+  /// stocky 0.2) 1.946 / 1.837.
+  bool centre_limbs = true;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are
   /// splatted into standard images only).
   ProfileVariant profile = ProfileVariant::standard;

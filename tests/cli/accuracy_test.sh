@@ -11,12 +11,12 @@ source "$(dirname "$0")/check.sh"
 
 # category, shapes, CDJ bound, bound on the percent of left/right joints named on their true side
 # (the networks alone name about half of them right, the skeleton's own up and forward
-# (skeleton/anatomical_sides.h) the rest: body 95.6 and quadruped 97.7 here; for the hand the
-# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 16-23 %
-# above what the shipped models measured on these sets with the default extraction (body 2.64
-# with the 20000-step model, hand 3.87 with the 24000-step one, quadruped 1.71 with the
-# 38-joint model of 12000 steps; before the chosen joints were refined on their maps: 2.72,
-# 3.94, 1.82; before a joint inside an open surface was left where it lies: 2.82, 4.57, 1.89),
+# (skeleton/anatomical_sides.h) the rest: body 95.6 and quadruped 98.3 here; for the hand the
+# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 19-20 %
+# above what the shipped models measured on these sets with the default extraction (body 2.58
+# with the 20000-step model, hand 3.78 with the 24000-step one, quadruped 1.59 with the
+# 38-joint model of 12000 steps; before limb joints were centred in their cross-sections: 2.64,
+# 3.87, 1.71; before the chosen joints were refined on their maps: 2.72, 3.94, 1.82),
 # so a broken model, parser, loader or coordinate mapping fails.
 while read -r category count bound sides; do
   data="$tmp/$category"
@@ -34,7 +34,7 @@ while read -r category count bound sides; do
 done <<'EOF'
 body 16 3.1 85
 hand 16 4.5 85
-quadruped 16 2.1 90
+quadruped 16 1.9 90
 EOF
 
 # every bundled example (examples/README.md) runs out of the box with its category's shipped

@@ -1,0 +1,157 @@
+#include "skeleton/limb_centring.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace supple {
+
+namespace {
+
+struct Segment {
+  Vec2 a, b;  // in the plane's coordinates about p
+};
+
+/// The faces of `mesh` that come within `reach` of p, found from each face's bounding sphere
+/// about its first corner.
+std::vector<std::size_t> faces_near(const Mesh& mesh, const Vec3& p, double reach) {
+  std::vector<std::size_t> out;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    const auto [a, b, c] = mesh.corners(f);
+    const double extent = std::sqrt(std::max((b - a).squaredNorm(), (c - a).squaredNorm()));
+    if ((p - a).norm() <= reach + extent) out.push_back(f);
+  }
+  return out;
+}
+
+/// The pieces of the surface (the faces `near`) in the plane through p normal to the unit
+/// `axis`, within `reach` of p, in coordinates (e1, e2) about p.
+std::vector<Segment> section_segments(const Mesh& mesh, const std::vector<std::size_t>& near, const Vec3& p,
+                                      const Vec3& axis, const Vec3& e1, const Vec3& e2, double reach) {
+  const auto plane = [&](const Vec3& x) { return Vec2((x - p).dot(e1), (x - p).dot(e2)); };
+  std::vector<Segment> out;
+  for (std::size_t f : near) {
+    const std::array<Vec3, 3> v = mesh.corners(f);
+    const double h[3] = {(v[0] - p).dot(axis), (v[1] - p).dot(axis), (v[2] - p).dot(axis)};
+    if ((h[0] > 0 && h[1] > 0 && h[2] > 0) || (h[0] < 0 && h[1] < 0 && h[2] < 0)) continue;
+    Vec2 ends[2];
+    int found = 0;
+    for (int i = 0; i < 3 && found < 2; ++i) {
+      const int k = (i + 1) % 3;
+      if ((h[i] < 0) == (h[k] < 0) && h[i] != 0) continue;  // no crossing on this edge
+      const double d = h[i] - h[k];
+      const Vec2 q = plane(v[i] + (d == 0 ? 0 : h[i] / d) * (v[k] - v[i]));
+      if (found == 1 && (q - ends[0]).squaredNorm() == 0) continue;
+      ends[found++] = q;
+    }
+    if (found < 2) continue;
+    const Vec2 ab = ends[1] - ends[0];
+    const double s = std::clamp(-ends[0].dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    if ((ends[0] + s * ab).squaredNorm() > reach * reach) continue;
+    out.push_back({ends[0], ends[1]});
+  }
+  return out;
+}
+
+/// Distance along the unit direction u from the origin to the nearest segment; +inf if none.
+double nearest_hit(const std::vector<Segment>& segments, const Vec2& u) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Segment& g : segments) {
+    // origin + t u = a + s (b - a)
+    const Vec2 ab = g.b - g.a;
+    const double den = u.x() * ab.y() - u.y() * ab.x();
+    if (den == 0) continue;
+    const double t = (g.a.x() * ab.y() - g.a.y() * ab.x()) / den;
+    const double s = (g.a.x() * u.y() - g.a.y() * u.x()) / den;
+    if (t > 0 && s >= 0 && s <= 1 && t < best) best = t;
+  }
+  return best;
+}
+
+/// One round of cross_section_centre over the faces `near`.
+Vec3 centre_among(const Mesh& mesh, const std::vector<std::size_t>& near, const Vec3& p, const Vec3& axis,
+                  const LimbCentringOptions& options) {
+  const Vec3 n = axis.normalized();
+  const Vec3 e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+  const std::vector<Segment> segments = section_segments(mesh, near, p, n, e1, e2, options.max_hit);
+  const int pairs = options.rays / 2;
+  Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+  Vec2 rhs = Vec2::Zero();
+  int hits = 0;
+  for (int k = 0; k < pairs; ++k) {
+    const double a = M_PI * k / pairs;
+    const Vec2 u(std::cos(a), std::sin(a));
+    const double forward = nearest_hit(segments, u), backward = nearest_hit(segments, -u);
+    if (!(forward <= options.max_hit && backward <= options.max_hit)) continue;
+    normal += u * u.transpose();
+    rhs += 0.5 * (forward - backward) * u;
+    ++hits;
+  }
+  if (hits < options.min_pairs) return p;
+  const Vec2 c = normal.ldlt().solve(rhs);
+  return p + c.x() * e1 + c.y() * e2;
+}
+
+}  // namespace
+
+Vec3 cross_section_centre(const Mesh& mesh, const Vec3& p, const Vec3& axis, const LimbCentringOptions& options) {
+  return centre_among(mesh, faces_near(mesh, p, options.max_hit), p, axis, options);
+}
+
+std::vector<std::string> axial_joints(Category category) {
+  switch (category) {
+    case Category::body:
+      return {"left_knee", "right_knee", "left_ankle", "right_ankle", "left_wrist", "right_wrist", "left_hand", "right_hand"};
+    case Category::hand: {
+      std::vector<std::string> out = {"thumb3", "thumb4"};
+      for (const char* finger : {"index", "middle", "ring", "pinky"})
+        for (int k = 2; k <= 4; ++k) out.push_back(finger + std::to_string(k));
+      return out;
+    }
+    case Category::quadruped: {
+      std::vector<std::string> out;
+      for (const char* leg : {"front_left", "front_right", "hind_left", "hind_right"})
+        for (const char* joint : {"_lower", "_ankle", "_paw"}) out.push_back(std::string(leg) + joint);
+      for (int k = 2; k <= 6; ++k) out.push_back("tail" + std::to_string(k));
+      return out;
+    }
+  }
+  return {};
+}
+
+int centre_joints_in_limbs(Skeleton& s, const Mesh& mesh, const LimbCentringOptions& options) {
+  const std::optional<Category> category = find_category(s.category);
+  if (!category) return 0;
+  const std::vector<std::string> names = axial_joints(*category);
+  const int n = int(s.joints.size());
+  std::vector<int> children(n, 0), child(n, -1);
+  for (int j = 0; j < n; ++j) {
+    const int p = s.joints[j].parent;
+    if (p >= 0 && p < n) ++children[p], child[p] = j;
+  }
+  const std::vector<Joint> before = s.joints;
+  int moved = 0;
+  for (int j = 0; j < n; ++j) {
+    const int parent = before[j].parent;
+    if (parent < 0 || parent >= n || std::find(names.begin(), names.end(), before[j].name) == names.end()) continue;
+    Vec3 axis = (before[j].pos - before[parent].pos).normalized();
+    if (children[j] == 1) axis += (before[child[j]].pos - before[j].pos).normalized();
+    if (!axis.allFinite() || axis.squaredNorm() < 1e-12) continue;
+    // every round stays within `reach` of the start, so its sections lie among these faces
+    const std::vector<std::size_t> near = faces_near(mesh, before[j].pos, options.max_hit + options.reach);
+    Vec3 p = before[j].pos;
+    for (int r = 0; r < options.rounds && (p - before[j].pos).norm() <= options.reach; ++r)
+      p = centre_among(mesh, near, p, axis, options);
+    if (p == before[j].pos || (p - before[j].pos).norm() > options.reach) continue;
+    s.joints[j].pos = p;
+    ++moved;
+  }
+  return moved;
+}
+
+}  // namespace supple

@@ -1,0 +1,59 @@
+#pragma once
+// Joints of a limb lie on its axis. The heatmaps place a joint along its bone well but across it
+// only to a fraction of a pixel, and one pixel in phi spans more than a thin limb's radius far
+// from the centre. The surface shows where the axis is: this moves a joint, across its bone
+// only, to the centre of the limb's cross-section there (the plane through the joint normal to
+// its bones). Frame and units: those of the skeleton and the mesh (the canonical frame in
+// extraction, 1 = the bounding radius).
+#include <string>
+#include <vector>
+
+#include "category/category_layout.h"
+#include "core/mesh.h"
+#include "core/skeleton.h"
+
+namespace supple {
+
+/// Chosen on 120 validation-seed shapes per category (`supple eval`, CDJ hands / bodies with hair
+/// and clothes / chibi bodies / animals; 3.072 / 2.736 / 2.194 / 1.946 without): reach 0.03 /
+/// 0.04 / 0.05 / 0.1: 3.009 / 3.001 / 2.995 / 2.986, 2.699 / 2.702 / 2.704 / 2.713, 2.157 / 2.158
+/// / 2.166 / 2.224, 1.833 / 1.837 / 1.846 / 1.884; one round (reach 0.05) 2.999 / 2.697 / 2.192
+/// / 1.857; hits within 0.15 (reach 0.05) 2.992 / 2.702 / 2.188 / 1.843.
+struct LimbCentringOptions {
+  /// Rays cast from the joint in its cross-section plane, evenly spaced (even: opposite pairs).
+  int rays = 16;
+  /// A ray counts only when it meets the surface within this distance; the joint moves only
+  /// when at least `min_pairs` opposite pairs do.
+  double max_hit = 0.25;
+  int min_pairs = 6;
+  /// Rounds of re-centring (each from the point the last one reached).
+  int rounds = 3;
+  /// A joint that would move further than this in all stays where it is.
+  double reach = 0.04;
+};
+
+/// One step toward the centre of the cross-section of `mesh` by the plane through `p` normal to
+/// `axis` (any length but 0), seen from p: rays in the plane meet the surface at t(u) and
+/// t(-u), and the step is the least-squares c with (c - p).u = (t(u) - t(-u)) / 2 over the
+/// pairs that hit within `options.max_hit`. For a circle that is its centre; for any centrally
+/// symmetric section (an ellipse, a regular polygon) the centre is where the step is zero, so
+/// rounds of it converge there. Returns p when fewer than `options.min_pairs` pairs hit.
+Vec3 cross_section_centre(const Mesh& mesh, const Vec3& p, const Vec3& axis, const LimbCentringOptions& options = {});
+
+/// The joints of a category's layout that lie on their limb's axis. Centring every joint with
+/// one child below a parent with one child (the same 120-shape sets, reach 0.05; mean error per
+/// joint): the knees, ankles, wrists and hands of bodies, the legs' joints below the upper one
+/// and the tail past its base of animals, and the fingers' joints past the knuckle came closer,
+/// while the spine (it lies toward the back, not in the middle of the trunk), the head, the
+/// shoulders (their section cuts the chest), the elbows and feet of bodies (within their IoU
+/// thresholds 47.5 -> 37.5 % and 35 -> 12 %), the ears of animals (flat) and the thumb's second
+/// joint (its section cuts the palm) went further off.
+std::vector<std::string> axial_joints(Category category);
+
+/// Each joint of `skeleton` named in axial_joints of its category (none for an empty or other
+/// category) moves to the centre of its limb's cross-section, the plane normal to the mean
+/// direction of its bones (from its parent, and to its child when it has one), iterated
+/// `options.rounds` times and kept only within `options.reach`. Returns how many joints moved.
+int centre_joints_in_limbs(Skeleton& skeleton, const Mesh& mesh, const LimbCentringOptions& options = {});
+
+}  // namespace supple
