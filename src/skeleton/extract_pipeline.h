@@ -68,9 +68,9 @@ struct ExtractOptions {
   bool stretch_tips = true;
   /// Move the joints of limbs (skeleton/limb_centring.h, axial_joints) to the centres of their
   /// cross-sections; meshes only (a splatted cloud has no surface to cut). On 120 validation-seed
-  /// shapes per category (`supple eval`), CDJ without / with: hands 3.072 / 3.001, bodies (hair
-  /// 0.3, clothed 0.3) 2.736 / 2.702, chibi bodies 2.194 / 2.158, animals (bushy tails 0.2,
-  /// stocky 0.2) 1.946 / 1.837.
+  /// shapes per category (`supple eval`), CDJ without / with: hands 3.072 / 3.002, bodies (hair
+  /// 0.3, clothed 0.3) 2.736 / 2.701, chibi bodies 2.194 / 2.158, animals (bushy tails 0.2,
+  /// stocky 0.2) 1.946 / 1.838; IoU bodies 45.8 / 46.9 %, animals 74.9 / 75.8 %.
   bool centre_limbs = true;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are
   /// splatted into standard images only).

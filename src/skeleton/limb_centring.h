@@ -47,7 +47,11 @@ Vec3 cross_section_centre(const Mesh& mesh, const Vec3& p, const Vec3& axis, con
 /// while the spine (it lies toward the back, not in the middle of the trunk), the head, the
 /// shoulders (their section cuts the chest), the elbows and feet of bodies (within their IoU
 /// thresholds 47.5 -> 37.5 % and 35 -> 12 %), the ears of animals (flat) and the thumb's second
-/// joint (its section cuts the palm) went further off.
+/// joint (its section cuts the palm) went further off. Added to the chosen ones (CDJ with the
+/// chosen alone: hands 3.002, bodies 2.701, chibi 2.158, animals 1.838): the body's neck 2.691
+/// (chibi 2.158), elbows 2.731, head 2.722; the thumb's second joint 3.020, the knuckles 3.024;
+/// the animals' neck and head 1.833, the tail's base 1.842: none kept (the neck's gain is noise
+/// beside the others').
 std::vector<std::string> axial_joints(Category category);
 
 /// Each joint of `skeleton` named in axial_joints of its category (none for an empty or other
