@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "geometry/canonical_frame.h"
+#include "geometry/primitive_shapes.h"
 #include "profile/profile_grid.h"
 #include "../test_meshes.h"
 
@@ -67,6 +69,39 @@ TEST(ExtractPipeline, WithoutTheTurnTestTheFirstViewStays) {
   const ExtractResult r = extract_skeleton(m, farthest_point([](const Vec3& p) { return 0.5 + 0.4 * p.x(); }), o);
   EXPECT_FALSE(r.turned());
   EXPECT_NEAR((r.view - Mat3::Identity()).norm(), 0, 1e-12);
+}
+
+// Limb centring runs on the estimate in the canonical frame: a knee off its leg's axis inside a
+// thin cylinder comes onto the axis, and stays without the option.
+TEST(ExtractPipeline, CentresLimbJointsInTheirSectionsUnlessTurnedOff) {
+  CylinderOptions leg_shape;
+  leg_shape.base = Vec3(0, 0, -1);
+  leg_shape.axis = Vec3(0, 0, 2);
+  leg_shape.radius = 0.05;
+  const Mesh m = make_cylinder(leg_shape);
+  const CanonicalFrame frame = estimate_canonical_frame(m);
+  const Vec3 origin = frame.to_canonical(Vec3::Zero());
+  const Vec3 along = (frame.to_canonical(Vec3::UnitZ()) - origin).normalized();
+  const Vec3 across = along.unitOrthogonal();
+  const Vec3 knee = origin + 0.02 * across;
+  const SkeletonEstimator leg = [&](const ImageStack&, const SurfaceWinding*, AssemblyTrace*) {
+    Skeleton s;
+    s.category = "body";
+    s.joints = {{"left_hip", -1, origin + 0.5 * along, true, 1},
+                {"left_knee", 0, knee, true, 1},
+                {"left_ankle", 1, origin - 0.5 * along, true, 1}};
+    return s;
+  };
+  ExtractOptions o;
+  o.mirror_pass = false;
+  o.turn_test = false;
+  const ExtractResult on = extract_skeleton(m, leg, o);
+  const Vec3 moved = on.canonical.joints[1].pos - origin;
+  EXPECT_LT((moved - moved.dot(along) * along).norm(), 2e-3);  // on the axis
+  EXPECT_NEAR(moved.dot(along), 0, 1e-9);                     // and no further along it
+  o.centre_limbs = false;
+  const ExtractResult off = extract_skeleton(m, leg, o);
+  EXPECT_LT((off.canonical.joints[1].pos - knee).norm(), 1e-12);
 }
 
 }  // namespace
