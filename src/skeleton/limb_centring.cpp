@@ -17,14 +17,15 @@ struct Segment {
   Vec2 a, b;  // in the plane's coordinates about p
 };
 
-/// The faces of `mesh` that come within `reach` of p, found from each face's bounding sphere
-/// about its first corner.
-std::vector<std::size_t> faces_near(const Mesh& mesh, const Vec3& p, double reach) {
-  std::vector<std::size_t> out;
+/// Per point of `points`, the faces of `mesh` that come within `reach` of it, found from each
+/// face's bounding sphere about its first corner in one pass over the faces.
+std::vector<std::vector<std::size_t>> faces_near(const Mesh& mesh, const std::vector<Vec3>& points, double reach) {
+  std::vector<std::vector<std::size_t>> out(points.size());
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
     const auto [a, b, c] = mesh.corners(f);
-    const double extent = std::sqrt(std::max((b - a).squaredNorm(), (c - a).squaredNorm()));
-    if ((p - a).norm() <= reach + extent) out.push_back(f);
+    const double within = reach + std::sqrt(std::max((b - a).squaredNorm(), (c - a).squaredNorm()));
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if ((points[i] - a).squaredNorm() <= within * within) out[i].push_back(f);
   }
   return out;
 }
@@ -100,7 +101,7 @@ Vec3 centre_among(const Mesh& mesh, const std::vector<std::size_t>& near, const 
 }  // namespace
 
 Vec3 cross_section_centre(const Mesh& mesh, const Vec3& p, const Vec3& axis, const LimbCentringOptions& options) {
-  return centre_among(mesh, faces_near(mesh, p, options.max_hit), p, axis, options);
+  return centre_among(mesh, faces_near(mesh, {p}, options.max_hit)[0], p, axis, options);
 }
 
 std::vector<std::string> axial_joints(Category category) {
@@ -134,21 +135,26 @@ int centre_joints_in_limbs(Skeleton& s, const Mesh& mesh, const LimbCentringOpti
     const int p = s.joints[j].parent;
     if (p >= 0 && p < n) ++children[p], child[p] = j;
   }
-  const std::vector<Joint> before = s.joints;
-  int moved = 0;
+  // the joints to centre and their axes: the mean direction of their bones
+  std::vector<int> centred;
+  std::vector<Vec3> starts, axes;
   for (int j = 0; j < n; ++j) {
-    const int parent = before[j].parent;
-    if (parent < 0 || parent >= n || std::find(names.begin(), names.end(), before[j].name) == names.end()) continue;
-    Vec3 axis = (before[j].pos - before[parent].pos).normalized();
-    if (children[j] == 1) axis += (before[child[j]].pos - before[j].pos).normalized();
+    const int parent = s.joints[j].parent;
+    if (parent < 0 || parent >= n || std::find(names.begin(), names.end(), s.joints[j].name) == names.end()) continue;
+    Vec3 axis = (s.joints[j].pos - s.joints[parent].pos).normalized();
+    if (children[j] == 1) axis += (s.joints[child[j]].pos - s.joints[j].pos).normalized();
     if (!axis.allFinite() || axis.squaredNorm() < 1e-12) continue;
-    // every round stays within `reach` of the start, so its sections lie among these faces
-    const std::vector<std::size_t> near = faces_near(mesh, before[j].pos, options.max_hit + options.reach);
-    Vec3 p = before[j].pos;
-    for (int r = 0; r < options.rounds && (p - before[j].pos).norm() <= options.reach; ++r)
-      p = centre_among(mesh, near, p, axis, options);
-    if (p == before[j].pos || (p - before[j].pos).norm() > options.reach) continue;
-    s.joints[j].pos = p;
+    centred.push_back(j), starts.push_back(s.joints[j].pos), axes.push_back(axis);
+  }
+  // every round stays within `reach` of the start, so its sections lie among these faces
+  const std::vector<std::vector<std::size_t>> near = faces_near(mesh, starts, options.max_hit + options.reach);
+  int moved = 0;
+  for (std::size_t i = 0; i < centred.size(); ++i) {
+    Vec3 p = starts[i];
+    for (int r = 0; r < options.rounds && (p - starts[i]).norm() <= options.reach; ++r)
+      p = centre_among(mesh, near[i], p, axes[i], options);
+    if (p == starts[i] || (p - starts[i]).norm() > options.reach) continue;
+    s.joints[centred[i]].pos = p;
     ++moved;
   }
   return moved;

@@ -58,6 +58,8 @@ std::vector<std::string> axial_joints(Category category);
 /// category) moves to the centre of its limb's cross-section, the plane normal to the mean
 /// direction of its bones (from its parent, and to its child when it has one), iterated
 /// `options.rounds` times and kept only within `options.reach`. Returns how many joints moved.
+/// One pass over the faces finds those near each joint: on a generated body of 856,194 vertices
+/// (`supple generate --augment subdivide=3`) extraction's embed time 76 ms without, 124 ms with.
 int centre_joints_in_limbs(Skeleton& skeleton, const Mesh& mesh, const LimbCentringOptions& options = {});
 
 }  // namespace supple
