@@ -147,9 +147,7 @@ int name_sides_anatomically(Skeleton& s, const std::vector<Vec3>& surface) {
   const std::optional<Vec3> left = anatomical_left(s, surface);
   if (!left) return 0;
   const int n = int(s.joints.size());
-  std::vector<std::vector<int>> children(n);
-  for (int j = 0; j < n; ++j)
-    if (s.joints[j].parent >= 0 && s.joints[j].parent < n) children[s.joints[j].parent].push_back(j);
+  const std::vector<std::vector<int>> children = s.children();
   const auto partner = [&](int j) {
     const int m = s.find_joint(mirrored_name(s.joints[j].name));
     return m == j ? -1 : m;

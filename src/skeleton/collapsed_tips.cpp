@@ -31,17 +31,13 @@ int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const 
     for (int j : layout.branches[b].joints) branch_of[j] = b;
   const int n = int(s.joints.size());
   std::vector<int> layout_index(n, -1);
-  std::vector<bool> has_child(n, false);
-  for (int j = 0; j < n; ++j) {
-    layout_index[j] = layout.find_joint(s.joints[j].name);
-    const int p = s.joints[j].parent;
-    if (p >= 0 && p < n) has_child[p] = true;
-  }
+  for (int j = 0; j < n; ++j) layout_index[j] = layout.find_joint(s.joints[j].name);
+  const std::vector<std::vector<int>> children = s.children();
   const auto prior = [&](int j) { return layout_index[j] < 0 ? 0.0 : priors[layout_index[j]].median; };
   const auto bone_length = [&](int j) { return (s.joints[j].pos - s.joints[s.joints[j].parent].pos).norm(); };
   int moved = 0;
   for (int leaf = 0; leaf < n; ++leaf) {
-    if (has_child[leaf] || layout_index[leaf] < 0) continue;
+    if (!children[leaf].empty() || layout_index[leaf] < 0) continue;
     const int branch = branch_of[layout_index[leaf]];
     std::vector<int> suffix;  // distal first
     int anchor = leaf;

@@ -9,6 +9,8 @@
 
 #include <Eigen/Dense>
 
+#include "geometry/triangle_distance.h"
+
 namespace supple {
 
 namespace {
@@ -40,21 +42,19 @@ std::vector<Segment> section_segments(const Mesh& mesh, const std::vector<std::s
     const std::array<Vec3, 3> v = mesh.corners(f);
     const double h[3] = {(v[0] - p).dot(axis), (v[1] - p).dot(axis), (v[2] - p).dot(axis)};
     if ((h[0] > 0 && h[1] > 0 && h[2] > 0) || (h[0] < 0 && h[1] < 0 && h[2] < 0)) continue;
-    Vec2 ends[2];
+    Vec3 ends[2];
     int found = 0;
     for (int i = 0; i < 3 && found < 2; ++i) {
       const int k = (i + 1) % 3;
       if ((h[i] < 0) == (h[k] < 0) && h[i] != 0) continue;  // no crossing on this edge
       const double d = h[i] - h[k];
-      const Vec2 q = plane(v[i] + (d == 0 ? 0 : h[i] / d) * (v[k] - v[i]));
-      if (found == 1 && (q - ends[0]).squaredNorm() == 0) continue;
+      const Vec3 q = v[i] + (d == 0 ? 0 : h[i] / d) * (v[k] - v[i]);
+      if (found == 1 && q == ends[0]) continue;
       ends[found++] = q;
     }
-    if (found < 2) continue;
-    const Vec2 ab = ends[1] - ends[0];
-    const double s = std::clamp(-ends[0].dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-    if ((ends[0] + s * ab).squaredNorm() > reach * reach) continue;
-    out.push_back({ends[0], ends[1]});
+    // the crossing lies in the plane through p, so its distance to p is the section's
+    if (found < 2 || (closest_point_on_segment(p, ends[0], ends[1]) - p).squaredNorm() > reach * reach) continue;
+    out.push_back({plane(ends[0]), plane(ends[1])});
   }
   return out;
 }
@@ -130,11 +130,7 @@ int centre_joints_in_limbs(Skeleton& s, const Mesh& mesh, const LimbCentringOpti
   if (!category) return 0;
   const std::vector<std::string> names = axial_joints(*category);
   const int n = int(s.joints.size());
-  std::vector<int> children(n, 0), child(n, -1);
-  for (int j = 0; j < n; ++j) {
-    const int p = s.joints[j].parent;
-    if (p >= 0 && p < n) ++children[p], child[p] = j;
-  }
+  const std::vector<std::vector<int>> children = s.children();
   // the joints to centre and their axes: the mean direction of their bones
   std::vector<int> centred;
   std::vector<Vec3> starts, axes;
@@ -142,7 +138,7 @@ int centre_joints_in_limbs(Skeleton& s, const Mesh& mesh, const LimbCentringOpti
     const int parent = s.joints[j].parent;
     if (parent < 0 || parent >= n || std::find(names.begin(), names.end(), s.joints[j].name) == names.end()) continue;
     Vec3 axis = (s.joints[j].pos - s.joints[parent].pos).normalized();
-    if (children[j] == 1) axis += (s.joints[child[j]].pos - s.joints[j].pos).normalized();
+    if (children[j].size() == 1) axis += (s.joints[children[j][0]].pos - s.joints[j].pos).normalized();
     if (!axis.allFinite() || axis.squaredNorm() < 1e-12) continue;
     centred.push_back(j), starts.push_back(s.joints[j].pos), axes.push_back(axis);
   }
