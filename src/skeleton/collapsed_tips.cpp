@@ -7,19 +7,9 @@
 
 #include "category/bone_lengths.h"
 #include "category/category_layout.h"
+#include "geometry/triangle_distance.h"
 
 namespace supple {
-
-namespace {
-
-double segment_distance2(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).squaredNorm();
-}
-
-}  // namespace
 
 int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const CollapsedTipOptions& options) {
   const std::optional<Category> category = find_category(s.category);
@@ -66,7 +56,7 @@ int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const 
       for (int j = 0; j < n; ++j) {
         const int q = s.joints[j].parent;
         if (q < 0 || q >= n) continue;
-        const double e = segment_distance2(p, s.joints[q].pos, s.joints[j].pos);
+        const double e = (closest_point_on_segment(p, s.joints[q].pos, s.joints[j].pos) - p).squaredNorm();
         if (e < best) best = e, nearest = j;
       }
       if (in_suffix.count(nearest)) far2 = d2, tip = p;
