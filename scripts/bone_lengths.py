@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Bone-length priors of a category: per joint, the median and the standard deviation of the
 distance to its parent (a left joint pooled with its right image), in canonical units (the shape's bounding radius about its vertex mean
-is 1), over shapes that `supple generate` wrote (mesh .ply + skeleton .json pairs).
-Prints the C++ table of src/category/bone_lengths.cpp.
+is 1), over shapes that `supple generate` wrote (mesh .ply + skeleton .json pairs); and of the
+distance between the two joints of each mirror pair that shares its parent (collars, hips).
+Prints the two C++ tables of src/category/bone_lengths.cpp (bone_lengths, pair_separations).
 Usage: python3 scripts/bone_lengths.py DIR"""
 import json, math, os, statistics, struct, sys
 
@@ -16,8 +17,16 @@ def vertices(ply):
     return [struct.unpack_from("<3f", data, end + 12 * i) for i in range(count)]
 
 
+def mirrored(name):
+    """The joint's mirror image's name (its own when it has none)."""
+    for a, b in (("left", "right"), ("right", "left")):
+        if a in name:
+            return name.replace(a, b, 1)
+    return name
+
+
 def main(folder):
-    lengths = {}
+    lengths, separations = {}, {}
     names = None
     for f in sorted(x for x in os.listdir(folder) if x.endswith(".json")):
         joints = json.load(open(os.path.join(folder, f)))["joints"]
@@ -29,12 +38,11 @@ def main(folder):
             if j["parent"] >= 0:
                 d = math.dist(j["pos"], joints[j["parent"]]["pos"]) / radius
                 lengths.setdefault(k, []).append(d)
+        for k, j in enumerate(joints):
+            m = names.index(mirrored(j["name"])) if mirrored(j["name"]) in names else k
+            if m != k and j["parent"] >= 0 and joints[m]["parent"] == j["parent"]:
+                separations.setdefault(k, []).append(math.dist(j["pos"], joints[m]["pos"]) / radius)
     # a left joint and its right image pool their bones (which side is which is the networks' guess)
-    def mirrored(name):
-        for a, b in (("left", "right"), ("right", "left")):
-            if a in name:
-                return name.replace(a, b, 1)
-        return name
     rows = []
     for k, name in enumerate(names):
         if k in lengths:
@@ -44,6 +52,10 @@ def main(folder):
             rows.append(f"{{0, 0}},  // {name} (root)")
     print(f"// {len(os.listdir(folder)) // 2} shapes of {folder}")
     print("\n".join(rows))
+    print("// pair_separations")
+    print("\n".join(
+        f"{{{statistics.median(separations[k]):.4f}, {statistics.pstdev(separations[k]):.4f}}},  // {name}" if k in separations
+        else f"{{0, 0}},  // {name}" for k, name in enumerate(names)))
 
 
 if __name__ == "__main__":

@@ -100,4 +100,80 @@ std::vector<BoneLength> bone_lengths(Category category) {
   return {};
 }
 
+std::vector<BoneLength> pair_separations(Category category) {
+  switch (category) {
+    case Category::body:
+      return {
+      {0, 0},  // pelvis
+      {0.2197, 0.0374},  // left_hip
+      {0.2197, 0.0374},  // right_hip
+      {0, 0},  // spine1
+      {0, 0},  // left_knee
+      {0, 0},  // right_knee
+      {0, 0},  // spine2
+      {0, 0},  // left_ankle
+      {0, 0},  // right_ankle
+      {0, 0},  // spine3
+      {0, 0},  // left_foot
+      {0, 0},  // right_foot
+      {0, 0},  // neck
+      {0.0502, 0.0083},  // left_collar
+      {0.0502, 0.0083},  // right_collar
+      {0, 0},  // head
+      {0, 0},  // left_shoulder
+      {0, 0},  // right_shoulder
+      {0, 0},  // left_elbow
+      {0, 0},  // right_elbow
+      {0, 0},  // left_wrist
+      {0, 0},  // right_wrist
+      {0, 0},  // left_hand
+      {0, 0},  // right_hand
+      };
+    case Category::quadruped:
+      return {
+      {0, 0},  // pelvis
+      {0, 0},  // spine1
+      {0, 0},  // spine2
+      {0, 0},  // spine3
+      {0, 0},  // spine4
+      {0, 0},  // spine5
+      {0, 0},  // spine6
+      {0, 0},  // neck1
+      {0, 0},  // neck2
+      {0, 0},  // head
+      {0.1749, 0.0432},  // front_left_upper
+      {0, 0},  // front_left_lower
+      {0, 0},  // front_left_ankle
+      {0, 0},  // front_left_paw
+      {0.1749, 0.0432},  // front_right_upper
+      {0, 0},  // front_right_lower
+      {0, 0},  // front_right_ankle
+      {0, 0},  // front_right_paw
+      {0.1784, 0.0429},  // hind_left_upper
+      {0, 0},  // hind_left_lower
+      {0, 0},  // hind_left_ankle
+      {0, 0},  // hind_left_paw
+      {0.1784, 0.0429},  // hind_right_upper
+      {0, 0},  // hind_right_lower
+      {0, 0},  // hind_right_ankle
+      {0, 0},  // hind_right_paw
+      {0, 0},  // tail1
+      {0, 0},  // tail2
+      {0, 0},  // tail3
+      {0, 0},  // tail4
+      {0, 0},  // tail5
+      {0, 0},  // tail6
+      {0.1104, 0.0297},  // left_ear1
+      {0, 0},  // left_ear2
+      {0, 0},  // left_ear3
+      {0.1104, 0.0297},  // right_ear1
+      {0, 0},  // right_ear2
+      {0, 0},  // right_ear3
+      };
+    case Category::hand:
+      return std::vector<BoneLength>(category_layout(category).num_joints());
+  }
+  return {};
+}
+
 }  // namespace supple

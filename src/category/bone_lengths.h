@@ -19,6 +19,11 @@ struct BoneLength {
 /// One per joint in layout order (the root's is {0, 0}).
 std::vector<BoneLength> bone_lengths(Category category);
 
+/// Per joint in layout order, the typical distance (canonical units) between it and its mirror
+/// image where the two share their parent (a body's hips and collars, an animal's upper legs and
+/// ears; measured with bone_lengths by the same script on the same shapes); {0, 0} elsewhere.
+std::vector<BoneLength> pair_separations(Category category);
+
 /// The least spread a z-score divides by (canonical units), so a prior of no spread stays finite.
 inline constexpr double kBoneSpreadFloor = 1e-3;
 

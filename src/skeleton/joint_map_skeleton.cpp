@@ -44,9 +44,9 @@ std::optional<PairSides> pair_sides(const CategoryLayout& layout, const std::vec
   return s;
 }
 
-/// The more confident joint of the pair and its mirror image, each on the side it is nearer.
-void mirror_more_confident(const PairSides& s, int j, int m, std::vector<ParsedJoint>& parsed) {
-  const Vec3 x = position(parsed, parsed[j].confidence >= parsed[m].confidence ? j : m);
+/// Joint `source` of the pair (j, m) and its mirror image, each on the side it is nearer.
+void mirror_one(const PairSides& s, int j, int m, int source, std::vector<ParsedJoint>& parsed) {
+  const Vec3 x = position(parsed, source);
   const Vec3 image = reflect_across_plane(x, s.origin, s.normal);
   const bool x_is_j = !crossed_matching_is_shorter(s.a, s.b, x, image);
   parsed[j].position = to_spherical(x_is_j ? x : image);
@@ -207,11 +207,45 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
     else
       lone[j] = true;
   }
+  // a joint of a pair parsed onto a sibling (a collar onto the neck) while its mirror is not:
+  // parsed again outside that blob, else the mirror image of the other
+  std::vector<int> source(layout.num_joints(), -1);
+  const auto sibling_under = [&](int j, int m) {
+    for (int k = 0; k < layout.num_joints(); ++k)
+      if (k != j && k != m && layout.parents[k] == layout.parents[j] && (at(j) - at(k)).norm() < kSiblingCollision) return k;
+    return -1;
+  };
+  for (int j = 0; j < layout.num_joints(); ++j) {
+    const int m = mirror[j];
+    if (m <= j || lone[j] || layout.parents[j] != layout.parents[m]) continue;
+    const int kj = sibling_under(j, m), km = sibling_under(m, j);
+    if ((kj >= 0) == (km >= 0)) continue;
+    const int c = kj >= 0 ? j : m, other = c == j ? m : j, k = kj >= 0 ? kj : km;
+    const auto q = parse_joint_outside(channel_group(maps, c), {at(k), kMirrorSeparation}, frame);
+    if (q && q->confidence >= kLoneBlob * parsed[other].confidence &&
+        (to_cartesian(q->position) - at(other)).norm() >= kMirrorSeparation)
+      parsed[c] = *q;
+    else
+      lone[j] = true, source[j] = other;
+  }
   for (int j : parents_first(layout)) {
     const int m = mirror[j];
     if (m <= j || !lone[j] || layout.parents[j] < 0 || layout.parents[m] < 0) continue;
     if (const std::optional<PairSides> sides = pair_sides(layout, mirror, parsed, j, m))
-      mirror_more_confident(*sides, j, m, parsed);
+      mirror_one(*sides, j, m, source[j] >= 0 ? source[j] : parsed[j].confidence >= parsed[m].confidence ? j : m, parsed);
+  }
+  // a pair sharing its parent parsed onto one blob between its joints (the collars' blobs lie
+  // a pixel or two apart, so maps holding both sides show one): spread about its middle to its
+  // typical separation, each joint toward its own child
+  const std::vector<BoneLength> apart = pair_separations(layout.category);
+  for (int j = 0; j < layout.num_joints(); ++j) {
+    const int m = mirror[j];
+    if (m <= j || apart[j].median <= 0 || (at(j) - at(m)).norm() >= kMergedPair * apart[j].median) continue;
+    if (const std::optional<PairSides> sides = pair_sides(layout, mirror, parsed, j, m)) {
+      const Vec3 mid = 0.5 * (at(j) + at(m)), half = 0.5 * apart[j].median * sides->normal;
+      parsed[j].position = to_spherical(mid + half);
+      parsed[m].position = to_spherical(mid - half);
+    }
   }
 }
 

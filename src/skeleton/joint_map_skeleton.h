@@ -26,6 +26,22 @@ constexpr double kLoneBlob = 0.5;
 /// (0.107 at the 1st percentile, 120 hands of the validation seed).
 constexpr double kLikeSeparation = 0.1;
 
+/// A joint parsed closer than this (canonical units) to a sibling (a joint of the same parent)
+/// is taken to be on the sibling's blob (separate_mirror_pairs). Chosen on 120 validation-seed
+/// bodies (`supple eval`, all passes; with hair and clothes / chibi), CDJ and IoU without the
+/// sibling rule 2.701, 46.9 % / 2.158, 41.6 %; at 0.01 / 0.02 / 0.035: 2.685, 48.4 % / 2.168,
+/// 41.8 %; 2.684, 48.7 % / 2.173, 41.6 %; 2.682, 48.6 % / 2.175, 41.7 %. Hands and animals
+/// (whose pairs of one parent, the ears, have no sibling at their base) unchanged.
+constexpr double kSiblingCollision = 0.02;
+
+/// A pair sharing its parent closer than this fraction of its typical separation
+/// (pair_separations) is taken to be parsed onto one blob between its joints. Chosen on 120
+/// validation-seed shapes (`supple eval`, all passes, with the sibling rule; bodies with hair and
+/// clothes / chibi bodies / animals), CDJ without 2.684 / 2.173 / 1.838 (IoU bodies 48.7 %);
+/// at 0.3 / 0.5 / 0.7: 2.648 / 2.170 / 1.838 (50.2 %), 2.652 / 2.172 / 1.843 (50.3 %), 2.669 /
+/// 2.185 / 1.918 (49.9 %). Hands have no such pairs.
+constexpr double kMergedPair = 0.3;
+
 /// Training compares each shape with its mirrored labelling too (a canonical frame cannot tell
 /// left from right), so a left and a right joint's maps may both hold both sides' blobs and
 /// parse to the same one. For each mirror pair (layout's mirror_joints) parsed closer than
@@ -34,7 +50,15 @@ constexpr double kLikeSeparation = 0.1;
 /// kLoneBlob) gets the more confident joint and its mirror image through the plane halfway
 /// between the pair's parents, normal to their offset (for a pair sharing its parent, hips and
 /// collars: through the parent, normal to the offset of the pair's children), each on the side
-/// of its parent (child). `parsed`: one per joint; `frame`: the maps' (joint_heatmap.h).
+/// of its parent (child). A pair sharing its parent of which one joint lies within
+/// kSiblingCollision of a sibling and the other does not (a collar on the neck: so in 72 of
+/// 120 validation-seed bodies before this rule, in 1 after) has that joint parsed again outside
+/// the sibling's blob, kept when at least kLoneBlob of the other's confidence and
+/// kMirrorSeparation from it, else set to the other's mirror image as above. Last, a pair
+/// sharing its parent closer than kMergedPair of its typical separation (pair_separations: the
+/// collars, 0.05 apart, lie within two heatmap pixels, and maps holding both show one blob
+/// between them) is spread about its middle to that separation, normal to the plane above.
+/// `parsed`: one per joint; `frame`: the maps' (joint_heatmap.h).
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
                            HeatmapFrame frame = HeatmapFrame::spherical);
 

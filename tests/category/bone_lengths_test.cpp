@@ -23,6 +23,31 @@ TEST(BoneLengths, OnePerJointPositiveAndEqualForMirrorImages) {
   }
 }
 
+// A separation exactly where a joint and its mirror image share their parent, the same for both,
+// and shorter than the pair's bones reach apart; the body's collars nearer than its hips.
+TEST(BoneLengths, PairSeparationsForTheMirrorPairsThatShareTheirParent) {
+  for (Category c : {Category::body, Category::hand, Category::quadruped}) {
+    const CategoryLayout layout = category_layout(c);
+    const std::vector<BoneLength> s = pair_separations(c), b = bone_lengths(c);
+    ASSERT_EQ(int(s.size()), layout.num_joints()) << category_name(c);
+    const std::vector<int> mirror = mirror_joints(layout);
+    int pairs = 0;
+    for (int j = 0; j < layout.num_joints(); ++j) {
+      const bool shared = mirror[j] != j && layout.parents[j] >= 0 && layout.parents[j] == layout.parents[mirror[j]];
+      EXPECT_EQ(s[j].median > 0, shared) << layout.joint_names[j];
+      if (!shared) continue;
+      ++pairs;
+      EXPECT_EQ(s[j].median, s[mirror[j]].median) << layout.joint_names[j];
+      EXPECT_GT(s[j].spread, 0.0) << layout.joint_names[j];
+      EXPECT_LT(s[j].median, 2 * b[j].median + 1e-9) << layout.joint_names[j];
+    }
+    EXPECT_EQ(pairs, c == Category::hand ? 0 : c == Category::body ? 4 : 6) << category_name(c);
+  }
+  const CategoryLayout l = category_layout(Category::body);
+  const std::vector<BoneLength> s = pair_separations(Category::body);
+  EXPECT_LT(s[l.joint("left_collar")].median, 0.5 * s[l.joint("left_hip")].median);
+}
+
 TEST(BoneLengths, ABodysLimbsAreLongerThanItsTrunkSegments) {
   const CategoryLayout l = category_layout(Category::body);
   const std::vector<BoneLength> b = bone_lengths(Category::body);

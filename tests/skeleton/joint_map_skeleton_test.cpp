@@ -129,6 +129,65 @@ TEST(JointMapSkeleton, APairWithOneBlobGetsItsMirrorImage) {
   }
 }
 
+// A collar's maps hold the neck's blob (its sibling under spine3) while the other collar's do
+// not: it comes out on its own blob where its maps hold one beside the neck's, else as the other
+// collar's mirror image through spine3, normal to the shoulders' offset; the neck stays.
+TEST(JointMapSkeleton, AJointParsedOntoItsSiblingGetsItsOwnBlobOrItsMirrorImage) {
+  const CategoryLayout layout = category_layout(Category::body);
+  const int spine3 = layout.joint("spine3"), neck = layout.joint("neck");
+  const int lc = layout.joint("left_collar"), rc = layout.joint("right_collar");
+  const int ls = layout.joint("left_shoulder"), rs = layout.joint("right_shoulder");
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    Random rng(seed);
+    std::vector<Spherical> joints = random_skeleton(layout, rng);
+    const auto at = [&](int j) { return to_cartesian(joints[j]); };
+    const bool own_blob = seed % 2 == 0;
+    // with a blob of its own the collar lies 0.02 off the mirror image, which would miss it
+    const Vec3 off = own_blob ? Vec3(0, 0, 0.02) : Vec3::Zero();
+    joints[rc] = to_spherical(mirrored(at(lc), at(spine3), (at(ls) - at(rs)).normalized()) + off);
+    ImageStack maps(3 * layout.num_joints(), 128, 128);
+    for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
+    set_map(maps, rc, {joints[neck]});
+    if (own_blob) {  // beside the neck's, at 0.7 of its height
+      const ImageStack extra = joint_heatmap({joints[rc]});
+      float* dst = maps.data.data() + std::size_t(rc) * extra.data.size();
+      for (std::size_t i = 0; i < extra.data.size(); ++i) dst[i] = std::max(dst[i], 0.7f * extra.data[i]);
+    }
+    const Skeleton s = skeleton_from_joint_maps(maps, layout);
+    for (int j : {lc, rc, neck})
+      EXPECT_LT((s.joints[j].pos - at(j)).norm(), 1.0 / 128) << layout.joint_names[j] << " seed " << seed;
+  }
+}
+
+// Both collars' maps hold one blob halfway between them (two collars at their typical
+// separation lie within two heatmap pixels): they come out spread about it to that separation,
+// each toward its own shoulder.
+TEST(JointMapSkeleton, AMergedPairSharingItsParentIsSpreadToItsTypicalSeparation) {
+  const CategoryLayout layout = category_layout(Category::body);
+  const int lc = layout.joint("left_collar"), rc = layout.joint("right_collar");
+  const int ls = layout.joint("left_shoulder"), rs = layout.joint("right_shoulder");
+  const double apart = pair_separations(Category::body)[lc].median;
+  ASSERT_GT(apart, 0.02);
+  EXPECT_EQ(pair_separations(Category::body)[layout.joint("left_knee")].median, 0);
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    Random rng(seed);
+    std::vector<Spherical> joints = random_skeleton(layout, rng);
+    const auto at = [&](int j) { return to_cartesian(joints[j]); };
+    // the pair's middle on the body's plane of symmetry: through spine3, normal to the shoulders
+    const Vec3 n = (at(ls) - at(rs)).normalized(), half_way = 0.5 * (at(lc) + at(rc));
+    const Vec3 mid = half_way - (half_way - at(layout.joint("spine3"))).dot(n) * n;
+    joints[lc] = to_spherical(mid + 0.5 * apart * n);
+    joints[rc] = to_spherical(mid - 0.5 * apart * n);
+    ImageStack maps(3 * layout.num_joints(), 128, 128);
+    for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
+    set_map(maps, lc, {to_spherical(mid)});
+    set_map(maps, rc, {to_spherical(mid)});
+    const Skeleton s = skeleton_from_joint_maps(maps, layout);
+    for (int j : {lc, rc})
+      EXPECT_LT((s.joints[j].pos - at(j)).norm(), 1.0 / 128) << layout.joint_names[j] << " seed " << seed;
+  }
+}
+
 /// An open hand: finger f's k-th joint at 0.1 + 0.06 k from a wrist near the origin, fingers
 /// 1.2 rad apart, so like joints lie at least 0.11 apart (beyond kLikeSeparation).
 std::vector<Spherical> open_hand(const CategoryLayout& layout) {
