@@ -238,6 +238,7 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
   // a pixel or two apart, so maps holding both sides show one): spread about its middle to its
   // typical separation, each joint toward its own child
   const std::vector<BoneLength> apart = pair_separations(layout.category);
+  SUPPLE_CHECK(int(apart.size()) == layout.num_joints(), "separate_mirror_pairs: one pair separation per joint");
   for (int j = 0; j < layout.num_joints(); ++j) {
     const int m = mirror[j];
     if (m <= j || apart[j].median <= 0 || (at(j) - at(m)).norm() >= kMergedPair * apart[j].median) continue;
