@@ -30,8 +30,8 @@ constexpr double kLikeSeparation = 0.1;
 /// is taken to be on the sibling's blob (separate_mirror_pairs). Chosen on 120 validation-seed
 /// bodies (`supple eval`, all passes; with hair and clothes / chibi), CDJ and IoU without the
 /// sibling rule 2.701, 46.9 % / 2.158, 41.6 %; at 0.01 / 0.02 / 0.035: 2.685, 48.4 % / 2.168,
-/// 41.8 %; 2.684, 48.7 % / 2.173, 41.6 %; 2.682, 48.6 % / 2.175, 41.7 %. Hands and animals
-/// (whose pairs of one parent, the ears, have no sibling at their base) unchanged.
+/// 41.8 %; 2.684, 48.7 % / 2.173, 41.6 %; 2.682, 48.6 % / 2.175, 41.7 %. Hands (no pairs) and
+/// animals (CDJ 1.838, IoU 75.8 % with and without) unchanged.
 constexpr double kSiblingCollision = 0.02;
 
 /// A pair sharing its parent closer than this fraction of its typical separation
