@@ -196,7 +196,10 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
                            HeatmapFrame frame) {
   const std::vector<int> mirror = mirror_joints(layout);
   const auto at = [&](int j) { return position(parsed, j); };
-  std::vector<bool> lone(layout.num_joints(), false);  // the pair's maps hold one blob between them
+  // per pair (at its lower index), the joint whose mirror image the pair gets: -1 but where the
+  // pair's maps hold one blob between them (the more confident) or one joint lies on a sibling
+  // (the other)
+  std::vector<int> source(layout.num_joints(), -1);
   for (int j = 0; j < layout.num_joints(); ++j) {
     const int m = mirror[j];
     if (m <= j || (at(j) - at(m)).norm() >= kMirrorSeparation) continue;
@@ -205,11 +208,10 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
     if (q && q->confidence >= kLoneBlob * parsed[keep].confidence)
       parsed[redo] = *q;
     else
-      lone[j] = true;
+      source[j] = keep;
   }
   // a joint of a pair parsed onto a sibling (a collar onto the neck) while its mirror is not:
   // parsed again outside that blob, else the mirror image of the other
-  std::vector<int> source(layout.num_joints(), -1);
   const auto sibling_under = [&](int j, int m) {
     for (int k = 0; k < layout.num_joints(); ++k)
       if (k != j && k != m && layout.parents[k] == layout.parents[j] && (at(j) - at(k)).norm() < kSiblingCollision) return k;
@@ -217,7 +219,7 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
   };
   for (int j = 0; j < layout.num_joints(); ++j) {
     const int m = mirror[j];
-    if (m <= j || lone[j] || layout.parents[j] != layout.parents[m]) continue;
+    if (m <= j || source[j] >= 0 || layout.parents[j] != layout.parents[m]) continue;
     const int kj = sibling_under(j, m), km = sibling_under(m, j);
     if ((kj >= 0) == (km >= 0)) continue;
     const int c = kj >= 0 ? j : m, other = c == j ? m : j, k = kj >= 0 ? kj : km;
@@ -226,13 +228,13 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
         (to_cartesian(q->position) - at(other)).norm() >= kMirrorSeparation)
       parsed[c] = *q;
     else
-      lone[j] = true, source[j] = other;
+      source[j] = other;
   }
   for (int j : parents_first(layout)) {
     const int m = mirror[j];
-    if (m <= j || !lone[j] || layout.parents[j] < 0 || layout.parents[m] < 0) continue;
+    if (m <= j || source[j] < 0 || layout.parents[j] < 0 || layout.parents[m] < 0) continue;
     if (const std::optional<PairSides> sides = pair_sides(layout, mirror, parsed, j, m))
-      mirror_one(*sides, j, m, source[j] >= 0 ? source[j] : parsed[j].confidence >= parsed[m].confidence ? j : m, parsed);
+      mirror_one(*sides, j, m, source[j], parsed);
   }
   // a pair sharing its parent parsed onto one blob between its joints (the collars' blobs lie
   // a pixel or two apart, so maps holding both sides show one): spread about its middle to its
