@@ -74,14 +74,16 @@ HumanGenerator::HumanGenerator(const MakeHumanModel& model, HumanGeneratorOption
   for (int k = 1; k <= 4; ++k) hand_bones_.push_back(b("metacarpal" + std::to_string(k) + ".L"));
   for (int f = 1; f <= 5; ++f)
     for (int k = 1; k <= 3; ++k) hand_bones_.push_back(b("finger" + std::to_string(f) + "-" + std::to_string(k) + ".L"));
-  std::vector<int> head_bones;
   std::vector<char> below_head(model_.bones().size(), 0);
+  std::vector<int> neck_head;
   for (std::size_t k = 0; k < model_.bones().size(); ++k) {  // parents precede children
     const int parent = model_.bones()[k].parent;
     below_head[k] = int(k) == head_bone_ || (parent >= 0 && below_head[parent]);
-    if (below_head[k]) head_bones.push_back(int(k));
+    if (below_head[k]) head_bones_.push_back(int(k));
+    if (below_head[k] || model_.bones()[k].name.rfind("neck", 0) == 0) neck_head.push_back(int(k));
   }
-  head_weight_ = model_.weight_of(head_bones);
+  head_weight_ = model_.weight_of(head_bones_);
+  neck_head_weight_ = model_.weight_of(neck_head);
   for (const char* side : {".L", ".R"})
     for (const bool arm : {true, false}) {
       Limb l;
@@ -128,6 +130,36 @@ void HumanGenerator::thicken_limbs(std::vector<Vec3>& posed, const std::vector<A
       posed[v] += grow * l.weight[v] * (posed[v] - nearest);
     }
   }
+}
+
+void HumanGenerator::square_head(std::vector<Vec3>& posed, const std::vector<Affine>& tr,
+                                 const std::vector<Vec3>& joints, const std::vector<double>& weight,
+                                 double amount) const {
+  const HeadFrame f = head_frame(posed, tr, joints);
+  const Vec3 side = f.up.cross(f.forward);
+  for (std::size_t v = 0; v < weight.size(); ++v) {
+    if (weight[v] <= 0) continue;
+    const Vec3 d = posed[v] - f.centre;
+    const Vec3 u(d.dot(side) / f.half.x(), d.dot(f.up) / f.half.y(), d.dot(f.forward) / f.half.z());
+    const double inf = u.cwiseAbs().maxCoeff();
+    if (!(inf > 0)) continue;
+    posed[v] += weight[v] * (std::pow(u.norm() / inf, amount) - 1) * d;
+  }
+}
+
+void HumanGenerator::shorten_neck(std::vector<Vec3>& posed, std::vector<Affine>& tr, const std::vector<Vec3>& joints,
+                                  double factor) const {
+  const int neck = smpl_bones_[12];
+  const Vec3 top = tr[head_bone_](joints[model_.bones()[head_bone_].head]);
+  const Vec3 base = tr[neck](joints[model_.bones()[neck].head]);
+  const double length = (top - base).norm();
+  if (!(length > 0)) return;
+  const Vec3 along = (top - base) / length, drop = (1 - factor) * (top - base);
+  for (std::size_t v = 0; v < neck_head_weight_.size(); ++v) {
+    const double s = std::clamp((posed[v] - base).dot(along) / length, 0.0, 1.0);
+    posed[v] -= neck_head_weight_[v] * s * drop;
+  }
+  for (int b : head_bones_) tr[b].t -= drop;
 }
 
 void HumanGenerator::dress(Random& rng, const std::vector<Vec3>& rest, std::vector<Vec3>& vertices,
@@ -188,6 +220,8 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   // chibi proportions come from a stream of their own: every other body stays as it was
   Random chibi_rng(seed ^ 0x6368696269ull);
   const bool chibi = options_.chibi_share > 0 && chibi_rng.uniform() < options_.chibi_share;
+  Random blocky_rng(seed ^ 0x626c6f636b79ull);
+  const bool blocky = chibi && options_.blocky_share > 0 && blocky_rng.uniform() < options_.blocky_share;
   const std::vector<Vec3> rest = model_.shape(sample_macro(rng));
   const std::vector<Vec3> joints = model_.joint_positions(rest);
   std::vector<Mat3> rot(model_.bones().size(), Mat3::Identity());
@@ -240,7 +274,7 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
       if (name.rfind("upperarm01", 0) == 0) stretch[b] *= arms;
     }
   }
-  const auto tr = model_.bone_transforms(joints, rot, stretch);
+  std::vector<Affine> tr = model_.bone_transforms(joints, rot, stretch);
   std::vector<Vec3> posed = model_.skin(rest, tr);
   if (chibi) {
     const double arms = chibi_rng.uniform(1.2, 1.8), legs = chibi_rng.uniform(1.2, 1.8);
@@ -259,12 +293,15 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
       t = std::clamp(t, 0.0, 1.0);
       return t * t * (3 - 2 * t);
     };
+    std::vector<double> weight(posed.size());
     for (std::size_t v = 0; v < posed.size(); ++v) {
-      double w = head_weight_[v];
+      double& w = weight[v] = head_weight_[v];
       if (chibi) w = smooth((w - 0.2) / 0.4) * smooth((posed[v] - anchor).dot(up) / (head_height / 4));
       posed[v] += head_growth * w * (posed[v] - anchor);
     }
+    if (blocky) square_head(posed, tr, joints, weight, blocky_rng.uniform(kBlockyHeadMin, 1.0));
   }
+  if (blocky) shorten_neck(posed, tr, joints, blocky_rng.uniform(kBlockyNeckMin, kBlockyNeckMax));
 
   GeneratedShape s;
   s.category = Category::body;

@@ -30,6 +30,10 @@ struct HumanGeneratorOptions {
   /// bind pose, head 2.5-4.5 times, arms and legs 0.4-0.7 times as long and 1.2-1.8 times as
   /// thick. 0 by default: the generated test sets hold none.
   double chibi_share = 0;
+  /// Fraction of the chibi bodies drawn blocky (drawn apart from the rest; 0 by default): the
+  /// box head of low-poly game characters sitting on the shoulders: the head squared toward
+  /// its bounding box by kBlockyHeadMin-1 (1: a box), the neck kBlockyNeckMin-Max times as long.
+  double blocky_share = 0;
   /// Fraction of clothed bodies (drawn apart from the rest, so the other bodies do not change;
   /// 0 by default): a MakeHuman suit (85 %), shoes (70 %) and a hat (25 %), each fitted to the
   /// posed body, the body surface each hides removed (synth/makehuman_clothes.h).
@@ -54,6 +58,11 @@ struct HumanGeneratorOptions {
 /// back along the proximal bone to this length before posing, so fingers bend about it and
 /// its label sits where anatomy and hand-tracking skeletons put the knuckle.
 constexpr double kProximalToMiddlePhalanx = 1.7;
+
+/// The ranges of a blocky chibi body's head squaring and neck length (blocky_share; neck:
+/// factors of its length, neck joint to head joint).
+constexpr double kBlockyHeadMin = 0.5;
+constexpr double kBlockyNeckMin = 0.1, kBlockyNeckMax = 0.5;
 
 /// The range of a varied hand's finger factor (HumanGeneratorOptions::varied_share).
 constexpr double kVariedFingerMin = 0.9, kVariedFingerMax = 1.3;
@@ -92,6 +101,18 @@ class HumanGenerator {
   /// point of the limb's bones grows by the limb's factor, blended by skin weight.
   void thicken_limbs(std::vector<Vec3>& posed, const std::vector<Affine>& tr, const std::vector<Vec3>& joints,
                      double arms, double legs) const;
+  /// Squares the head of the posed vertices toward its bounding box (head_frame): each vertex's
+  /// offset from the box's centre is scaled by (|u|_2 / |u|_inf)^amount, u the offset in
+  /// half-extents, blended by `weight` (per vertex, in [0, 1]); amount 1 turns an ellipsoid
+  /// into its box.
+  void square_head(std::vector<Vec3>& posed, const std::vector<Affine>& tr, const std::vector<Vec3>& joints,
+                   const std::vector<double>& weight, double amount) const;
+  /// Shortens the neck of the posed vertices to `factor` of its length (neck joint to head
+  /// joint): the head and the bones below it (`tr`, so the skeleton follows) move down the neck,
+  /// the neck's vertices by their height along it, blended by their skin weight of the neck and
+  /// head bones.
+  void shorten_neck(std::vector<Vec3>& posed, std::vector<Affine>& tr, const std::vector<Vec3>& joints,
+                    double factor) const;
   /// The clothes of a clothed body (seeded apart): vertices and faces appended to `vertices`
   /// and `faces` (the body's), the body faces the clothes hide removed.
   void dress(Random& rng, const std::vector<Vec3>& rest, std::vector<Vec3>& vertices, std::vector<Triangle>& faces) const;
@@ -99,7 +120,9 @@ class HumanGenerator {
   HeadFrame head_frame(const std::vector<Vec3>& posed, const std::vector<Affine>& tr, const std::vector<Vec3>& joints) const;
   std::vector<ClothesProxy> clothes_;  // loaded when clothed_share > 0
   std::vector<Limb> limbs_;          // left arm, right arm, left leg, right leg
+  std::vector<int> head_bones_;      // the head's bone and the bones below it
   std::vector<double> head_weight_;  // per vertex: skin weight of the head and the bones below it
+  std::vector<double> neck_head_weight_;  // per vertex: skin weight of the neck's bones, the head and below
   double chin_drop_ = 0;             // rest depth of the lowest head vertex below the head joint, along the head bone
 };
 

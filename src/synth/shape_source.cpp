@@ -7,6 +7,8 @@ std::vector<ShapeShare> shape_shares(ShapeSourceOptions& o) {
       {"stylised_share", "bodies: share of stylised game characters (large head, short limbs)", &o.humans.stylised_share},
       {"chibi_share", "bodies: share of chibi characters (bind pose, very large head, short thick limbs)",
        &o.humans.chibi_share},
+      {"blocky_share", "bodies: share of the chibi characters drawn blocky (a box head on a very short neck)",
+       &o.humans.blocky_share},
       {"clothed_share", "bodies: share wearing MakeHuman clothes (suit, shoes, hat)", &o.humans.clothed_share},
       {"hair_share", "bodies: share with hair (a cap over the head; long hair, a ponytail or buns)", &o.humans.hair_share},
       {"splayed_share", "hands: share drawn open with the fingers splayed wide (8-15 degrees apart)",

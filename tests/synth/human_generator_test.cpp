@@ -9,6 +9,7 @@
 
 #include "../test_geometry.h"
 #include "drawn_apart.h"
+#include "synth/shape_source.h"
 
 namespace supple {
 namespace {
@@ -210,6 +211,41 @@ TEST(HumanGenerator, ChibiBodiesAreDrawnApartWithBigHeadsAndShortLimbs) {
       return top;
     };
     EXPECT_GT(head_top(s1), 2 * head_top(s0)) << seed;
+  });
+}
+
+// Blocky chibi bodies come from their own random stream: with blocky_share 0.5 the other chibi
+// bodies are exactly the plain chibi generator's; a blocky one has its neck (neck joint to head
+// joint) 0.1-0.5 times as long and a head that fills its bounding box: the head's vertices
+// above the head joint reach farther into the box's corners (in half-extents) than the round
+// head does.
+TEST(HumanGenerator, BlockyChibiBodiesAreDrawnApartWithBoxHeadsOnShortNecks) {
+  REQUIRE_MAKEHUMAN();
+  HumanGeneratorOptions chibi, blocky;
+  chibi.chibi_share = blocky.chibi_share = 1;
+  blocky.blocky_share = 0.5;
+  const HumanGenerator a(model(), chibi), b(model(), blocky);
+  // the shapes of a run's seeds (nearby raw seeds start mt19937_64 streams alike)
+  const auto plain = [&](std::uint64_t i) { return a.body(ShapeSource::shape_seed(1, i)); };
+  const auto drawn = [&](std::uint64_t i) { return b.body(ShapeSource::shape_seed(1, i)); };
+  test::expect_drawn_apart(8, plain, drawn, [](const GeneratedShape& s0, const GeneratedShape& s1, std::uint64_t seed) {
+    const auto neck = [](const GeneratedShape& s) { return (s.skeleton.joints[15].pos - s.skeleton.joints[12].pos).norm(); };
+    EXPECT_GT(neck(s1), (kBlockyNeckMin - 0.01) * neck(s0)) << seed;
+    EXPECT_LT(neck(s1), (kBlockyNeckMax + 0.01) * neck(s0)) << seed;
+    // the farthest reach of the head into its box's corners (1 on the box's faces' middles,
+    // sqrt 3 at its corners)
+    const auto corner_reach = [](const GeneratedShape& s) {
+      const Vec3 head = s.skeleton.joints[15].pos, up = (head - s.skeleton.joints[12].pos).normalized();
+      std::vector<Vec3> top;
+      for (const Vec3& v : s.mesh.vertices)
+        if ((v - head).dot(up) > 0) top.push_back(v);
+      Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+      for (const Vec3& v : top) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+      double reach = 0;
+      for (const Vec3& v : top) reach = std::max(reach, ((v - 0.5 * (lo + hi)).cwiseQuotient(0.5 * (hi - lo))).norm());
+      return reach;
+    };
+    EXPECT_GT(corner_reach(s1), corner_reach(s0) + 0.08) << seed;
   });
 }
 

@@ -13,7 +13,7 @@ namespace {
 TEST(ShapeShares, EachNamesOneFieldOfTheOptions) {
   ShapeSourceOptions o;
   const std::vector<ShapeShare> shares = shape_shares(o);
-  ASSERT_EQ(shares.size(), 9u);
+  ASSERT_EQ(shares.size(), 10u);
   std::set<std::string> names;
   std::set<const double*> fields;
   for (std::size_t k = 0; k < shares.size(); ++k) {
@@ -27,13 +27,14 @@ TEST(ShapeShares, EachNamesOneFieldOfTheOptions) {
   }
   EXPECT_DOUBLE_EQ(o.humans.stylised_share, 0.01);
   EXPECT_DOUBLE_EQ(o.humans.chibi_share, 0.02);
-  EXPECT_DOUBLE_EQ(o.humans.clothed_share, 0.03);
-  EXPECT_DOUBLE_EQ(o.humans.hair_share, 0.04);
-  EXPECT_DOUBLE_EQ(o.humans.splayed_share, 0.05);
-  EXPECT_DOUBLE_EQ(o.quadrupeds.bushy_tail_share, 0.06);
-  EXPECT_DOUBLE_EQ(o.quadrupeds.stocky_share, 0.07);
-  EXPECT_DOUBLE_EQ(o.varied_share, 0.08);
-  EXPECT_DOUBLE_EQ(o.quadrupeds.tail_carriage_share, 0.09);
+  EXPECT_DOUBLE_EQ(o.humans.blocky_share, 0.03);
+  EXPECT_DOUBLE_EQ(o.humans.clothed_share, 0.04);
+  EXPECT_DOUBLE_EQ(o.humans.hair_share, 0.05);
+  EXPECT_DOUBLE_EQ(o.humans.splayed_share, 0.06);
+  EXPECT_DOUBLE_EQ(o.quadrupeds.bushy_tail_share, 0.07);
+  EXPECT_DOUBLE_EQ(o.quadrupeds.stocky_share, 0.08);
+  EXPECT_DOUBLE_EQ(o.varied_share, 0.09);
+  EXPECT_DOUBLE_EQ(o.quadrupeds.tail_carriage_share, 0.10);
 }
 
 // The source hands its quadrupeds the options' pose strength and varied share: a rest-pose,
