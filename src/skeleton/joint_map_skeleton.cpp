@@ -137,10 +137,10 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
 
 }  // namespace
 
-void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
-                   const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
-                   const SurfaceWinding* shape) {
-  if (priors.empty()) return;
+double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
+                     const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
+                     const SurfaceWinding* shape) {
+  if (priors.empty()) return 0;
   SUPPLE_CHECK(int(priors.size()) == layout.num_joints(), "choose_chains: one bone length per joint");
   BoneOutside outside(shape);
   // the groups: each mirror pair of branches, the layout's alike branches, every other branch
@@ -169,6 +169,7 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
   for (int b = 0; b < layout.num_branches(); ++b)
     if (!grouped[b]) groups.push_back({{b}, kMirrorSeparation});
   const auto first = [](const std::vector<int>& g) { return *std::min_element(g.begin(), g.end()); };
+  double score = 0;
   std::sort(groups.begin(), groups.end(), [&](const auto& x, const auto& y) { return first(x.first) < first(y.first); });
   for (auto& [group, separation] : groups) {
     std::vector<int> order = group;
@@ -187,9 +188,43 @@ void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& 
       }
       if (total > best) best = total, chosen = std::move(picks);
     } while (std::next_permutation(order.begin(), order.end()));
+    score += best;
     for (int b : group)
       for (std::size_t k = 0; k < layout.branches[b].joints.size(); ++k) parsed[layout.branches[b].joints[k]] = chosen[b][k];
   }
+  return score;
+}
+
+void choose_root_and_chains(const ImageStack& maps, const CategoryLayout& layout, const std::vector<BoneLength>& priors,
+                            const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
+                            const JointMapOptions& options) {
+  const int r = layout.root;
+  int k = 0;  // the joint the root lies on, if any
+  while (k < layout.num_joints() &&
+         (k == r || layout.parents[k] == r || (position(parsed, r) - position(parsed, k)).norm() >= kSiblingCollision))
+    ++k;
+  std::vector<ParsedJoint> roots;  // the root's choices off that joint's blob
+  if (k < layout.num_joints()) {
+    const Vec3 blob = position(parsed, k);
+    if (const auto q = parse_joint_outside(channel_group(maps, r), {blob, kMirrorSeparation}, options.frame))
+      roots.push_back(*q);
+    for (const ParsedJoint& c : candidates[r])
+      if ((to_cartesian(c.position) - blob).norm() >= kMirrorSeparation) roots.push_back(c);
+  }
+  const double least = kLoneBlob * parsed[r].confidence;
+  double best = -std::numeric_limits<double>::infinity();
+  std::vector<ParsedJoint> chosen;
+  for (const ParsedJoint& root : roots) {
+    if (root.confidence < least || !(root.confidence > 0)) continue;
+    std::vector<ParsedJoint> trial = parsed;
+    trial[r] = root;
+    const double v = std::log(root.confidence) + choose_chains(layout, priors, candidates, trial, options.shape);
+    if (v > best) best = v, chosen = std::move(trial);
+  }
+  if (chosen.empty())
+    choose_chains(layout, priors, candidates, parsed, options.shape);
+  else
+    parsed = std::move(chosen);
 }
 
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
@@ -264,7 +299,7 @@ Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& 
     parsed[j] = q.joint;
     candidates[j] = std::move(q.candidates);
   }
-  choose_chains(layout, bone_lengths(layout.category), candidates, parsed, options.shape);
+  choose_root_and_chains(maps, layout, bone_lengths(layout.category), candidates, parsed, options);
   for (int j = 0; j < J; ++j) parsed[j] = refine_joint(channel_group(maps, j), parsed[j], kRefineReach, frame);
   separate_mirror_pairs(maps, layout, parsed, frame);
   Skeleton sk;

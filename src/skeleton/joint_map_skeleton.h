@@ -83,11 +83,11 @@ constexpr double kBonePriorWeight = 0.04;
 /// canonical surface), a bone also loses kOutsideWeight times the share of its points at 1/4,
 /// 1/2 and 3/4 that lie outside (|winding number| < kOutsideWinding and farther than
 /// kOutsideMargin from the surface samples): a leg's chain does not jump through
-/// the air to another leg's paw. A joint without an admissible candidate keeps its parse. No-op
-/// when `priors` is empty.
-void choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
-                   const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
-                   const SurfaceWinding* shape = nullptr);
+/// the air to another leg's paw. A joint without an admissible candidate keeps its parse.
+/// Returns the total of the groups' best scores. No-op (0) when `priors` is empty.
+double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
+                     const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
+                     const SurfaceWinding* shape = nullptr);
 
 /// Weight of a bone lying wholly outside the shape in choose_chains, against the candidates'
 /// log confidences. Chosen on 120 generated shapes per category of the validation seed
@@ -119,9 +119,23 @@ struct JointMapOptions {
   const SurfaceWinding* shape = nullptr;         ///< canonical surface for choose_chains (none: no inside test)
 };
 
+/// choose_chains, the root first checked: a root parsed within kSiblingCollision of a joint
+/// other than its children (a pelvis onto spine2's blob: in 15 of 120 validation-seed bodies)
+/// is chosen again among its candidates (its re-parse outside that joint's blob,
+/// parse_joint_outside kMirrorSeparation around it, and its `candidates` as far off) of at
+/// least kLoneBlob of its first confidence, by its log confidence plus choose_chains' total
+/// given it; with none, it stays. Chosen on 120 validation-seed shapes (`supple eval`, all
+/// passes; bodies with hair and clothes / chibi / hands / animals): CDJ without 2.648 / 2.170 /
+/// 3.002 / 1.838 (IoU bodies 50.2 %); the re-parse alone 2.642 (50.6 %); chosen this way 2.624
+/// / 2.172 / 3.002 / 1.841 (50.9 %); counting spine1 and the hips as collisions too 2.689.
+/// `parsed`: one per joint, each its own maps' parse; `priors`, `candidates` as choose_chains'.
+void choose_root_and_chains(const ImageStack& maps, const CategoryLayout& layout, const std::vector<BoneLength>& priors,
+                            const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
+                            const JointMapOptions& options = {});
+
 /// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs
 /// separated (separate_mirror_pairs); confidence =
-/// the parsed peak value (clamped to [0, 1]). Order: parse, choose_chains (with the
+/// the parsed peak value (clamped to [0, 1]). Order: parse, choose_root_and_chains (with the
 /// category's bone_lengths and options.shape), refine_joint on each joint's maps (kRefineReach),
 /// separate_mirror_pairs, uncross_mirror_pairs (skeleton/mirror_pass.h:
 /// no limb crosses the body). `trace` (optional) receives per-branch maps (the

@@ -302,6 +302,42 @@ TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
   EXPECT_LT((to_cartesian(parsed[rk].position) - x[lk]).norm(), 1e-12);
 }
 
+// The pelvis's maps peak on spine2's blob (a joint other than its children), with weaker blobs
+// of 0.7 at a decoy in front of it and 0.6 at its own place: the pelvis is chosen again off spine2,
+// at the place its chains fit (the decoy is 0.2 off every bone of the priors), and the
+// chains hang from it. A pelvis on its child's blob (the left hip's), or on no other joint,
+// stays.
+TEST(JointMapSkeleton, ARootParsedOntoAnotherJointIsChosenAgainWhereItsChainsFit) {
+  const CategoryLayout layout = category_layout(Category::body);
+  const std::vector<BoneLength> prior = bone_lengths(Category::body);
+  const std::vector<Vec3> x = body_at_prior_lengths(layout, prior);
+  const int pelvis = layout.root, spine2 = layout.joint("spine2"), hip = layout.joint("left_hip");
+  const Vec3 decoy = x[pelvis] + Vec3(0.2, 0, 0);
+  const auto blob = [](ImageStack& maps, int j, const Vec3& at, float height) {
+    const ImageStack h = joint_heatmap({to_spherical(at)});
+    float* dst = maps.data.data() + std::size_t(j) * h.data.size();
+    for (std::size_t i = 0; i < h.data.size(); ++i) dst[i] = std::max(dst[i], height * h.data[i]);
+  };
+  for (const int on : {spine2, hip, -1}) {
+    ImageStack maps(3 * layout.num_joints(), 128, 128);
+    std::vector<std::vector<ParsedJoint>> candidates;
+    std::vector<ParsedJoint> parsed;
+    exact_candidates(x, candidates, parsed);
+    const Vec3 top = on >= 0 ? x[on] : x[pelvis];
+    blob(maps, pelvis, top, 1.0f);
+    blob(maps, pelvis, decoy, 0.7f);
+    if (on >= 0) blob(maps, pelvis, x[pelvis], 0.6f);
+    parsed[pelvis] = {to_spherical(top), 1.0};
+    candidates[pelvis] = {parsed[pelvis], {to_spherical(decoy), 0.7}};
+    if (on >= 0) candidates[pelvis].push_back({to_spherical(x[pelvis]), 0.6});
+    choose_root_and_chains(maps, layout, prior, candidates, parsed);
+    const Vec3 want = on == hip ? x[hip] : x[pelvis];
+    EXPECT_LT((to_cartesian(parsed[pelvis].position) - want).norm(), 1.0 / 128) << on;
+    for (int j = 0; j < layout.num_joints(); ++j)
+      if (j != pelvis) EXPECT_LT((to_cartesian(parsed[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j] << " " << on;
+  }
+}
+
 // A chain does not jump through the air: the left arm's last joint (the hand) has a stronger
 // peak as far from the wrist as the hand (the bone prior cannot tell them apart) but outside
 // the shape, a tube of radius 0.01 around every bone (two of the decoy bone's three points lie
