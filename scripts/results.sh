@@ -89,6 +89,8 @@ SUITES
       "$supple" generate --category body --count "$n" --seed 2024 -o "$work/$share" --$share-share 1 -q
       summary_row "$share bodies (--$share-share 1)" "$(eval_json body "$work/$share")"
     done
+    "$supple" generate --category body --count "$n" --seed 2024 -o "$work/blocky" --chibi-share 1 --blocky-share 1 -q
+    summary_row "blocky chibi bodies (--chibi-share 1 --blocky-share 1)" "$(eval_json body "$work/blocky")"
     for m in splat ball-pivoting; do
       "$supple" generate --category body --count "$n" --seed 2024 -o "$work/scan_$m" --augment partial_scan --points 20000 -q
       summary_row "partial scan, 20K points, $m" "$(eval_json body "$work/scan_$m" --points "$m")"

@@ -120,7 +120,7 @@ struct JointMapOptions {
 };
 
 /// choose_chains, the root first checked: a root parsed within kSiblingCollision of a joint
-/// other than its children (a pelvis onto spine2's blob: in 15 of 120 validation-seed bodies)
+/// other than its children (a pelvis onto spine2's blob: in 14 of 120 validation-seed bodies)
 /// is chosen again among its candidates (its re-parse outside that joint's blob,
 /// parse_joint_outside kMirrorSeparation around it, and its `candidates` as far off) of at
 /// least kLoneBlob of its first confidence, by its log confidence plus choose_chains' total
