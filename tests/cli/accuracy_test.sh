@@ -11,12 +11,12 @@ source "$(dirname "$0")/check.sh"
 
 # category, shapes, CDJ bound, bound on the percent of left/right joints named on their true side
 # (the networks alone name about half of them right, the skeleton's own up and forward
-# (skeleton/anatomical_sides.h) the rest: body 98.2 and quadruped 98.3 here; for the hand the
-# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 19-20 %
-# above what the shipped models measured on these sets with the default extraction (body 2.50
-# with the 20000-step model, hand 3.78 with the 24000-step one, quadruped 1.59 with the
-# 38-joint model of 12000 steps; before the collars were parted from the neck and each other:
-# body 2.58; before limb joints were centred in their cross-sections: 2.64, 3.87, 1.71; before
+# (skeleton/anatomical_sides.h) the rest: body 97.9 and quadruped 98.3 here; for the hand the
+# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 18-20 %
+# above what the shipped models measured on these sets with the default extraction (body 2.36
+# with the 26000-step model, hand 3.78 with the 24000-step one, quadruped 1.59 with the
+# 38-joint model of 12000 steps; the 20000-step body model: 2.50; before the collars were parted
+# from the neck and each other: body 2.58; before limb joints were centred in their cross-sections: 2.64, 3.87, 1.71; before
 # the chosen joints were refined on their maps: 2.72, 3.94, 1.82), so a broken model, parser,
 # loader or coordinate mapping fails.
 while read -r category count bound sides; do
@@ -33,7 +33,7 @@ while read -r category count bound sides; do
   [ "$sides" = - ] || check "$category sides named right >= $sides %" python3 -c \
     'import json,sys; s=json.loads(sys.argv[1]); sys.exit(not (s["sides_meshes"] == s["meshes"] and s["sides_mean"] >= float(sys.argv[2])))' "$summary" "$sides"
 done <<'EOF'
-body 16 3.0 85
+body 16 2.8 85
 hand 16 4.5 85
 quadruped 16 1.9 90
 EOF
