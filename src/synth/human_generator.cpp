@@ -149,7 +149,7 @@ void HumanGenerator::square_head(std::vector<Vec3>& posed, const std::vector<Aff
 
 void HumanGenerator::shorten_neck(std::vector<Vec3>& posed, std::vector<Affine>& tr, const std::vector<Vec3>& joints,
                                   double factor) const {
-  const int neck = smpl_bones_[12];
+  const int neck = smpl_bones_[12];  // neck01, whose head is the SMPL neck joint
   const Vec3 top = tr[head_bone_](joints[model_.bones()[head_bone_].head]);
   const Vec3 base = tr[neck](joints[model_.bones()[neck].head]);
   const double length = (top - base).norm();

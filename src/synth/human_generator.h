@@ -4,7 +4,7 @@
 // game characters), a random pose within joint limits (everyday, wide, sitting, arms against the
 // torso, crossed legs, the T- to A-pose of rigged assets; for hands open, curled, fists and
 // pinches, optionally splayed wide), posed by linear blend skinning; optionally chibi
-// proportions, clothes and hair.
+// proportions (some blocky: a box head on a short neck), clothes and hair.
 // Bodies carry the SMPL 24-joint skeleton, hands (the left hand cut at the wrist or a little up
 // the forearm, mirrored to a right hand half of the time) the 21-joint MANO/MPII skeleton, both
 // read off the posed MakeHuman rig.

@@ -303,10 +303,10 @@ TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
 }
 
 // The pelvis's maps peak on spine2's blob (a joint other than its children), with weaker blobs
-// of 0.7 at a decoy in front of it and 0.6 at its own place: the pelvis is chosen again off spine2,
-// at the place its chains fit (the decoy is 0.2 off every bone of the priors), and the
-// chains hang from it. A pelvis on its child's blob (the left hip's), or on no other joint,
-// stays.
+// of 0.7 at a decoy in front of it and 0.6 at its own place: the pelvis is chosen again off
+// spine2, at the place its chains fit (the decoy is 0.2 off every bone of the priors; by
+// confidence alone it would win), and the chains hang from it. A pelvis on its child's blob
+// (the left hip's), or on no other joint, stays.
 TEST(JointMapSkeleton, ARootParsedOntoAnotherJointIsChosenAgainWhereItsChainsFit) {
   const CategoryLayout layout = category_layout(Category::body);
   const std::vector<BoneLength> prior = bone_lengths(Category::body);
