@@ -34,6 +34,13 @@ void set_map(ImageStack& maps, int j, const std::vector<Spherical>& joints, cons
   std::copy(h.data.begin(), h.data.end(), maps.data.begin() + std::size_t(j) * h.data.size());
 }
 
+/// Adds to joint j's maps a blob of `height` at `joint` (the pixel-wise maximum with what they hold).
+void add_blob(ImageStack& maps, int j, const Spherical& joint, float height) {
+  const ImageStack h = joint_heatmap({joint});
+  float* dst = maps.data.data() + std::size_t(j) * h.data.size();
+  for (std::size_t i = 0; i < h.data.size(); ++i) dst[i] = std::max(dst[i], height * h.data[i]);
+}
+
 TEST(JointMapSkeleton, ExactMapsGiveTheJointsWithLayoutNamesAndParents) {
   for (Category c : {Category::body, Category::hand, Category::quadruped}) {
     const CategoryLayout layout = category_layout(c);
@@ -148,11 +155,7 @@ TEST(JointMapSkeleton, AJointParsedOntoItsSiblingGetsItsOwnBlobOrItsMirrorImage)
     ImageStack maps(3 * layout.num_joints(), 128, 128);
     for (int j = 0; j < layout.num_joints(); ++j) set_map(maps, j, {joints[j]});
     set_map(maps, rc, {joints[neck]});
-    if (own_blob) {  // beside the neck's, at 0.7 of its height
-      const ImageStack extra = joint_heatmap({joints[rc]});
-      float* dst = maps.data.data() + std::size_t(rc) * extra.data.size();
-      for (std::size_t i = 0; i < extra.data.size(); ++i) dst[i] = std::max(dst[i], 0.7f * extra.data[i]);
-    }
+    if (own_blob) add_blob(maps, rc, joints[rc], 0.7f);  // beside the neck's, at 0.7 of its height
     const Skeleton s = skeleton_from_joint_maps(maps, layout);
     for (int j : {lc, rc, neck})
       EXPECT_LT((s.joints[j].pos - at(j)).norm(), 1.0 / 128) << layout.joint_names[j] << " seed " << seed;
@@ -313,20 +316,15 @@ TEST(JointMapSkeleton, ARootParsedOntoAnotherJointIsChosenAgainWhereItsChainsFit
   const std::vector<Vec3> x = body_at_prior_lengths(layout, prior);
   const int pelvis = layout.root, spine2 = layout.joint("spine2"), hip = layout.joint("left_hip");
   const Vec3 decoy = x[pelvis] + Vec3(0.2, 0, 0);
-  const auto blob = [](ImageStack& maps, int j, const Vec3& at, float height) {
-    const ImageStack h = joint_heatmap({to_spherical(at)});
-    float* dst = maps.data.data() + std::size_t(j) * h.data.size();
-    for (std::size_t i = 0; i < h.data.size(); ++i) dst[i] = std::max(dst[i], height * h.data[i]);
-  };
   for (const int on : {spine2, hip, -1}) {
     ImageStack maps(3 * layout.num_joints(), 128, 128);
     std::vector<std::vector<ParsedJoint>> candidates;
     std::vector<ParsedJoint> parsed;
     exact_candidates(x, candidates, parsed);
     const Vec3 top = on >= 0 ? x[on] : x[pelvis];
-    blob(maps, pelvis, top, 1.0f);
-    blob(maps, pelvis, decoy, 0.7f);
-    if (on >= 0) blob(maps, pelvis, x[pelvis], 0.6f);
+    add_blob(maps, pelvis, to_spherical(top), 1.0f);
+    add_blob(maps, pelvis, to_spherical(decoy), 0.7f);
+    if (on >= 0) add_blob(maps, pelvis, to_spherical(x[pelvis]), 0.6f);
     parsed[pelvis] = {to_spherical(top), 1.0};
     candidates[pelvis] = {parsed[pelvis], {to_spherical(decoy), 0.7}};
     if (on >= 0) candidates[pelvis].push_back({to_spherical(x[pelvis]), 0.6});
