@@ -2,7 +2,9 @@
 // Joint layouts of the three categories and their split into branches (DESIGN 8, paper Fig. 4),
 // as data in one place; the generator, heatmaps, networks, names and metrics all read it.
 //   body:      the SMPL 24-joint layout, root pelvis, 5 branches
-//   hand:      21 joints in MANO / MPII order (wrist + 4 per finger), root wrist, 5 branches
+//   hand:      25 joints, the OpenXR / WebXR hand less its palm and in its order: the wrist, the
+//              thumb's CMC, MCP, IP and tip (thumb1-4), each finger's metacarpal base, MCP, PIP,
+//              DIP and tip (index0-4, ...); root wrist, 5 branches
 //   quadruped: a SMAL-style 38-joint layout (spine, neck and head, 4 legs with paws, tail,
 //              two ears of 3 joints, as game rigs have them; no joint in the muzzle, which no
 //              rig of real animals has), root at the pelvis, 9 branches; the tail's length is free
@@ -28,8 +30,7 @@ struct CategoryLayout {
   int root = 0;
   std::vector<Branch> branches;
   /// Branches that look alike beyond mirror pairs, by index into `branches` (the hand's five
-  /// fingers, the quadruped's four legs; none for the body); the branches of a group have equal
-  /// lengths.
+  /// fingers, the quadruped's four legs; none for the body).
   std::vector<std::vector<int>> alike_branches;
 
   int num_joints() const { return int(joint_names.size()); }

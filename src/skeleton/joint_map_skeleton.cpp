@@ -84,9 +84,15 @@ struct ChainChoice {
 
 /// The best chain of candidates for branch `b` (choose_chains), none within `separation` of
 /// `taken`.
+/// How far apart (canonical units) a chain's joints keep from the joints other branches of its
+/// group took: its first joint, and the rest.
+struct Separation {
+  double first = 0, rest = 0;
+};
+
 ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
                        const std::vector<std::vector<ParsedJoint>>& candidates, const std::vector<ParsedJoint>& parsed,
-                       const std::vector<Vec3>& taken, double separation, BoneOutside& outside) {
+                       const std::vector<Vec3>& taken, const Separation& separation, BoneOutside& outside) {
   constexpr double kFloor = 1e-3;  // the least confidence a log is taken of
   struct State {
     ParsedJoint joint;
@@ -102,10 +108,11 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
     double confidence;  // what it scores
   };
   for (int j : b.joints) {
+    const double apart = j == b.joints.front() ? separation.first : separation.rest;
     std::vector<Option> options;
     for (const ParsedJoint& c : candidates[j]) {
       const Vec3 x = to_cartesian(c.position);
-      if (std::all_of(taken.begin(), taken.end(), [&](const Vec3& y) { return (x - y).norm() >= separation; }))
+      if (std::all_of(taken.begin(), taken.end(), [&](const Vec3& y) { return (x - y).norm() >= apart; }))
         options.push_back({c, x, c.confidence});
     }
     if (options.empty()) options.push_back({parsed[j], position(parsed, j), kFloor});
@@ -146,7 +153,7 @@ double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>
   // the groups: each mirror pair of branches, the layout's alike branches, every other branch
   // alone; in layout order (by their first branch), so junctions are chosen before the chains
   // that hang from them
-  std::vector<std::pair<std::vector<int>, double>> groups;
+  std::vector<std::pair<std::vector<int>, Separation>> groups;
   const std::vector<int> mirror = mirror_joints(layout);
   const auto mirrored = [&](int a, int b) {
     return mirror[layout.branches[a].joints[0]] == layout.branches[b].joints[0] &&
@@ -157,17 +164,17 @@ double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>
     bool holds_pair = false;
     for (int a : alike)
       for (int b : alike) holds_pair = holds_pair || (a != b && mirrored(a, b));
-    groups.push_back({alike, holds_pair ? kMirrorSeparation : kLikeSeparation});
+    groups.push_back({alike, holds_pair ? Separation{kMirrorSeparation, kMirrorSeparation} : Separation{kLikeBaseSeparation, kLikeSeparation}});
     for (int b : alike) grouped[b] = true;
   }
   // mirror pairs outside the alike groups (a pair among alike branches chooses with them)
   for (int a = 0; a < layout.num_branches(); ++a)
     for (int b = a + 1; b < layout.num_branches(); ++b)
-      if (!grouped[a] && !grouped[b] && mirrored(a, b)) groups.push_back({{a, b}, kMirrorSeparation});
+      if (!grouped[a] && !grouped[b] && mirrored(a, b)) groups.push_back({{a, b}, {kMirrorSeparation, kMirrorSeparation}});
   for (const auto& g : groups)
     for (int b : g.first) grouped[b] = true;
   for (int b = 0; b < layout.num_branches(); ++b)
-    if (!grouped[b]) groups.push_back({{b}, kMirrorSeparation});
+    if (!grouped[b]) groups.push_back({{b}, {kMirrorSeparation, kMirrorSeparation}});
   const auto first = [](const std::vector<int>& g) { return *std::min_element(g.begin(), g.end()); };
   double score = 0;
   std::sort(groups.begin(), groups.end(), [&](const auto& x, const auto& y) { return first(x.first) < first(y.first); });

@@ -25,6 +25,10 @@ constexpr double kLoneBlob = 0.5;
 /// (choose_chains): the k-th joints of two fingers lie farther apart in 99 % of generated hands
 /// (0.107 at the 1st percentile, 120 hands of the validation seed).
 constexpr double kLikeSeparation = 0.1;
+/// The same for the first joints of like branches, which sit close together at their junction:
+/// a hand's metacarpal bases (index0-pinky0) lie farther apart in 99 % of generated hands
+/// (0.049 at the 1st percentile, 120 hands of the validation seed; the knuckles 0.102).
+constexpr double kLikeBaseSeparation = 0.04;
 
 /// A joint parsed closer than this (canonical units) to a sibling (a joint of the same parent)
 /// is taken to be on the sibling's blob (separate_mirror_pairs). Chosen on 120 validation-seed

@@ -339,6 +339,17 @@ void HumanGenerator::anatomical_knuckles(std::vector<Vec3>& joints) const {
   }
 }
 
+std::vector<Vec3> HumanGenerator::metacarpal_bases(const std::vector<Vec3>& joints) const {
+  Vec3 heads = Vec3::Zero(), knuckles = Vec3::Zero();
+  for (int f = 2; f <= 5; ++f) {
+    heads += joints[model_.bones()[metacarpal_bone(f)].head] / 4;
+    knuckles += joints[model_.bones()[finger_bone(f, 1)].head] / 4;
+  }
+  std::vector<Vec3> out;
+  for (int f = 2; f <= 5; ++f) out.push_back(heads + kMetacarpalBaseSpread * (joints[model_.bones()[finger_bone(f, 1)].head] - knuckles));
+  return out;
+}
+
 GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   Random rng(seed ^ 0x68616e64ull);
   const std::vector<Vec3> rest = model_.shape(sample_macro(rng));
@@ -406,14 +417,21 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   s.skeleton.category = "hand";
   const Affine& wt = tr[wrist_bone()];
   s.skeleton.joints.push_back({layout.joint_names[0], -1, wt(wrist), true, 1});
-  for (int f = 1; f <= 5; ++f)
+  // layout order: the thumb from its metacarpal (finger1-1), each finger from the base of its
+  // metacarpal bone, then the heads of its three phalanges and the tip
+  const std::vector<Vec3> bases = metacarpal_bases(joints);
+  const auto label = [&](const Affine& t, const Vec3& rest_pos) {
+    const int j = int(s.skeleton.joints.size());
+    s.skeleton.joints.push_back({layout.joint_names[j], layout.parents[j], t(rest_pos), true, 1});
+  };
+  for (int f = 1; f <= 5; ++f) {
+    if (f > 1) label(tr[metacarpal_bone(f)], bases[std::size_t(f - 2)]);
     for (int q = 1; q <= 4; ++q) {
       const int b = finger_bone(f, std::min(q, 3));
-      const MakeHumanBone& bone = model_.bones()[b];
-      const Vec3 p = tr[b](joints[q == 4 ? bone.tail : bone.head]);
-      const int j = 1 + (f - 1) * 4 + (q - 1);
-      s.skeleton.joints.push_back({layout.joint_names[j], layout.parents[j], p, true, 1});
+      label(tr[b], joints[q == 4 ? model_.bones()[b].tail : model_.bones()[b].head]);
     }
+  }
+  SUPPLE_CHECK(int(s.skeleton.joints.size()) == layout.num_joints(), "hand: one label per layout joint");
   const bool mirror = rng.uniform() < 0.5;
   for (Vec3& v : s.mesh.vertices) v = kDecimetre * Vec3(mirror ? -v.x() : v.x(), v.y(), v.z());
   for (Joint& j : s.skeleton.joints) j.pos = kDecimetre * Vec3(mirror ? -j.pos.x() : j.pos.x(), j.pos.y(), j.pos.z());

@@ -6,8 +6,8 @@
 // pinches, optionally splayed wide), posed by linear blend skinning; optionally chibi
 // proportions (some blocky: a box head on a short neck), clothes and hair.
 // Bodies carry the SMPL 24-joint skeleton, hands (the left hand cut at the wrist or a little up
-// the forearm, mirrored to a right hand half of the time) the 21-joint MANO/MPII skeleton, both
-// read off the posed MakeHuman rig.
+// the forearm, mirrored to a right hand half of the time) the 25-joint OpenXR hand skeleton
+// less its palm, both read off the posed MakeHuman rig.
 // Deterministic by seed.
 #include <cstdint>
 
@@ -67,6 +67,13 @@ constexpr double kBlockyNeckMin = 0.1, kBlockyNeckMax = 0.5;
 /// The range of a varied hand's finger factor (HumanGeneratorOptions::varied_share).
 constexpr double kVariedFingerMin = 0.9, kVariedFingerMax = 1.3;
 
+/// Width of the row of the index to little fingers' metacarpal bases (the carpometacarpal joints,
+/// labels index0-pinky0) over the width of their knuckles' row: the carpal bones they sit on
+/// span about half the palm's width at the knuckles. MakeHuman's rig starts the index and middle
+/// metacarpals at one point and the ring and little ones at another; the generator spreads the
+/// four bases about those two points' mean as a copy of the knuckles' row scaled by this.
+constexpr double kMetacarpalBaseSpread = 0.5;
+
 class HumanGenerator {
  public:
   explicit HumanGenerator(const MakeHumanModel& model, HumanGeneratorOptions options = {});
@@ -83,6 +90,9 @@ class HumanGenerator {
   /// Moves the index to little fingers' knuckles (rest joint positions, MakeHuman units) back
   /// along their proximal bones to kProximalToMiddlePhalanx.
   void anatomical_knuckles(std::vector<Vec3>& joints) const;
+  /// The rest positions (MakeHuman units) of the index to little fingers' metacarpal bases, in
+  /// that order, from the rest joints with the knuckles already moved (kMetacarpalBaseSpread).
+  std::vector<Vec3> metacarpal_bases(const std::vector<Vec3>& joints) const;
   const MakeHumanModel& model_;
   HumanGeneratorOptions options_;
   std::vector<JointLimit> body_limits_;
@@ -92,6 +102,8 @@ class HumanGenerator {
   /// The left hand's bone of finger f (1 thumb .. 5 little), segment k (1 proximal .. 3 distal).
   int finger_bone(int f, int k) const { return hand_bones_[5 + 3 * (f - 1) + (k - 1)]; }
   int wrist_bone() const { return hand_bones_[0]; }
+  /// The left hand's metacarpal bone of finger f (2 index .. 5 little).
+  int metacarpal_bone(int f) const { return hand_bones_[f - 1]; }
   struct Limb {
     std::vector<int> bones;       // upper to lower
     std::vector<double> weight;   // per vertex: skin weight of those bones

@@ -17,9 +17,11 @@ TEST(CategoryLayout, SizesRootsAndBranches) {
   EXPECT_EQ(body.branch_names(), (std::vector<std::string>{"left_leg", "right_leg", "spine", "left_arm", "right_arm"}));
 
   const CategoryLayout hand = category_layout(Category::hand);
-  EXPECT_EQ(hand.num_joints(), 21);
-  EXPECT_EQ(hand.joint("index1"), 5);  // MPII order: wrist, thumb 1-4, index 5-8, ...
-  EXPECT_EQ(hand.joint("pinky4"), 20);
+  EXPECT_EQ(hand.num_joints(), 25);
+  EXPECT_EQ(hand.joint("index0"), 5);  // OpenXR order: wrist, thumb 1-4, index 0-4 from 5, ...
+  EXPECT_EQ(hand.joint("pinky4"), 24);
+  EXPECT_EQ(hand.parents[hand.joint("index1")], hand.joint("index0"));
+  EXPECT_EQ(hand.parents[hand.joint("thumb1")], hand.joint("wrist"));
   EXPECT_EQ(hand.num_branches(), 5);
 
   const CategoryLayout quad = category_layout(Category::quadruped);
@@ -57,9 +59,6 @@ TEST(CategoryLayout, ValidationCatchesBrokenLayouts) {
   EXPECT_THROW(validate_layout(l), InvalidArgument);
   l = category_layout(Category::hand);
   l.alike_branches = {{0, 5}};  // no branch 5
-  EXPECT_THROW(validate_layout(l), InvalidArgument);
-  l = category_layout(Category::body);
-  l.alike_branches = {{0, 2}};  // a leg (4 joints) and the spine (5)
   EXPECT_THROW(validate_layout(l), InvalidArgument);
 }
 

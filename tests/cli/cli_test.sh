@@ -132,7 +132,7 @@ if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/ba
   check "eval exits 0" test $? -eq 0
   check "eval summary" grep -q '"cdj_mean"' "$tmp/eval.json"
   check "eval per-mesh csv" test "$(wc -l < "$tmp/eval.csv")" -eq 3
-  check "eval per-joint csv: a header and 21 rows per hand" test "$(wc -l < "$tmp/eval_joints.csv")" -eq 43
+  check "eval per-joint csv: a header and 25 rows per hand" test "$(wc -l < "$tmp/eval_joints.csv")" -eq 51
   check "eval: each hand is told left or right against its truth" grep -q '"sides_meshes":2' "$tmp/eval.json"
   # the recurrent branch assembly runs too
   "$supple" extract "$root/examples/base_character.obj" --category hand --method branches --models "$tmp/models" -o "$tmp/branches.json" > /dev/null 2>&1

@@ -234,8 +234,10 @@ TEST(AnatomicalSides, AgreeingJointCuesOutweighTheSurface) {
 Skeleton left_hand() {
   std::map<std::string, Vec3> at = {{"wrist", {0, 0, 0}}};
   const std::pair<std::string, double> fingers[] = {{"index", -0.02}, {"middle", 0}, {"ring", 0.02}, {"pinky", 0.04}};
-  for (const auto& [finger, x] : fingers)
+  for (const auto& [finger, x] : fingers) {
+    at[finger + std::string("0")] = {x / 2, 0.04, 0};  // the metacarpal base
     for (int k = 1; k <= 4; ++k) at[finger + std::to_string(k)] = {x, 0.09 + 0.02 * k, 0.008 * (k - 1)};
+  }
   for (int k = 1; k <= 4; ++k) at["thumb" + std::to_string(k)] = {-0.03 - 0.015 * k, 0.02 + 0.015 * k, 0.01 * k};
   return layout_skeleton(Category::hand, at);
 }

@@ -160,16 +160,16 @@ TEST(SkeletonAssembly, MergedPeaksGiveAdaptiveCountsAndGenericNames) {
   o.counts = JointCountRule::peaks;
   AssemblyTrace trace;
   const Skeleton s = assemble_skeleton(ImageStack(3, 128, 128), layout, nets, o, &trace);
-  EXPECT_EQ(s.joints.size(), 20u);
+  EXPECT_EQ(s.joints.size(), 24u);
   int generic = 0;
   for (const Joint& j : s.joints) generic += j.name.rfind("index_", 0) == 0;
-  EXPECT_EQ(generic, 3);  // the index finger has 3 joints, not the layout's 4: generic names
-  EXPECT_EQ(trace.joint_counts[1], 3);
+  EXPECT_EQ(generic, 4);  // the index finger has 4 joints, not the layout's 5: generic names
+  EXPECT_EQ(trace.joint_counts[1], 4);
   EXPECT_EQ(trace.branch_of_joint.size(), s.joints.size());
   EXPECT_EQ(trace.branch_maps.channels, 3 * layout.num_branches());
-  // by the layout rule the chain keeps its 4 joints and their names
+  // by the layout rule the chain keeps its 5 joints and their names
   const Skeleton by_layout = assemble_skeleton(ImageStack(3, 128, 128), layout, nets);
-  EXPECT_EQ(by_layout.joints.size(), 21u);
+  EXPECT_EQ(by_layout.joints.size(), 25u);
   EXPECT_THROW(parse_joint_count_rule("many"), InvalidArgument);
 }
 

@@ -73,18 +73,58 @@ TEST(HumanGenerator, BodiesHaveSmplJointsInsideAndAreDeterministic) {
   EXPECT_NE(a.mesh.vertices, gen.body(4).mesh.vertices);
 }
 
-TEST(HumanGenerator, HandsHave21JointsNearTheSurface) {
+/// Metres: a hand's inner joints lie within a wrist's radius of its (open) surface, its
+/// fingertips (the layout's leaves) on it.
+double hand_joint_depth_bound(int joint) {
+  const std::vector<int>& parents = category_layout(Category::hand).parents;
+  const bool leaf = std::find(parents.begin(), parents.end(), joint) == parents.end();
+  return leaf ? 0.006 : 0.02;
+}
+
+TEST(HumanGenerator, HandsHave25JointsNearTheSurface) {
   REQUIRE_MAKEHUMAN();
   const HumanGenerator gen(model());
+  const CategoryLayout layout = category_layout(Category::hand);
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     const GeneratedShape s = gen.hand(seed);
-    ASSERT_EQ(s.skeleton.joints.size(), 21u);
+    ASSERT_EQ(s.skeleton.joints.size(), 25u);
     EXPECT_GT(s.mesh.num_vertices(), 1000u);
-    // metres: inner joints lie within a wrist's radius of the (open) surface, fingertips on it
     for (std::size_t j = 0; j < s.skeleton.joints.size(); ++j) {
       const Joint& jt = s.skeleton.joints[j];
-      EXPECT_LT(test::distance_to_mesh(s.mesh, jt.pos), j > 0 && j % 4 == 0 ? 0.006 : 0.02) << jt.name << " seed " << seed;
+      EXPECT_EQ(jt.name, layout.joint_names[j]);
+      EXPECT_EQ(jt.parent, layout.parents[j]);
+      EXPECT_LT(test::distance_to_mesh(s.mesh, jt.pos), hand_joint_depth_bound(int(j))) << jt.name << " seed " << seed;
     }
+  }
+}
+
+// Each finger's metacarpal base lies in the palm, between the wrist and the finger's knuckle:
+// nearer the wrist than the knuckle is, and its metacarpal 4-8 cm long (MakeHuman's adult
+// hands; anatomy gives 5-7 cm for the index to little fingers).
+TEST(HumanGenerator, HandMetacarpalBasesLieBetweenTheWristAndTheKnuckles) {
+  REQUIRE_MAKEHUMAN();
+  const HumanGenerator gen(model());
+  const CategoryLayout layout = category_layout(Category::hand);
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const std::vector<Joint> j = gen.hand(seed).skeleton.joints;
+    const Vec3 wrist = j[layout.joint("wrist")].pos;
+    for (const char* finger : {"index", "middle", "ring", "pinky"}) {
+      const Vec3 base = j[layout.joint(finger + std::string("0"))].pos, knuckle = j[layout.joint(finger + std::string("1"))].pos;
+      EXPECT_LT((base - wrist).norm(), (knuckle - wrist).norm()) << finger << " seed " << seed;
+      EXPECT_GT((knuckle - base).norm(), 0.04) << finger << " seed " << seed;
+      EXPECT_LT((knuckle - base).norm(), 0.08) << finger << " seed " << seed;
+    }
+  }
+  // in the rest pose, with no bone-length jitter, the bases' row is the knuckles' scaled
+  HumanGeneratorOptions rest;
+  rest.pose_strength = 0;
+  rest.bone_jitter = 0;
+  const std::vector<Joint> j = HumanGenerator(model(), rest).hand(3).skeleton.joints;
+  const auto at = [&](const char* name) { return j[layout.joint(name)].pos; };
+  for (const auto& [a, b] : {std::pair{"index", "middle"}, {"middle", "ring"}, {"ring", "pinky"}, {"index", "pinky"}}) {
+    const Vec3 bases = at((a + std::string("0")).c_str()) - at((b + std::string("0")).c_str());
+    const Vec3 knuckles = at((a + std::string("1")).c_str()) - at((b + std::string("1")).c_str());
+    EXPECT_LT((bases - kMetacarpalBaseSpread * knuckles).norm(), 1e-9) << a << " " << b;
   }
 }
 
@@ -97,7 +137,7 @@ TEST(HumanGenerator, HandKnucklesHaveAnatomicalProportions) {
   rest.pose_strength = 0;
   rest.bone_jitter = 0;
   const std::vector<Joint> j = HumanGenerator(model(), rest).hand(3).skeleton.joints;
-  for (int k = 5; k <= 17; k += 4)  // index1, middle1, ring1, pinky1
+  for (int k = 6; k <= 21; k += 5)  // index1, middle1, ring1, pinky1
     EXPECT_NEAR((j[k].pos - j[k + 1].pos).norm() / (j[k + 1].pos - j[k + 2].pos).norm(), kProximalToMiddlePhalanx, 1e-9)
         << j[k].name;
 }
@@ -108,7 +148,8 @@ TEST(HumanGenerator, HandKnucklesHaveAnatomicalProportions) {
 TEST(HumanGenerator, HandPoseMixHasOpenFannedHands) {
   REQUIRE_MAKEHUMAN();
   const HumanGenerator gen(model());
-  const auto straightness = [](const std::vector<Joint>& j, int k) {  // k: a finger's first joint
+  const CategoryLayout layout = category_layout(Category::hand);
+  const auto straightness = [](const std::vector<Joint>& j, int k) {  // k: a finger's knuckle
     double len = 0;
     for (int i = 0; i < 3; ++i) len += (j[k + i + 1].pos - j[k + i].pos).norm();
     return (j[k + 3].pos - j[k].pos).norm() / len;
@@ -116,9 +157,10 @@ TEST(HumanGenerator, HandPoseMixHasOpenFannedHands) {
   std::vector<double> gap;
   const int n = 120;
   for (std::uint64_t seed = 1; seed <= std::uint64_t(n); ++seed) {
-    const std::vector<Joint> j = gen.hand(seed).skeleton.joints;  // wrist, then 4 per finger from the thumb
-    if (straightness(j, 5) > 0.97 && straightness(j, 17) > 0.97)  // index and little finger straight
-      gap.push_back((j[8].pos - j[20].pos).norm() / (j[5].pos - j[17].pos).norm());
+    const std::vector<Joint> j = gen.hand(seed).skeleton.joints;
+    const int index = layout.joint("index1"), pinky = layout.joint("pinky1");
+    if (straightness(j, index) > 0.97 && straightness(j, pinky) > 0.97)  // index and little finger straight
+      gap.push_back((j[index + 3].pos - j[pinky + 3].pos).norm() / (j[index].pos - j[pinky].pos).norm());
   }
   EXPECT_GE(gap.size(), std::size_t(n / 4));
   ASSERT_FALSE(gap.empty());
@@ -290,10 +332,11 @@ TEST(HumanGenerator, SplayedHandsAreDrawnApartAndSpreadWide) {
   rest_pose.pose_strength = 0;
   rest_pose.splayed_share = 0.5;
   const HumanGenerator plain(model()), splayed(model(), splay), rest(model(), rest_pose);
-  // angle between the proximal phalanges of the index (joints 5-6) and the little finger (17-18)
-  const auto spread = [](const GeneratedShape& s) {
+  // angle between the proximal phalanges of the index and the little finger
+  const int index = category_layout(Category::hand).joint("index1"), pinky = category_layout(Category::hand).joint("pinky1");
+  const auto spread = [&](const GeneratedShape& s) {
     const auto& j = s.skeleton.joints;
-    const Vec3 a = (j[6].pos - j[5].pos).normalized(), b = (j[18].pos - j[17].pos).normalized();
+    const Vec3 a = (j[index + 1].pos - j[index].pos).normalized(), b = (j[pinky + 1].pos - j[pinky].pos).normalized();
     return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180 / M_PI;
   };
   const auto open = [&](std::uint64_t seed) { return plain.hand(seed); };
@@ -313,10 +356,12 @@ TEST(HumanGenerator, VariedHandsAreDrawnApartWithLongerOrShorterFingers) {
   HumanGeneratorOptions varied_options;
   varied_options.varied_share = 0.5;
   const HumanGenerator plain(model()), varied(model(), varied_options);
-  const auto finger_to_palm = [](const GeneratedShape& s) {
+  const int knuckle = category_layout(Category::hand).joint("middle1");
+  const auto finger_to_palm = [&](const GeneratedShape& s) {
     const auto& j = s.skeleton.joints;
-    return ((j[10].pos - j[9].pos).norm() + (j[11].pos - j[10].pos).norm() + (j[12].pos - j[11].pos).norm()) /
-           (j[9].pos - j[0].pos).norm();
+    double finger = 0;
+    for (int k = knuckle; k < knuckle + 3; ++k) finger += (j[k + 1].pos - j[k].pos).norm();
+    return finger / (j[knuckle].pos - j[0].pos).norm();
   };
   const auto plain_hand = [&](std::uint64_t seed) { return plain.hand(seed); };
   const auto varied_hand = [&](std::uint64_t seed) { return varied.hand(seed); };
@@ -326,9 +371,9 @@ TEST(HumanGenerator, VariedHandsAreDrawnApartWithLongerOrShorterFingers) {
     EXPECT_GT(ratio, 0.94 * kVariedFingerMin) << seed;
     EXPECT_LT(ratio, 1.06 * kVariedFingerMax) << seed;
     longer += ratio > 1.05;
-    ASSERT_EQ(b.skeleton.joints.size(), 21u);
-    for (std::size_t j = 0; j < b.skeleton.joints.size(); ++j)  // as HandsHave21JointsNearTheSurface
-      EXPECT_LT(test::distance_to_mesh(b.mesh, b.skeleton.joints[j].pos), j > 0 && j % 4 == 0 ? 0.006 : 0.02) << j << " seed " << seed;
+    ASSERT_EQ(b.skeleton.joints.size(), 25u);
+    for (std::size_t j = 0; j < b.skeleton.joints.size(); ++j)  // as HandsHave25JointsNearTheSurface
+      EXPECT_LT(test::distance_to_mesh(b.mesh, b.skeleton.joints[j].pos), hand_joint_depth_bound(int(j))) << j << " seed " << seed;
   });
   EXPECT_GE(longer, 1);
 }
@@ -342,7 +387,8 @@ TEST(HumanGenerator, SomeHandsKeepPartOfTheForearm) {
   const int n = 40;
   for (std::uint64_t seed = 1; seed <= std::uint64_t(n); ++seed) {
     const GeneratedShape s = gen.hand(seed);
-    const Vec3 wrist = s.skeleton.joints[0].pos, up = (s.skeleton.joints[9].pos - wrist).normalized();
+    const Vec3 wrist = s.skeleton.joints[0].pos;
+    const Vec3 up = (s.skeleton.joints[category_layout(Category::hand).joint("middle1")].pos - wrist).normalized();
     double beyond = 0;
     for (const Vec3& v : s.mesh.vertices) beyond = std::max(beyond, -(v - wrist).dot(up));
     EXPECT_LT(beyond, 0.1) << seed;  // metres
