@@ -82,14 +82,14 @@ struct ChainChoice {
   std::vector<ParsedJoint> joints;
 };
 
-/// The best chain of candidates for branch `b` (choose_chains), none within `separation` of
-/// `taken`.
 /// How far apart (canonical units) a chain's joints keep from the joints other branches of its
 /// group took: its first joint, and the rest.
 struct Separation {
   double first = 0, rest = 0;
 };
 
+/// The best chain of candidates for branch `b` (choose_chains), none within `separation` of
+/// `taken`.
 ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
                        const std::vector<std::vector<ParsedJoint>>& candidates, const std::vector<ParsedJoint>& parsed,
                        const std::vector<Vec3>& taken, const Separation& separation, BoneOutside& outside) {

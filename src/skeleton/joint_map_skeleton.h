@@ -72,23 +72,23 @@ void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout,
 /// 0.04 / 0.08; quadruped 2.40 / 2.35 / 2.37 at 0.02 / 0.04 / 0.08.
 constexpr double kBonePriorWeight = 0.04;
 
-/// Every branch chooses its joints from its maps' candidates, alike branches together: each
-/// group of the layout's alike_branches (the fingers, kLikeSeparation apart; the quadruped's
-/// four legs, which hold mirror pairs, kMirrorSeparation apart: a front and a hind paw may stand
-/// close), each other mirror pair (the body's legs and arms, the ears; kMirrorSeparation apart),
-/// every other branch alone; groups in layout order, so a junction is chosen before the chains
-/// hanging from it. Chosen on 120 validation-seed animals (`supple eval`, mirror pass): the legs
-/// as one group, CDJ 2.348 -> 2.339 (2.375 kLikeSeparation apart); as proportions beyond the
-/// breeds (`--varied-share 1`) 3.091 -> 3.076. A branch's chain of candidates (one per
-/// joint) maximizes the sum of log confidences minus kBonePriorWeight times the squared z-scores
-/// of its bone lengths against `priors` (category/bone_lengths.h; the first bone from the
-/// junction's parse), by dynamic programming; branches choose in turn, none taking a candidate
-/// that close to an earlier one's, and of every order the best total wins. With `shape` (the
-/// canonical surface), a bone also loses kOutsideWeight times the share of its points at 1/4,
-/// 1/2 and 3/4 that lie outside (|winding number| < kOutsideWinding and farther than
-/// kOutsideMargin from the surface samples): a leg's chain does not jump through
-/// the air to another leg's paw. A joint without an admissible candidate keeps its parse.
-/// Returns the total of the groups' best scores. No-op (0) when `priors` is empty.
+/// Every branch chooses its joints from its maps' candidates, alike branches together: each group
+/// of the layout's alike_branches (the fingers, kLikeSeparation apart and their first joints
+/// kLikeBaseSeparation; the quadruped's four legs, which hold mirror pairs, kMirrorSeparation
+/// apart: a front and a hind paw may stand close), each other mirror pair (the body's legs and
+/// arms, the ears; kMirrorSeparation apart), every other branch alone; groups in layout order, so a
+/// junction is chosen before the chains hanging from it. Chosen on 120 validation-seed animals
+/// (`supple eval`, mirror pass): the legs as one group, CDJ 2.348 -> 2.339 (2.375 kLikeSeparation
+/// apart); as proportions beyond the breeds (`--varied-share 1`) 3.091 -> 3.076. A branch's chain
+/// of candidates (one per joint) maximizes the sum of log confidences minus kBonePriorWeight times
+/// the squared z-scores of its bone lengths against `priors` (category/bone_lengths.h; the first
+/// bone from the junction's parse), by dynamic programming; branches choose in turn, none taking a
+/// candidate that close to an earlier one's, and of every order the best total wins. With `shape`
+/// (the canonical surface), a bone also loses kOutsideWeight times the share of its points at 1/4,
+/// 1/2 and 3/4 that lie outside (|winding number| < kOutsideWinding and farther than kOutsideMargin
+/// from the surface samples): a leg's chain does not jump through the air to another leg's paw. A
+/// joint without an admissible candidate keeps its parse. Returns the total of the groups' best
+/// scores. No-op (0) when `priors` is empty.
 double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
                      const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
                      const SurfaceWinding* shape = nullptr);
