@@ -87,6 +87,7 @@ struct ChainChoice {
 struct Separation {
   double first = 0, rest = 0;
 };
+constexpr Separation kMirrorApart{kMirrorSeparation, kMirrorSeparation};
 
 /// The best chain of candidates for branch `b` (choose_chains), none within `separation` of
 /// `taken`.
@@ -164,17 +165,17 @@ double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>
     bool holds_pair = false;
     for (int a : alike)
       for (int b : alike) holds_pair = holds_pair || (a != b && mirrored(a, b));
-    groups.push_back({alike, holds_pair ? Separation{kMirrorSeparation, kMirrorSeparation} : Separation{kLikeBaseSeparation, kLikeSeparation}});
+    groups.push_back({alike, holds_pair ? kMirrorApart : Separation{kLikeBaseSeparation, kLikeSeparation}});
     for (int b : alike) grouped[b] = true;
   }
   // mirror pairs outside the alike groups (a pair among alike branches chooses with them)
   for (int a = 0; a < layout.num_branches(); ++a)
     for (int b = a + 1; b < layout.num_branches(); ++b)
-      if (!grouped[a] && !grouped[b] && mirrored(a, b)) groups.push_back({{a, b}, {kMirrorSeparation, kMirrorSeparation}});
+      if (!grouped[a] && !grouped[b] && mirrored(a, b)) groups.push_back({{a, b}, kMirrorApart});
   for (const auto& g : groups)
     for (int b : g.first) grouped[b] = true;
   for (int b = 0; b < layout.num_branches(); ++b)
-    if (!grouped[b]) groups.push_back({{b}, {kMirrorSeparation, kMirrorSeparation}});
+    if (!grouped[b]) groups.push_back({{b}, kMirrorApart});
   const auto first = [](const std::vector<int>& g) { return *std::min_element(g.begin(), g.end()); };
   double score = 0;
   std::sort(groups.begin(), groups.end(), [&](const auto& x, const auto& y) { return first(x.first) < first(y.first); });

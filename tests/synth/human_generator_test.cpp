@@ -120,10 +120,10 @@ TEST(HumanGenerator, HandMetacarpalBasesLieBetweenTheWristAndTheKnuckles) {
   rest.pose_strength = 0;
   rest.bone_jitter = 0;
   const std::vector<Joint> j = HumanGenerator(model(), rest).hand(3).skeleton.joints;
-  const auto at = [&](const char* name) { return j[layout.joint(name)].pos; };
-  for (const auto& [a, b] : {std::pair{"index", "middle"}, {"middle", "ring"}, {"ring", "pinky"}, {"index", "pinky"}}) {
-    const Vec3 bases = at((a + std::string("0")).c_str()) - at((b + std::string("0")).c_str());
-    const Vec3 knuckles = at((a + std::string("1")).c_str()) - at((b + std::string("1")).c_str());
+  const auto at = [&](const std::string& name) { return j[layout.joint(name)].pos; };
+  for (const auto& [a, b] : {std::pair<std::string, std::string>{"index", "middle"}, {"middle", "ring"}, {"ring", "pinky"}, {"index", "pinky"}}) {
+    const Vec3 bases = at(a + "0") - at(b + "0");
+    const Vec3 knuckles = at(a + "1") - at(b + "1");
     EXPECT_LT((bases - kMetacarpalBaseSpread * knuckles).norm(), 1e-9) << a << " " << b;
   }
 }
