@@ -34,6 +34,7 @@ add_executable(supple_tests
   skeleton/joint_containment_test.cpp
   skeleton/collapsed_tips_test.cpp
   skeleton/limb_centring_test.cpp
+  skeleton/metacarpal_row_test.cpp
   skeleton/extract_pipeline_test.cpp
   train/learning_rate_schedule_test.cpp
   train/training_sample_test.cpp

@@ -24,6 +24,7 @@ struct MethodArgs {
   bool turn_test = true;     ///< also estimate from the half-turned shape (ExtractOptions::turn_test)
   bool stretch_tips = true;  ///< lay collapsed chain ends along the surface (ExtractOptions::stretch_tips)
   bool centre_limbs = true;  ///< centre limb joints in their cross-sections (ExtractOptions::centre_limbs)
+  bool metacarpal_row = true;  ///< a hand's metacarpal bases from its knuckles (ExtractOptions::metacarpal_row)
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
@@ -38,6 +39,8 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
                 "quadrupeds: lay ears, tail tips and paws the maps collapsed onto their base along the surface (default on)");
   cmd->add_flag("--centre-limbs,!--no-centre-limbs", a.centre_limbs,
                 "meshes: move limb joints (knees, wrists, fingers, legs, tails) to the centres of their cross-sections (default on)");
+  cmd->add_flag("--metacarpal-row,!--no-metacarpal-row", a.metacarpal_row,
+                "hands: lay the four metacarpal bases as the row the wrist and knuckles give (default on)");
 }
 
 /// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).
@@ -69,6 +72,7 @@ inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a,
   o.turn_test = a.turn_test;
   o.stretch_tips = a.stretch_tips;
   o.centre_limbs = a.centre_limbs;
+  o.metacarpal_row = a.metacarpal_row;
   o.profile = e.profile;
   o.mirror_bone_weight = e.mirror_bone_weight;
   return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), e.estimate, o)

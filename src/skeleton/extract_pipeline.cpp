@@ -13,6 +13,7 @@
 #include "skeleton/collapsed_tips.h"
 #include "skeleton/joint_containment.h"
 #include "skeleton/limb_centring.h"
+#include "skeleton/metacarpal_row.h"
 #include "skeleton/mirror_pass.h"
 
 namespace supple {
@@ -113,6 +114,7 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
     embed_ms += ms_since(t);
   }
   t = Clock::now();
+  if (options.metacarpal_row) lay_metacarpal_row(r.canonical);
   // the bound needs a surface: a splatted cloud has no inside test, and open or partial clouds
   // lost more to it than closed ones gained (skeleton/joint_containment.h)
   if (chosen.shape) {

@@ -3,7 +3,8 @@
 // (Ha = Wa = 2 Hb), pool to the heatmap size, sample the canonical surface for inside tests
 // (geometry/winding_number.h; meshes only), estimate the skeleton (by default three times: from
 // the shape and from it turned head for tail, keeping the more confident, then from that view's
-// mirror image, averaged), keep its joints under the outer surface where they lie outside it
+// mirror image, averaged), lay a hand's metacarpal bases in the row its wrist and knuckles give
+// (skeleton/metacarpal_row.h), keep its joints under the outer surface where they lie outside it
 // (skeleton/joint_containment.h; meshes only), uncross its mirror chains (skeleton/mirror_pass.h),
 // centre limb joints in their cross-sections (skeleton/limb_centring.h; meshes only), lay chain
 // ends the maps collapsed along the surface (skeleton/collapsed_tips.h), name left and right by
@@ -72,6 +73,11 @@ struct ExtractOptions {
   /// 0.3, clothed 0.3) 2.736 / 2.701, chibi bodies 2.194 / 2.158, animals (bushy tails 0.2,
   /// stocky 0.2) 1.946 / 1.838; IoU bodies 45.8 / 46.9 %, animals 74.9 / 75.8 %.
   bool centre_limbs = true;
+  /// Lay a hand's metacarpal bases as the row its wrist and knuckles give
+  /// (skeleton/metacarpal_row.h). On 120 validation-seed hands (`supple eval`), CDJ without /
+  /// with: plain 3.395 / 3.005, varied (--varied-share 1) 3.607 / 3.267; IoU 53.1 / 57.1 % and
+  /// 51.6 / 55.3 %.
+  bool metacarpal_row = true;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are
   /// splatted into standard images only).
   ProfileVariant profile = ProfileVariant::standard;

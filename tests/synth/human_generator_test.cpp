@@ -9,6 +9,7 @@
 
 #include "../test_geometry.h"
 #include "drawn_apart.h"
+#include "skeleton/metacarpal_row.h"
 #include "synth/shape_source.h"
 
 namespace supple {
@@ -126,6 +127,31 @@ TEST(HumanGenerator, HandMetacarpalBasesLieBetweenTheWristAndTheKnuckles) {
     const Vec3 knuckles = at(a + "1") - at(b + "1");
     EXPECT_LT((bases - kMetacarpalBaseSpread * knuckles).norm(), 1e-9) << a << " " << b;
   }
+}
+
+// The inference's metacarpal-row prior (skeleton/metacarpal_row.h) describes these labels:
+// laying the row from a posed hand's true wrist and knuckles moves its true bases by under 6 % of
+// the wrist-knuckle distance (2 % on average).
+TEST(HumanGenerator, HandMetacarpalBasesFollowTheRowPrior) {
+  REQUIRE_MAKEHUMAN();
+  const HumanGenerator gen(model());
+  const CategoryLayout layout = category_layout(Category::hand);
+  double sum = 0;
+  int count = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Skeleton truth = gen.hand(seed).skeleton;
+    Skeleton laid = truth;
+    ASSERT_TRUE(lay_metacarpal_row(laid)) << "seed " << seed;
+    const Vec3 wrist = truth.joints[layout.joint("wrist")].pos;
+    for (const char* finger : {"index", "middle", "ring", "pinky"}) {
+      const int b = layout.joint(finger + std::string("0")), k = layout.joint(finger + std::string("1"));
+      const double moved = (laid.joints[b].pos - truth.joints[b].pos).norm() / (truth.joints[k].pos - wrist).norm();
+      EXPECT_LT(moved, 0.06) << finger << " seed " << seed;
+      sum += moved;
+      ++count;
+    }
+  }
+  EXPECT_LT(sum / count, 0.02);
 }
 
 // The knuckles sit where anatomy puts them: in the rest pose, with no bone-length jitter, each
