@@ -1,8 +1,9 @@
 #pragma once
 // A hand's metacarpal bases from its wrist and knuckles. The four bases (index0 .. pinky0) lie
 // close together inside the palm, where its surface shows little of them: on 120 validation-seed
-// hands the joint maps put them 8.2 from the truth on average (the outer two pulled toward the
-// middle of the row), against 1.2-2.3 for the wrist and the knuckles. The training hands
+// hands (`supple eval --joints-csv`) the joint maps put them 5.4-8.6 from the truth on average
+// (the outer two pulled toward the middle of the row), against 1.8-2.3 for the wrist and the
+// outer knuckles; laid as this row, 2.5-2.9. The training hands
 // (synth/human_generator.h) lay the bases as a row that copies the knuckles' row at about half
 // its width, at a steady place between the wrist and the knuckles. This rebuilds that row from
 // the wrist and the knuckles the maps find well; of the maps' own bases it keeps only how far
