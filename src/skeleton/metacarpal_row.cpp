@@ -9,21 +9,15 @@ namespace {
 
 constexpr std::array<const char*, 4> kFingers = {"index", "middle", "ring", "pinky"};
 
-int find_joint(const Skeleton& s, const std::string& name) {
-  for (int j = 0; j < int(s.joints.size()); ++j)
-    if (s.joints[j].name == name) return j;
-  return -1;
-}
-
 }  // namespace
 
 bool lay_metacarpal_row(Skeleton& s, const MetacarpalRowOptions& options) {
   if (s.category != "hand") return false;
-  const int wrist = find_joint(s, "wrist");
+  const int wrist = s.find_joint("wrist");
   std::array<int, 4> base{}, knuckle{};
   for (std::size_t f = 0; f < kFingers.size(); ++f) {
-    base[f] = find_joint(s, std::string(kFingers[f]) + "0");
-    knuckle[f] = find_joint(s, std::string(kFingers[f]) + "1");
+    base[f] = s.find_joint(std::string(kFingers[f]) + "0");
+    knuckle[f] = s.find_joint(std::string(kFingers[f]) + "1");
     if (base[f] < 0 || knuckle[f] < 0) return false;
   }
   if (wrist < 0) return false;

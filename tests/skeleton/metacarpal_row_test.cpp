@@ -15,9 +15,9 @@ namespace {
 const char* const kFingers[] = {"index", "middle", "ring", "pinky"};
 
 Vec3& at(Skeleton& s, const std::string& name) {
-  for (Joint& j : s.joints)
-    if (j.name == name) return j.pos;
-  throw std::logic_error("no joint " + name);
+  const int j = s.find_joint(name);
+  if (j < 0) throw std::logic_error("no joint " + name);
+  return s.joints[j].pos;
 }
 
 /// A hand of the layout in the xy plane: the wrist at the origin, the knuckles in a row at
