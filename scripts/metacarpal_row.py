@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The hand's metacarpal-row prior (src/category/metacarpal_row.h), measured on hands that
+"""The hand's metacarpal-row prior (src/skeleton/metacarpal_row.h), measured on hands that
 `supple generate --category hand` wrote (.json skeletons): where the four metacarpal bases lie
 given the wrist W and the four knuckles k_f (index1 .. pinky1). With u = mean(k) - W (along the
 palm) and v = k_pinky - k_index (across it), the bases' centre c is W + along * u + across * v

@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
+#include "category/category_layout.h"
 #include "geometry/canonical_frame.h"
 #include "geometry/primitive_shapes.h"
 #include "profile/profile_grid.h"
+#include "skeleton/metacarpal_row.h"
 #include "../test_meshes.h"
 
 namespace supple {
@@ -102,6 +105,33 @@ TEST(ExtractPipeline, CentresLimbJointsInTheirSectionsUnlessTurnedOff) {
   o.centre_limbs = false;
   const ExtractResult off = extract_skeleton(m, leg, o);
   EXPECT_LT((off.canonical.joints[1].pos - knee).norm(), 1e-12);
+}
+
+
+// The metacarpal row runs on a hand's estimate: inside a sphere (nothing to contain or centre)
+// the bases come out as skeleton/metacarpal_row.h lays them, and stay without the option.
+TEST(ExtractPipeline, LaysAHandsMetacarpalRowUnlessTurnedOff) {
+  const Mesh m = make_icosphere(3);
+  const CategoryLayout layout = category_layout(Category::hand);
+  Skeleton hand;
+  hand.category = "hand";
+  for (int j = 0; j < layout.num_joints(); ++j)  // a fan in the xy plane, all within 0.5
+    hand.joints.push_back({layout.joint_names[j], layout.parents[j], 0.5 * Vec3(std::sin(0.2 * j), std::cos(0.2 * j) * 0.9, 0.01 * j), true, 1});
+  const SkeletonEstimator estimate = [&](const ImageStack&, const SurfaceWinding*, AssemblyTrace*) { return hand; };
+  Skeleton laid = hand;
+  ASSERT_TRUE(lay_metacarpal_row(laid));
+  ExtractOptions o;
+  o.mirror_pass = false;
+  o.turn_test = false;
+  const ExtractResult on = extract_skeleton(m, estimate, o);
+  o.metacarpal_row = false;
+  const ExtractResult off = extract_skeleton(m, estimate, o);
+  for (const char* finger : {"index0", "middle0", "ring0", "pinky0"}) {
+    const int j = layout.joint(finger);
+    EXPECT_GT((laid.joints[j].pos - hand.joints[j].pos).norm(), 1e-3) << finger;  // the row moves it
+    EXPECT_LT((on.canonical.joints[j].pos - laid.joints[j].pos).norm(), 1e-12) << finger;
+    EXPECT_LT((off.canonical.joints[j].pos - hand.joints[j].pos).norm(), 1e-12) << finger;
+  }
 }
 
 }  // namespace
