@@ -8,6 +8,7 @@
 //   quadruped: a SMAL-style 38-joint layout (spine, neck and head, 4 legs with paws, tail,
 //              two ears of 3 joints, as game rigs have them; no joint in the muzzle, which no
 //              rig of real animals has), root at the pelvis, 9 branches; the tail's length is free
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,10 @@ struct CategoryLayout {
 /// The name of a joint's mirror image: the first "left" becomes "right" or the first "right"
 /// "left"; other names stay.
 std::string mirrored_name(std::string name);
+
+/// The hand layout's four fingers after the thumb, by branch name in layout order (their joints
+/// are <finger>0, the metacarpal base, to <finger>4, the tip).
+inline constexpr std::array<const char*, 4> kHandFingers = {"index", "middle", "ring", "pinky"};
 
 /// Per joint, its mirror image's index (left_* <-> right_*, *_left_* <-> *_right_*), itself for
 /// joints on the midline. A canonical frame cannot tell a nearly symmetric shape's left from its

@@ -133,7 +133,7 @@ std::optional<Handedness> hand_handedness(const Skeleton& s) {
   if (normal.norm() < 1e-12) return std::nullopt;
   const Vec3 n = normal.normalized();
   double sum = (pos("thumb2") - wrist).dot(n);
-  for (const std::string finger : {"index", "middle", "ring", "pinky"}) {
+  for (const std::string finger : kHandFingers) {
     if (s.find_joint(finger + "1") < 0 || s.find_joint(finger + "4") < 0) return std::nullopt;
     sum += (pos(finger + "4") - pos(finger + "1")).dot(n);
   }

@@ -110,7 +110,7 @@ std::vector<std::string> axial_joints(Category category) {
       return {"left_knee", "right_knee", "left_ankle", "right_ankle", "left_wrist", "right_wrist", "left_hand", "right_hand"};
     case Category::hand: {
       std::vector<std::string> out = {"thumb3", "thumb4"};
-      for (const char* finger : {"index", "middle", "ring", "pinky"})
+      for (const char* finger : kHandFingers)
         for (int k = 2; k <= 4; ++k) out.push_back(finger + std::to_string(k));
       return out;
     }

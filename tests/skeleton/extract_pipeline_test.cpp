@@ -107,7 +107,6 @@ TEST(ExtractPipeline, CentresLimbJointsInTheirSectionsUnlessTurnedOff) {
   EXPECT_LT((off.canonical.joints[1].pos - knee).norm(), 1e-12);
 }
 
-
 // The metacarpal row runs on a hand's estimate: inside a sphere (nothing to contain or centre)
 // the bases come out as skeleton/metacarpal_row.h lays them, and stay without the option.
 TEST(ExtractPipeline, LaysAHandsMetacarpalRowUnlessTurnedOff) {
