@@ -222,6 +222,9 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   const bool chibi = options_.chibi_share > 0 && chibi_rng.uniform() < options_.chibi_share;
   Random blocky_rng(seed ^ 0x626c6f636b79ull);
   const bool blocky = chibi && options_.blocky_share > 0 && blocky_rng.uniform() < options_.blocky_share;
+  Random long_rng(seed ^ 0x6c6f6e67ull);
+  const bool long_limbed =
+      chibi && options_.long_limbed_share > 0 && long_rng.uniform() < options_.long_limbed_share;
   const std::vector<Vec3> rest = model_.shape(sample_macro(rng));
   const std::vector<Vec3> joints = model_.joint_positions(rest);
   std::vector<Mat3> rot(model_.bones().size(), Mat3::Identity());
@@ -267,6 +270,8 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
     if (chibi) {
       head_growth = chibi_rng.uniform(1.5, 3.5);
       legs = chibi_rng.uniform(0.4, 0.7), arms = chibi_rng.uniform(0.4, 0.7);
+      // drawn after the chibi stream's own draws, so the other chibi bodies stay as they were
+      if (long_limbed) legs = long_rng.uniform(kLongLimbMin, 1.0), arms = long_rng.uniform(kLongLimbMin, 1.0);
     }
     for (std::size_t b = 0; b < stretch.size(); ++b) {
       const std::string& name = model_.bones()[b].name;
@@ -277,7 +282,11 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   std::vector<Affine> tr = model_.bone_transforms(joints, rot, stretch);
   std::vector<Vec3> posed = model_.skin(rest, tr);
   if (chibi) {
-    const double arms = chibi_rng.uniform(1.2, 1.8), legs = chibi_rng.uniform(1.2, 1.8);
+    double arms = chibi_rng.uniform(1.2, 1.8), legs = chibi_rng.uniform(1.2, 1.8);
+    if (long_limbed) {
+      arms = long_rng.uniform(kLongLimbThickMin, kLongLimbThickMax);
+      legs = long_rng.uniform(kLongLimbThickMin, kLongLimbThickMax);
+    }
     thicken_limbs(posed, tr, joints, arms, legs);
   }
   if (stylised) {

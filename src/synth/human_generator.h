@@ -4,7 +4,8 @@
 // game characters), a random pose within joint limits (everyday, wide, sitting, arms against the
 // torso, crossed legs, the T- to A-pose of rigged assets; for hands open, curled, fists and
 // pinches, optionally splayed wide), posed by linear blend skinning; optionally chibi
-// proportions (some blocky: a box head on a short neck), clothes and hair.
+// proportions (some blocky: a box head on a short neck; some long-limbed: the big head on slim
+// limbs of near-ordinary length), clothes and hair.
 // Bodies carry the SMPL 24-joint skeleton, hands (the left hand cut at the wrist or a little up
 // the forearm, mirrored to a right hand half of the time) the 25-joint OpenXR hand skeleton
 // less its palm, both read off the posed MakeHuman rig.
@@ -34,6 +35,11 @@ struct HumanGeneratorOptions {
   /// box head of low-poly game characters sitting on the shoulders: the head squared toward
   /// its bounding box by kBlockyHeadMin-1 (1: a box), the neck kBlockyNeckMin-Max times as long.
   double blocky_share = 0;
+  /// Fraction of the chibi bodies drawn long-limbed (drawn apart from the rest; 0 by default):
+  /// the big head on slim limbs of near-ordinary length, as many game characters are drawn:
+  /// arms and legs kLongLimbMin-1 times as long and kLongLimbThickMin-Max times as thick, in
+  /// place of the chibi's short thick limbs.
+  double long_limbed_share = 0;
   /// Fraction of clothed bodies (drawn apart from the rest, so the other bodies do not change;
   /// 0 by default): a MakeHuman suit (85 %), shoes (70 %) and a hat (25 %), each fitted to the
   /// posed body, the body surface each hides removed (synth/makehuman_clothes.h).
@@ -63,6 +69,11 @@ constexpr double kProximalToMiddlePhalanx = 1.7;
 /// factors of its length, neck joint to head joint).
 constexpr double kBlockyHeadMin = 0.5;
 constexpr double kBlockyNeckMin = 0.1, kBlockyNeckMax = 0.5;
+
+/// The ranges of a long-limbed chibi body's limbs (long_limbed_share): length factor (the upper
+/// bone's stretch, carried down the limb) and thickness factor about the bones.
+constexpr double kLongLimbMin = 0.7;
+constexpr double kLongLimbThickMin = 0.8, kLongLimbThickMax = 1.2;
 
 /// The range of a varied hand's finger factor (HumanGeneratorOptions::varied_share).
 constexpr double kVariedFingerMin = 0.9, kVariedFingerMax = 1.3;

@@ -23,6 +23,9 @@ std::vector<ShapeShare> shape_shares(ShapeSourceOptions& o) {
       {"tail_carriage_share",
        "quadrupeds: share whose tail hangs (a horse's) or curls up over the back (a Shiba's), half each",
        &o.quadrupeds.tail_carriage_share},
+      {"long_limbed_share",
+       "bodies: share of the chibi characters drawn long-limbed (the large head on slim limbs 0.7-1 times as long)",
+       &o.humans.long_limbed_share},
   };
 }
 

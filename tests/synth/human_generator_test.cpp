@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <numeric>
 
 #include <Eigen/Geometry>
 
@@ -315,6 +316,68 @@ TEST(HumanGenerator, BlockyChibiBodiesAreDrawnApartWithBoxHeadsOnShortNecks) {
     };
     EXPECT_GT(corner_reach(s1), corner_reach(s0) + 0.08) << seed;
   });
+}
+
+// Long-limbed chibi bodies come from their own random stream: with long_limbed_share 0.5 the
+// other chibi bodies are exactly the plain chibi generator's; a long-limbed one keeps the chibi
+// head but has arms and legs kLongLimbMin-1 times as long as the plain generator's body of its
+// seed (along the bones), so longer than the short chibi limbs, and thinner ones: the chibi's
+// limbs are 1.2-1.8 times as thick, these kLongLimbThickMin-Max (the two stand in the same
+// pose; thickness: the mean distance from the bone of the vertices about the middle of the
+// thigh or upper arm; 1/1.5 on average).
+TEST(HumanGenerator, LongLimbedChibiBodiesAreDrawnApartWithLimbsOfNearOrdinaryLength) {
+  REQUIRE_MAKEHUMAN();
+  HumanGeneratorOptions plain, chibi, long_limbed;
+  plain.stylised_share = chibi.stylised_share = long_limbed.stylised_share = 0;
+  chibi.chibi_share = long_limbed.chibi_share = 1;
+  long_limbed.long_limbed_share = 0.5;
+  const HumanGenerator p(model(), plain), a(model(), chibi), b(model(), long_limbed);
+  const auto chibi_body = [&](std::uint64_t i) { return a.body(ShapeSource::shape_seed(1, i)); };
+  const auto long_body = [&](std::uint64_t i) { return b.body(ShapeSource::shape_seed(1, i)); };
+  std::vector<double> thinner;  // thickness over the chibi's, each limb
+  test::expect_drawn_apart(8, chibi_body, long_body, [&](const GeneratedShape& s0, const GeneratedShape& s1, std::uint64_t i) {
+    const GeneratedShape ordinary = p.body(ShapeSource::shape_seed(1, i));
+    for (const auto& [top, mid, end] : std::vector<std::array<int, 3>>{{1, 4, 7}, {2, 5, 8}, {16, 18, 20}, {17, 19, 21}}) {
+      const auto length = [&, top = top, mid = mid, end = end](const GeneratedShape& s) {
+        const auto& j = s.skeleton.joints;
+        return (j[mid].pos - j[top].pos).norm() + (j[end].pos - j[mid].pos).norm();
+      };
+      const double r = length(s1) / length(ordinary);
+      EXPECT_GT(r, kLongLimbMin - 0.02) << i << " " << top;
+      EXPECT_LT(r, 1.02) << i << " " << top;
+      EXPECT_GT(length(s1), 0.99 * length(s0)) << i << " " << top;
+      // thickness: the vertices whose nearest bone is this one, about its middle
+      const auto thickness = [&, top = top, mid = mid](const GeneratedShape& s) {
+        const auto& j = s.skeleton.joints;
+        const auto along = [](const Vec3& v, const Vec3& a0, const Vec3& a1) {
+          return std::clamp((v - a0).dot(a1 - a0) / (a1 - a0).squaredNorm(), 0.0, 1.0);
+        };
+        double sum = 0;
+        int n = 0;
+        for (const Vec3& v : s.mesh.vertices) {
+          double best = 1e300;
+          std::size_t nearest = 0;
+          for (std::size_t k = 0; k < j.size(); ++k) {
+            if (j[k].parent < 0) continue;
+            const Vec3 a0 = j[j[k].parent].pos, a1 = j[k].pos;
+            const double d = (v - (a0 + along(v, a0, a1) * (a1 - a0))).norm();
+            if (d < best) best = d, nearest = k;
+          }
+          const double t = along(v, j[top].pos, j[mid].pos);
+          if (nearest == std::size_t(mid) && t > 0.3 && t < 0.7) sum += best, ++n;
+        }
+        return n > 0 ? sum / n : 0.0;
+      };
+      ASSERT_EQ(s1.skeleton.joints[mid].parent, top);
+      const double ratio = thickness(s1) / thickness(s0);
+      thinner.push_back(ratio);
+      EXPECT_LT(ratio, 1.02) << i << " " << top;
+      EXPECT_GT(ratio, 0.4) << i << " " << top;
+    }
+  });
+  // on average about 1 / 1.5
+  ASSERT_FALSE(thinner.empty());
+  EXPECT_LT(std::accumulate(thinner.begin(), thinner.end(), 0.0) / double(thinner.size()), 0.85);
 }
 
 // Hair comes from its own random stream: with hair_share 0.5 the other bodies are exactly the

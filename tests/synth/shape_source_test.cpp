@@ -13,7 +13,7 @@ namespace {
 TEST(ShapeShares, EachNamesOneFieldOfTheOptions) {
   ShapeSourceOptions o;
   const std::vector<ShapeShare> shares = shape_shares(o);
-  ASSERT_EQ(shares.size(), 10u);
+  ASSERT_EQ(shares.size(), 11u);
   std::set<std::string> names;
   std::set<const double*> fields;
   for (std::size_t k = 0; k < shares.size(); ++k) {
@@ -35,6 +35,7 @@ TEST(ShapeShares, EachNamesOneFieldOfTheOptions) {
   EXPECT_DOUBLE_EQ(o.quadrupeds.stocky_share, 0.08);
   EXPECT_DOUBLE_EQ(o.varied_share, 0.09);
   EXPECT_DOUBLE_EQ(o.quadrupeds.tail_carriage_share, 0.10);
+  EXPECT_DOUBLE_EQ(o.humans.long_limbed_share, 0.11);
 }
 
 // The source hands its quadrupeds the options' pose strength and varied share: a rest-pose,
