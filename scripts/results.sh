@@ -89,8 +89,10 @@ SUITES
       "$supple" generate --category body --count "$n" --seed 2024 -o "$work/$share" --$share-share 1 -q
       summary_row "$share bodies (--$share-share 1)" "$(eval_json body "$work/$share")"
     done
-    "$supple" generate --category body --count "$n" --seed 2024 -o "$work/blocky" --chibi-share 1 --blocky-share 1 -q
-    summary_row "blocky chibi bodies (--chibi-share 1 --blocky-share 1)" "$(eval_json body "$work/blocky")"
+    for kind in blocky long-limbed; do  # the same 40 chibi bodies with box heads / slim limbs
+      "$supple" generate --category body --count "$n" --seed 2024 -o "$work/$kind" --chibi-share 1 --$kind-share 1 -q
+      summary_row "$kind chibi bodies (--chibi-share 1 --$kind-share 1)" "$(eval_json body "$work/$kind")"
+    done
     for m in splat ball-pivoting; do
       "$supple" generate --category body --count "$n" --seed 2024 -o "$work/scan_$m" --augment partial_scan --points 20000 -q
       summary_row "partial scan, 20K points, $m" "$(eval_json body "$work/scan_$m" --points "$m")"
