@@ -10,6 +10,7 @@
 
 #include "../test_geometry.h"
 #include "drawn_apart.h"
+#include "geometry/triangle_distance.h"
 #include "skeleton/metacarpal_row.h"
 #include "synth/shape_source.h"
 
@@ -21,6 +22,16 @@ const std::filesystem::path kMakeHuman = std::filesystem::path(SUPPLE_SOURCE_DIR
 const MakeHumanModel& model() {
   static const MakeHumanModel m = MakeHumanModel::load(kMakeHuman);
   return m;
+}
+
+/// The SMPL body's limbs as (top, middle, end) joints: the legs (hip, knee, ankle) and the arms
+/// (shoulder, elbow, wrist), left then right.
+constexpr std::array<std::array<int, 3>, 4> kLimbs = {{{1, 4, 7}, {2, 5, 8}, {16, 18, 20}, {17, 19, 21}}};
+
+/// A limb's length along its two bones.
+double limb_length(const GeneratedShape& s, const std::array<int, 3>& limb) {
+  const auto& j = s.skeleton.joints;
+  return (j[limb[1]].pos - j[limb[0]].pos).norm() + (j[limb[2]].pos - j[limb[1]].pos).norm();
 }
 
 #define REQUIRE_MAKEHUMAN() \
@@ -264,14 +275,10 @@ TEST(HumanGenerator, ChibiBodiesAreDrawnApartWithBigHeadsAndShortLimbs) {
   test::expect_drawn_apart(10, plain_body, chibi_body, [](const GeneratedShape& s0, const GeneratedShape& s1, std::uint64_t seed) {
     ASSERT_EQ(s0.mesh.num_vertices(), s1.mesh.num_vertices());
     // limb lengths along the bones (the poses differ: chibi bodies stand in the bind pose)
-    for (const auto& [top, mid, end] : std::vector<std::array<int, 3>>{{1, 4, 7}, {2, 5, 8}, {16, 18, 20}, {17, 19, 21}}) {
-      const auto length = [&, top = top, mid = mid, end = end](const GeneratedShape& s) {
-        const auto& j = s.skeleton.joints;
-        return (j[mid].pos - j[top].pos).norm() + (j[end].pos - j[mid].pos).norm();
-      };
-      const double r = length(s1) / length(s0);
-      EXPECT_GT(r, 0.4 - 0.02) << seed << " " << top;
-      EXPECT_LT(r, 0.9) << seed << " " << top;
+    for (const auto& limb : kLimbs) {
+      const double r = limb_length(s1, limb) / limb_length(s0, limb);
+      EXPECT_GT(r, 0.4 - 0.02) << seed << " " << limb[0];
+      EXPECT_LT(r, 0.9) << seed << " " << limb[0];
     }
     const auto head_top = [](const GeneratedShape& s) {
       const Vec3 head = s.skeleton.joints[15].pos, up = (head - s.skeleton.joints[12].pos).normalized();
@@ -337,21 +344,16 @@ TEST(HumanGenerator, LongLimbedChibiBodiesAreDrawnApartWithLimbsOfNearOrdinaryLe
   std::vector<double> thinner;  // thickness over the chibi's, each limb
   test::expect_drawn_apart(8, chibi_body, long_body, [&](const GeneratedShape& s0, const GeneratedShape& s1, std::uint64_t i) {
     const GeneratedShape ordinary = p.body(ShapeSource::shape_seed(1, i));
-    for (const auto& [top, mid, end] : std::vector<std::array<int, 3>>{{1, 4, 7}, {2, 5, 8}, {16, 18, 20}, {17, 19, 21}}) {
-      const auto length = [&, top = top, mid = mid, end = end](const GeneratedShape& s) {
-        const auto& j = s.skeleton.joints;
-        return (j[mid].pos - j[top].pos).norm() + (j[end].pos - j[mid].pos).norm();
-      };
-      const double r = length(s1) / length(ordinary);
+    for (const auto& limb : kLimbs) {
+      const int top = limb[0], mid = limb[1];
+      const double r = limb_length(s1, limb) / limb_length(ordinary, limb);
       EXPECT_GT(r, kLongLimbMin - 0.02) << i << " " << top;
       EXPECT_LT(r, 1.02) << i << " " << top;
-      EXPECT_GT(length(s1), 0.99 * length(s0)) << i << " " << top;
+      EXPECT_GT(limb_length(s1, limb), 0.99 * limb_length(s0, limb)) << i << " " << top;
       // thickness: the vertices whose nearest bone is this one, about its middle
-      const auto thickness = [&, top = top, mid = mid](const GeneratedShape& s) {
+      const auto thickness = [top, mid](const GeneratedShape& s) {
         const auto& j = s.skeleton.joints;
-        const auto along = [](const Vec3& v, const Vec3& a0, const Vec3& a1) {
-          return std::clamp((v - a0).dot(a1 - a0) / (a1 - a0).squaredNorm(), 0.0, 1.0);
-        };
+        const Vec3 a0 = j[top].pos, bone = j[mid].pos - a0;
         double sum = 0;
         int n = 0;
         for (const Vec3& v : s.mesh.vertices) {
@@ -359,11 +361,10 @@ TEST(HumanGenerator, LongLimbedChibiBodiesAreDrawnApartWithLimbsOfNearOrdinaryLe
           std::size_t nearest = 0;
           for (std::size_t k = 0; k < j.size(); ++k) {
             if (j[k].parent < 0) continue;
-            const Vec3 a0 = j[j[k].parent].pos, a1 = j[k].pos;
-            const double d = (v - (a0 + along(v, a0, a1) * (a1 - a0))).norm();
+            const double d = (v - closest_point_on_segment(v, j[j[k].parent].pos, j[k].pos)).norm();
             if (d < best) best = d, nearest = k;
           }
-          const double t = along(v, j[top].pos, j[mid].pos);
+          const double t = (v - a0).dot(bone) / bone.squaredNorm();
           if (nearest == std::size_t(mid) && t > 0.3 && t < 0.7) sum += best, ++n;
         }
         return n > 0 ? sum / n : 0.0;
