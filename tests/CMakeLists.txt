@@ -7,6 +7,7 @@ add_executable(supple_tests
   category/bone_lengths_test.cpp
   geometry/canonical_frame_test.cpp
   geometry/mirror_geometry_test.cpp
+  geometry/mirror_plane_test.cpp
   heatmap/joint_heatmap_test.cpp
   geometry/point_grid_test.cpp
   geometry/surface_sampling_test.cpp
@@ -35,6 +36,7 @@ add_executable(supple_tests
   skeleton/collapsed_tips_test.cpp
   skeleton/limb_centring_test.cpp
   skeleton/metacarpal_row_test.cpp
+  skeleton/mirror_symmetry_test.cpp
   skeleton/extract_pipeline_test.cpp
   train/learning_rate_schedule_test.cpp
   train/training_sample_test.cpp

@@ -25,6 +25,7 @@ struct MethodArgs {
   bool stretch_tips = true;  ///< lay collapsed chain ends along the surface (ExtractOptions::stretch_tips)
   bool centre_limbs = true;  ///< centre limb joints in their cross-sections (ExtractOptions::centre_limbs)
   bool metacarpal_row = true;  ///< a hand's metacarpal bases from its knuckles (ExtractOptions::metacarpal_row)
+  bool mirror_symmetry = true;  ///< a symmetric skeleton for a symmetric mesh (ExtractOptions::mirror_symmetry)
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
@@ -41,6 +42,8 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
                 "meshes: move limb joints (knees, wrists, fingers, legs, tails) to the centres of their cross-sections (default on)");
   cmd->add_flag("--metacarpal-row,!--no-metacarpal-row", a.metacarpal_row,
                 "hands: lay the four metacarpal bases as the row the wrist and knuckles give (default on)");
+  cmd->add_flag("--mirror-symmetry,!--no-mirror-symmetry", a.mirror_symmetry,
+                "meshes of bodies: a mirror-symmetric skeleton when the surface is its own mirror image, as in a bind pose (default on)");
 }
 
 /// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).
@@ -73,6 +76,7 @@ inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a,
   o.stretch_tips = a.stretch_tips;
   o.centre_limbs = a.centre_limbs;
   o.metacarpal_row = a.metacarpal_row;
+  o.mirror_symmetry = a.mirror_symmetry;
   o.profile = e.profile;
   o.mirror_bone_weight = e.mirror_bone_weight;
   return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), e.estimate, o)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "geometry/mirror_plane.h"
 #include "geometry/point_surface.h"
 #include "profile/image_pooling.h"
 #include "profile/point_splat.h"
@@ -15,6 +16,7 @@
 #include "skeleton/limb_centring.h"
 #include "skeleton/metacarpal_row.h"
 #include "skeleton/mirror_pass.h"
+#include "skeleton/mirror_symmetry.h"
 
 namespace supple {
 
@@ -135,6 +137,8 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
   if (options.centre_limbs && src.mesh) centre_joints_in_limbs(r.canonical, *src.mesh);
   const std::vector<Vec3>& surface = src.mesh ? src.mesh->vertices : *src.points;
   if (options.stretch_tips && stretches_collapsed_tips(r.canonical.category)) stretch_collapsed_tips(r.canonical, surface);
+  if (options.mirror_symmetry && src.mesh && r.canonical.category == "body")
+    if (const std::optional<MirrorPlane> plane = symmetry_plane(*src.mesh)) symmetrize_skeleton(r.canonical, *plane);
   name_sides_anatomically(r.canonical, surface);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);

@@ -78,6 +78,15 @@ struct ExtractOptions {
   /// with: plain 3.395 / 3.005, varied (--varied-share 1) 3.607 / 3.267; IoU 53.1 / 57.1 % and
   /// 51.6 / 55.3 %.
   bool metacarpal_row = true;
+  /// Meshes of bodies: when the surface is its own mirror image (geometry/mirror_plane.h; a
+  /// character in its bind pose), make the skeleton symmetric about that plane
+  /// (skeleton/mirror_symmetry.h). On 120 validation-seed bodies generated mirror-symmetric
+  /// (`supple generate --count 120 --seed 5652812 --symmetric-share 1`, with hair 0.3 and
+  /// clothes 0.3 / chibi, 30 % of them blocky, 30 % long-limbed, hair 0.3; `supple eval`), CDJ
+  /// without / with 1.397 / 1.307 and 2.071 / 2.021, IoU 64.5 / 65.6 % and 38.9 / 40.3 %; the
+  /// posed validation bodies (none symmetric) unchanged. Animals are left out: no generated
+  /// set is symmetric to choose it on.
+  bool mirror_symmetry = true;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are
   /// splatted into standard images only).
   ProfileVariant profile = ProfileVariant::standard;

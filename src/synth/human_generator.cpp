@@ -70,6 +70,11 @@ HumanGenerator::HumanGenerator(const MakeHumanModel& model, HumanGeneratorOption
                           "lowerarm01.R", "wrist.L", "wrist.R", "finger3-1.L", "finger3-1.R"};
   for (const char* n : smpl) smpl_bones_.push_back(b(n));
   head_bone_ = b("head");
+  for (std::size_t k = 0; k < model_.bones().size(); ++k) {
+    const std::string& name = model_.bones()[k].name;
+    if (name.size() > 2 && name.compare(name.size() - 2, 2, ".R") == 0)
+      right_of_left_.push_back({b(name.substr(0, name.size() - 2) + ".L"), int(k)});
+  }
   hand_bones_.push_back(b("wrist.L"));
   for (int k = 1; k <= 4; ++k) hand_bones_.push_back(b("metacarpal" + std::to_string(k) + ".L"));
   for (int f = 1; f <= 5; ++f)
@@ -215,6 +220,14 @@ HeadFrame HumanGenerator::head_frame(const std::vector<Vec3>& posed, const std::
   return f;
 }
 
+void HumanGenerator::mirror_right_side(std::vector<Mat3>& rot, std::vector<double>& stretch) const {
+  const Mat3 flip = Vec3(-1, 1, 1).asDiagonal();  // the base mesh's midplane is x = 0
+  for (const auto& [left, right] : right_of_left_) {
+    rot[right] = flip * rot[left] * flip;
+    stretch[right] = stretch[left];
+  }
+}
+
 GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   Random rng(seed);
   // chibi proportions come from a stream of their own: every other body stays as it was
@@ -225,11 +238,13 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
   Random long_rng(seed ^ 0x6c6f6e67ull);
   const bool long_limbed =
       chibi && options_.long_limbed_share > 0 && long_rng.uniform() < options_.long_limbed_share;
+  Random symmetric_rng(seed ^ 0x73796d6dull);
+  const bool symmetric = options_.symmetric_share > 0 && symmetric_rng.uniform() < options_.symmetric_share;
   const std::vector<Vec3> rest = model_.shape(sample_macro(rng));
   const std::vector<Vec3> joints = model_.joint_positions(rest);
   std::vector<Mat3> rot(model_.bones().size(), Mat3::Identity());
   const double drawn_mode = rng.uniform();
-  const double mode = chibi ? 0.75 : drawn_mode;  // chibi: the bind pose of rigged assets
+  const double mode = chibi || symmetric ? 0.75 : drawn_mode;  // the bind pose of rigged assets
   const double k = options_.pose_strength;
   for (const JointLimit& l : body_limits_) {
     double lo[3] = {l.x[0], l.y[0], l.z[0]}, hi[3] = {l.x[1], l.y[1], l.z[1]};
@@ -255,10 +270,13 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
     }
     double e[3];
     for (int a = 0; a < 3; ++a) e[a] = k * rng.uniform(lo[a], hi[a]);
+    const bool midline = name.size() < 2 || (name.compare(name.size() - 2, 2, ".L") != 0 && name.compare(name.size() - 2, 2, ".R") != 0);
+    if (symmetric && midline) e[1] = e[2] = 0;  // a twist or a lean about the midplane's normal breaks the mirror
     rot[l.bone] = euler(e[0], e[1], e[2]);
   }
   std::vector<double> stretch =
       bone_stretch(rng, {"upperleg", "lowerleg", "foot", "upperarm", "lowerarm", "neck", "spine", "clavicle"});
+  if (symmetric) mirror_right_side(rot, stretch);
   // stylised game characters: the head grows about the level of its lowest point (so it stays
   // on the shoulders); legs and arms shorten (the upper bone's stretch carries down the limb)
   const bool stylised = rng.uniform() < options_.stylised_share || chibi;

@@ -40,6 +40,11 @@ struct HumanGeneratorOptions {
   /// arms and legs kLongLimbMin-1 times as long and kLongLimbThickMin-Max times as thick, in
   /// place of the chibi's short thick limbs.
   double long_limbed_share = 0;
+  /// Fraction of bodies drawn mirror-symmetric in the bind pose of rigged assets, as game
+  /// characters and scanned templates are delivered (drawn apart from the rest; 0 by default):
+  /// the left side's joint angles and bone lengths drawn, the right side's their mirror image
+  /// through the body's midplane (x = 0 of the base mesh).
+  double symmetric_share = 0;
   /// Fraction of clothed bodies (drawn apart from the rest, so the other bodies do not change;
   /// 0 by default): a MakeHuman suit (85 %), shoes (70 %) and a hat (25 %), each fitted to the
   /// posed body, the body surface each hides removed (synth/makehuman_clothes.h).
@@ -98,6 +103,9 @@ class HumanGenerator {
     double x[2], y[2], z[2];  // degrees about the rest-frame axes
   };
   std::vector<double> bone_stretch(Random& rng, const std::vector<std::string>& prefixes) const;
+  /// Sets each right-side bone's rotation (rest-frame, as bone_transforms takes it) and stretch
+  /// to the mirror image of its left partner's (symmetric_share).
+  void mirror_right_side(std::vector<Mat3>& rot, std::vector<double>& stretch) const;
   /// Moves the index to little fingers' knuckles (rest joint positions, MakeHuman units) back
   /// along their proximal bones to kProximalToMiddlePhalanx.
   void anatomical_knuckles(std::vector<Vec3>& joints) const;
@@ -109,6 +117,7 @@ class HumanGenerator {
   std::vector<JointLimit> body_limits_;
   std::vector<int> smpl_bones_;   // bone whose head is each SMPL joint (-1: special)
   int head_bone_ = -1;            // the head's bone (its head: the neck's top; its tail: the crown)
+  std::vector<std::pair<int, int>> right_of_left_;  // (left bone, its right partner) for every ".R" bone
   std::vector<int> hand_bones_;   // bones of the left hand: wrist, metacarpals 1-4, fingers 1-5 x segments 1-3
   /// The left hand's bone of finger f (1 thumb .. 5 little), segment k (1 proximal .. 3 distal).
   int finger_bone(int f, int k) const { return hand_bones_[5 + 3 * (f - 1) + (k - 1)]; }

@@ -26,6 +26,8 @@ std::vector<ShapeShare> shape_shares(ShapeSourceOptions& o) {
       {"long_limbed_share",
        "bodies: share of the chibi characters drawn long-limbed (the large head on slim limbs 0.7-1 times as long)",
        &o.humans.long_limbed_share},
+      {"symmetric_share", "bodies: share drawn mirror-symmetric in the bind pose (the left side's angles and lengths mirrored)",
+       &o.humans.symmetric_share},
   };
 }
 

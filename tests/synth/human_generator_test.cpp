@@ -10,6 +10,7 @@
 
 #include "../test_geometry.h"
 #include "drawn_apart.h"
+#include "geometry/mirror_plane.h"
 #include "geometry/triangle_distance.h"
 #include "skeleton/metacarpal_row.h"
 #include "synth/shape_source.h"
@@ -486,6 +487,33 @@ TEST(HumanGenerator, SomeHandsKeepPartOfTheForearm) {
   }
   EXPECT_GT(with_forearm, n / 4);
   EXPECT_LT(with_forearm, n * 9 / 10);
+}
+
+// Symmetric bodies come from their own random stream: with symmetric_share 0.5 the other bodies
+// are exactly the plain generator's; a symmetric body is its own mirror image through x = 0
+// (its surface, found by fit_mirror_plane, and its skeleton, joint by joint), while the plain
+// posed bodies are far from theirs.
+TEST(HumanGenerator, SymmetricBodiesAreDrawnApartAsTheirOwnMirrorImage) {
+  REQUIRE_MAKEHUMAN();
+  HumanGeneratorOptions symmetric;
+  symmetric.symmetric_share = 0.5;
+  const HumanGenerator a(model()), b(model(), symmetric);
+  const auto plain = [&](std::uint64_t seed) { return a.body(seed); };
+  const auto drawn = [&](std::uint64_t seed) { return b.body(seed); };
+  const CategoryLayout layout = category_layout(Category::body);
+  const std::vector<int> mirror = mirror_joints(layout);
+  test::expect_drawn_apart(12, plain, drawn, [&](const GeneratedShape& s0, const GeneratedShape& s1, std::uint64_t seed) {
+    const MirrorFit fit = fit_mirror_plane(s1.mesh);
+    EXPECT_LE(fit.outlier_share, 0.01) << seed;
+    EXPECT_GT(std::abs(fit.plane.normal.x()), std::cos(M_PI / 180)) << seed;
+    EXPECT_LT(std::abs(fit.plane.origin.x()), 1e-3) << seed;
+    EXPECT_GT(fit_mirror_plane(s0.mesh).outlier_share, 0.05) << seed;
+    const auto& j = s1.skeleton.joints;
+    for (int k = 0; k < layout.num_joints(); ++k) {
+      const Vec3 image(-j[k].pos.x(), j[k].pos.y(), j[k].pos.z());
+      EXPECT_NEAR((image - j[mirror[k]].pos).norm(), 0, 1e-9) << seed << " " << j[k].name;
+    }
+  });
 }
 
 }  // namespace

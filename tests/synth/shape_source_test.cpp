@@ -36,6 +36,7 @@ TEST(ShapeShares, EachNamesOneFieldOfTheOptions) {
   EXPECT_DOUBLE_EQ(o.varied_share, 0.09);
   EXPECT_DOUBLE_EQ(o.quadrupeds.tail_carriage_share, 0.10);
   EXPECT_DOUBLE_EQ(o.humans.long_limbed_share, 0.11);
+  EXPECT_DOUBLE_EQ(o.humans.symmetric_share, 0.12);
 }
 
 // The source hands its quadrupeds the options' pose strength and varied share: a rest-pose,
