@@ -85,11 +85,11 @@ subdivided subdivide=1
 components extra_components=5
 rigid rigid
 SUITES
-    for share in chibi clothed hair; do  # the same 40 bodies' seeds as game characters / in clothes / with hair
+    for share in chibi clothed hair symmetric; do  # the same 40 bodies' seeds as game characters / in clothes / with hair / mirror-symmetric in the bind pose
       "$supple" generate --category body --count "$n" --seed 2024 -o "$work/$share" --$share-share 1 -q
       summary_row "$share bodies (--$share-share 1)" "$(eval_json body "$work/$share")"
     done
-    for kind in blocky long-limbed; do  # the same 40 chibi bodies with box heads / slim limbs
+    for kind in blocky long-limbed symmetric; do  # the same 40 chibi bodies with box heads / slim limbs / mirror-symmetric
       "$supple" generate --category body --count "$n" --seed 2024 -o "$work/$kind" --chibi-share 1 --$kind-share 1 -q
       summary_row "$kind chibi bodies (--chibi-share 1 --$kind-share 1)" "$(eval_json body "$work/$kind")"
     done

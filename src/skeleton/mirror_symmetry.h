@@ -3,12 +3,13 @@
 // networks see the two sides of a symmetric character in different places of the spherical
 // images, so one arm may come out well and its partner folded or short; the shape itself says
 // they are one another's mirror image. Any frame (the plane's and the skeleton's).
-//   midline joints (no left/right partner): moved onto the plane;
+//   midline joints (names without left or right): moved onto the plane;
 //   each limb pair (a left/right pair of joints whose parent is on the midline, with the chains
 //   below them, partners by mirrored_name): when every joint of one chain lies within `agree`
 //   of its partner's mirror image, both become the mean of the two (each the other's mirror
 //   image; confidence the mean); otherwise the chain of the lower summed confidence becomes
-//   the mirror image of the other (its confidences copied).
+//   the mirror image of the other (its confidences copied). A sided joint without its partner
+//   stays where it is.
 #include "core/skeleton.h"
 #include "geometry/mirror_plane.h"
 

@@ -79,6 +79,18 @@ TEST(MirrorSymmetry, AFoldedLessConfidentChainBecomesItsPartnersMirrorImage) {
   EXPECT_NEAR((pos(s, "right_knee") - Vec3(-0.12, 0.5, 0.03)).norm(), 0, 1e-12);
 }
 
+// A sided joint whose partner is missing is no midline joint: it stays.
+TEST(MirrorSymmetry, ALoneSidedJointStays) {
+  Skeleton s;
+  s.category = "body";
+  s.joints = {{"pelvis", -1, Vec3(0.1, 1, 0), true, 1}, {"left_hip", 0, Vec3(0.2, 0.9, 0), true, 1},
+              {"left_knee", 1, Vec3(0.25, 0.5, 0), true, 1}};
+  EXPECT_EQ(symmetrize_skeleton(s, kMidplane), 0);
+  EXPECT_NEAR((s.joints[0].pos - Vec3(0, 1, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((s.joints[1].pos - Vec3(0.2, 0.9, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((s.joints[2].pos - Vec3(0.25, 0.5, 0)).norm(), 0, 1e-12);
+}
+
 // The plane may lie anywhere: a skeleton and its plane moved together give the moved result.
 TEST(MirrorSymmetry, FollowsTheSkeletonAndPlaneMovedTogether) {
   Skeleton a = bind_pose_body();

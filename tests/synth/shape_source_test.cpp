@@ -13,7 +13,7 @@ namespace {
 TEST(ShapeShares, EachNamesOneFieldOfTheOptions) {
   ShapeSourceOptions o;
   const std::vector<ShapeShare> shares = shape_shares(o);
-  ASSERT_EQ(shares.size(), 11u);
+  ASSERT_EQ(shares.size(), 12u);
   std::set<std::string> names;
   std::set<const double*> fields;
   for (std::size_t k = 0; k < shares.size(); ++k) {
