@@ -41,9 +41,10 @@ struct MirrorPlaneOptions {
   /// own distances to the target.
   double outlier_factor = 2.0;
   /// The surface counts as symmetric when at most this share of the mirrored probes are
-  /// outliers. Meshes generated mirror-symmetric (`supple generate --symmetric-share 1`) have
-  /// none but for hair worn to one side; posed bodies 8-60 %; a ball whose ear is raised by its
-  /// radius about 5 % (tests/geometry/mirror_plane_test.cpp).
+  /// outliers. Tests: bodies generated mirror-symmetric (`--symmetric-share`) have at most 1 %,
+  /// the plain generator's posed bodies over 5 %, a ball whose ear (6.7 % of its area) is
+  /// raised by its radius over 4 % (tests/synth/human_generator_test.cpp,
+  /// tests/geometry/mirror_plane_test.cpp).
   double max_outlier_share = 0.03;
   std::uint64_t seed = 0x6d6972726f72;
 };

@@ -13,7 +13,7 @@ namespace supple {
 namespace {
 
 /// A ball with a knob on top and two ears at (+-0.5, 0, 1.1): its only mirror plane is x = 0.
-/// `ear_lift` raises the +x ear, breaking the symmetry (the ears are 7 % of the area).
+/// `ear_lift` raises the +x ear, breaking the symmetry (each ear 6.7 % of the area).
 Mesh eared_ball(double ear_lift) {
   Mesh m = make_icosphere(3);
   append_mesh(m, make_icosphere(2, Vec3(0, 1.2, 0), 0.4));
