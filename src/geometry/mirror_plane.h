@@ -34,9 +34,6 @@ struct MirrorPlaneOptions {
   std::size_t target_samples = 20000;  ///< area-uniform samples the mirrored probes are matched to
   std::size_t probe_samples = 2000;    ///< samples mirrored, drawn apart from the target
   int iterations = 10;                 ///< refinement steps at most (fewer once the matches settle)
-  /// The surface counts as symmetric when ratio (MirrorFit) is at most this. On meshes generated
-  /// mirror-symmetric (`supple generate --symmetric-share 1`) the ratio lies near 1 (sampling
-  /// noise), on posed bodies far above (test: mirror_plane_test.cpp).
   /// A mirrored probe is an outlier farther than this times the 95th percentile of the probes'
   /// own distances to the target.
   double outlier_factor = 2.0;
