@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "category/category_layout.h"
+#include "skeleton/limb_pairs.h"
 
 namespace supple {
 
@@ -148,19 +149,13 @@ int name_sides_anatomically(Skeleton& s, const std::vector<Vec3>& surface) {
   if (!left) return 0;
   const int n = int(s.joints.size());
   const std::vector<std::vector<int>> children = s.children();
-  const auto partner = [&](int j) {
-    const int m = s.find_joint(mirrored_name(s.joints[j].name));
-    return m == j ? -1 : m;
-  };
+  const LimbPairs limbs = find_limb_pairs(s);
+  const auto partner = [&](int j) { return limbs.partner[j]; };
   // joints compared per limb: a body's first two (its arms may cross the midline further down),
   // an animal's whole chains
   const int depth = s.category == "quadruped" ? n : 2;
   int swapped = 0;
-  for (int a = 0; a < n; ++a) {
-    const Joint& ja = s.joints[a];
-    const int b = partner(a);
-    if (b < 0 || ja.name.find("left") == std::string::npos || ja.parent < 0 || ja.parent >= n) continue;
-    if (partner(ja.parent) >= 0 || s.joints[b].parent != ja.parent) continue;  // not a limb's first joint
+  for (const auto& [a, b] : limbs.roots) {
     Vec3 side = Vec3::Zero();
     for (int x = a, y = b, k = 0; x >= 0 && y >= 0 && k < depth; ++k) {
       side += s.joints[x].pos - s.joints[y].pos;

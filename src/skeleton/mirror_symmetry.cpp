@@ -4,26 +4,17 @@
 #include <utility>
 #include <vector>
 
-#include "category/category_layout.h"
+#include "skeleton/limb_pairs.h"
 
 namespace supple {
 
 int symmetrize_skeleton(Skeleton& s, const MirrorPlane& plane, const MirrorSymmetryOptions& options) {
   const int n = int(s.joints.size());
-  std::vector<int> partner(std::size_t(n), -1);
-  std::vector<char> midline(std::size_t(n), 0);
-  for (int j = 0; j < n; ++j) {
-    const std::string image = mirrored_name(s.joints[j].name);
-    midline[j] = image == s.joints[j].name;
-    if (!midline[j]) partner[j] = s.find_joint(image);
-  }
+  const LimbPairs limbs = find_limb_pairs(s);
+  const std::vector<int>& partner = limbs.partner;
   const std::vector<std::vector<int>> children = s.children();
   int replaced = 0;
-  for (int a = 0; a < n; ++a) {
-    const Joint& ja = s.joints[a];
-    const int b = partner[a];
-    if (b < 0 || ja.name.find("left") == std::string::npos || ja.parent < 0 || ja.parent >= n) continue;
-    if (!midline[ja.parent] || s.joints[b].parent != ja.parent) continue;  // not a limb's first joint
+  for (const auto& [a, b] : limbs.roots) {
     // the chains below a and b, joint by joint (partners by name)
     std::vector<std::pair<int, int>> pairs;
     for (std::vector<int> stack = {a}; !stack.empty();) {
@@ -54,7 +45,7 @@ int symmetrize_skeleton(Skeleton& s, const MirrorPlane& plane, const MirrorSymme
     if (!agree) ++replaced;
   }
   for (int j = 0; j < n; ++j)
-    if (midline[j]) s.joints[j].pos = plane.project(s.joints[j].pos);
+    if (limbs.midline[j]) s.joints[j].pos = plane.project(s.joints[j].pos);
   return replaced;
 }
 
