@@ -83,6 +83,14 @@ constexpr double kLongLimbThickMin = 0.8, kLongLimbThickMax = 1.2;
 /// The range of a varied hand's finger factor (HumanGeneratorOptions::varied_share).
 constexpr double kVariedFingerMin = 0.9, kVariedFingerMax = 1.3;
 
+/// Fingertip labels (thumb4 to pinky4) lie this many finger radii inside the skin: OpenXR's tip
+/// joint is the centre of the fingertip, one radius (its distance to the skin) from the end.
+/// MakeHuman's distal bones end on the skin, where a label's distance to the surface, the IoU
+/// threshold of DESIGN 10, is 0 to 0.3 % of the hand's bounding radius. The radius is the distal
+/// joint's distance to the skin; the label moves back along the distal bone from its tail by it,
+/// at most half the bone's length.
+constexpr double kFingertipInset = 1.0;
+
 /// Width of the row of the index to little fingers' metacarpal bases (the carpometacarpal joints,
 /// labels index0-pinky0) over the width of their knuckles' row: the carpal bones they sit on
 /// span about half the palm's width at the knuckles. MakeHuman's rig starts the index and middle

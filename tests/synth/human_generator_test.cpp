@@ -87,13 +87,8 @@ TEST(HumanGenerator, BodiesHaveSmplJointsInsideAndAreDeterministic) {
   EXPECT_NE(a.mesh.vertices, gen.body(4).mesh.vertices);
 }
 
-/// Metres: a hand's inner joints lie within a wrist's radius of its (open) surface, its
-/// fingertips (the layout's leaves) on it.
-double hand_joint_depth_bound(int joint) {
-  const std::vector<int>& parents = category_layout(Category::hand).parents;
-  const bool leaf = std::find(parents.begin(), parents.end(), joint) == parents.end();
-  return leaf ? 0.006 : 0.02;
-}
+/// Metres: a hand's joints lie within a wrist's radius of its (open) surface.
+constexpr double kHandJointDepth = 0.02;
 
 TEST(HumanGenerator, HandsHave25JointsNearTheSurface) {
   REQUIRE_MAKEHUMAN();
@@ -107,7 +102,28 @@ TEST(HumanGenerator, HandsHave25JointsNearTheSurface) {
       const Joint& jt = s.skeleton.joints[j];
       EXPECT_EQ(jt.name, layout.joint_names[j]);
       EXPECT_EQ(jt.parent, layout.parents[j]);
-      EXPECT_LT(test::distance_to_mesh(s.mesh, jt.pos), hand_joint_depth_bound(int(j))) << jt.name << " seed " << seed;
+      EXPECT_LT(test::distance_to_mesh(s.mesh, jt.pos), kHandJointDepth) << jt.name << " seed " << seed;
+    }
+  }
+}
+
+// Each fingertip label is the centre of its fingertip (kFingertipInset): on the distal bone's
+// axis, about one finger radius (the distal joint's distance to the skin) from the skin, where
+// MakeHuman's bone ends lie on it (under 0.3 mm).
+TEST(HumanGenerator, HandFingertipsLieOneFingerRadiusInsideTheSkin) {
+  REQUIRE_MAKEHUMAN();
+  const HumanGenerator gen(model());
+  const CategoryLayout layout = category_layout(Category::hand);
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const GeneratedShape s = gen.hand(seed);
+    for (const char* finger : {"thumb", "index", "middle", "ring", "pinky"}) {
+      const Vec3 tip = s.skeleton.joints[layout.joint(finger + std::string("4"))].pos;
+      const Vec3 distal = s.skeleton.joints[layout.joint(finger + std::string("3"))].pos;
+      const double radius = test::distance_to_mesh(s.mesh, distal), depth = test::distance_to_mesh(s.mesh, tip);
+      EXPECT_GT(depth, 0.5 * radius) << finger << " seed " << seed;
+      EXPECT_LT(depth, 1.2 * radius) << finger << " seed " << seed;
+      EXPECT_GT(depth, 0.002) << finger << " seed " << seed;  // metres
+      EXPECT_GT((tip - distal).norm(), 0.004) << finger << " seed " << seed;
     }
   }
 }
@@ -464,7 +480,7 @@ TEST(HumanGenerator, VariedHandsAreDrawnApartWithLongerOrShorterFingers) {
     longer += ratio > 1.05;
     ASSERT_EQ(b.skeleton.joints.size(), 25u);
     for (std::size_t j = 0; j < b.skeleton.joints.size(); ++j)  // as HandsHave25JointsNearTheSurface
-      EXPECT_LT(test::distance_to_mesh(b.mesh, b.skeleton.joints[j].pos), hand_joint_depth_bound(int(j))) << j << " seed " << seed;
+      EXPECT_LT(test::distance_to_mesh(b.mesh, b.skeleton.joints[j].pos), kHandJointDepth) << j << " seed " << seed;
   });
   EXPECT_GE(longer, 1);
 }
