@@ -13,8 +13,10 @@ source "$(dirname "$0")/check.sh"
 # (the networks alone name about half of them right, the skeleton's own up and forward
 # (skeleton/anatomical_sides.h) the rest: body 98.6 and quadruped 98.3 here; for the hand the
 # percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 18-20 %
-# above what the shipped models measured on these sets with the default extraction (body 2.26
-# with the 34000-step model (2.36 with the 26000-step one), hand 3.26 with the 25-joint one of 10000 steps and the metacarpal
+# above what the shipped models measured on these sets with the default extraction (body 2.27
+# with the 41500-step model (2.26 with the 34000-step one, 2.36 with the 26000-step one), hand
+# 3.21 with the 25-joint one of 18000 steps and fingertip labels at the fingertips' centres (the
+# hand of 14000 steps on the labels before: 3.57), 3.26 with the one of 10000 steps and the metacarpal
 # row (skeleton/metacarpal_row.h; 3.76 with the step-5000 one before the row; the 21-joint hand
 # of 24000 steps: 3.78 on that layout's labels), quadruped 1.59 with the
 # 38-joint model of 12000 steps; the 20000-step body model: 2.50; before the collars were parted
