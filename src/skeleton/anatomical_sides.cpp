@@ -150,7 +150,7 @@ int name_sides_anatomically(Skeleton& s, const std::vector<Vec3>& surface) {
   const int n = int(s.joints.size());
   const std::vector<std::vector<int>> children = s.children();
   const LimbPairs limbs = find_limb_pairs(s);
-  const auto partner = [&](int j) { return limbs.partner[j]; };
+  const std::vector<int>& partner = limbs.partner;
   // joints compared per limb: a body's first two (its arms may cross the midline further down),
   // an animal's whole chains
   const int depth = s.category == "quadruped" ? n : 2;
@@ -161,7 +161,7 @@ int name_sides_anatomically(Skeleton& s, const std::vector<Vec3>& surface) {
       side += s.joints[x].pos - s.joints[y].pos;
       int next_x = -1, next_y = -1;
       for (int c : children[x])
-        if (const int d = partner(c); d >= 0 && s.joints[d].parent == y) {
+        if (const int d = partner[c]; d >= 0 && s.joints[d].parent == y) {
           next_x = c, next_y = d;
           break;
         }
@@ -173,7 +173,7 @@ int name_sides_anatomically(Skeleton& s, const std::vector<Vec3>& surface) {
     while (!stack.empty()) {
       const int x = stack.back();
       stack.pop_back();
-      const int y = partner(x);
+      const int y = partner[x];
       if (y < 0) continue;
       std::swap(s.joints[x].pos, s.joints[y].pos);
       std::swap(s.joints[x].confidence, s.joints[y].confidence);

@@ -447,24 +447,22 @@ GeneratedShape HumanGenerator::hand(std::uint64_t seed) const {
   // layout order: the thumb from its metacarpal (finger1-1), each finger from the base of its
   // metacarpal bone, then the heads of its three phalanges and the tip
   const std::vector<Vec3> bases = metacarpal_bases(joints);
-  const auto label = [&](const Affine& t, const Vec3& rest_pos) {
+  const auto label = [&](const Vec3& posed_pos) {
     const int j = int(s.skeleton.joints.size());
-    s.skeleton.joints.push_back({layout.joint_names[j], layout.parents[j], t(rest_pos), true, 1});
+    s.skeleton.joints.push_back({layout.joint_names[j], layout.parents[j], posed_pos, true, 1});
   };
   for (int f = 1; f <= 5; ++f) {
-    if (f > 1) label(tr[metacarpal_bone(f)], bases[std::size_t(f - 2)]);
+    if (f > 1) label(tr[metacarpal_bone(f)](bases[std::size_t(f - 2)]));
     for (int q = 1; q <= 3; ++q) {
       const int b = finger_bone(f, q);
-      label(tr[b], joints[model_.bones()[b].head]);
+      label(tr[b](joints[model_.bones()[b].head]));
     }
     // the tip: back from the distal bone's end by the finger's radius (kFingertipInset)
     const int b = finger_bone(f, 3);
     const Vec3 head = tr[b](joints[model_.bones()[b].head]), tail = tr[b](joints[model_.bones()[b].tail]);
     const double length = (tail - head).norm();
     const double inset = std::min(kFingertipInset * distance_to_mesh_brute_force(head, s.mesh), 0.5 * length);
-    const Vec3 tip = length > 0 ? Vec3(tail - inset / length * (tail - head)) : tail;
-    const int j = int(s.skeleton.joints.size());
-    s.skeleton.joints.push_back({layout.joint_names[j], layout.parents[j], tip, true, 1});
+    label(length > 0 ? Vec3(tail - inset / length * (tail - head)) : tail);
   }
   SUPPLE_CHECK(int(s.skeleton.joints.size()) == layout.num_joints(), "hand: one label per layout joint");
   const bool mirror = rng.uniform() < 0.5;

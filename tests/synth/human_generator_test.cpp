@@ -87,8 +87,13 @@ TEST(HumanGenerator, BodiesHaveSmplJointsInsideAndAreDeterministic) {
   EXPECT_NE(a.mesh.vertices, gen.body(4).mesh.vertices);
 }
 
-/// Metres: a hand's joints lie within a wrist's radius of its (open) surface.
-constexpr double kHandJointDepth = 0.02;
+/// Metres: a hand's inner joints lie within a wrist's radius of its (open) surface, its
+/// fingertips (the layout's leaves) within a fingertip's.
+double hand_joint_depth_bound(int joint) {
+  const std::vector<int>& parents = category_layout(Category::hand).parents;
+  const bool leaf = std::find(parents.begin(), parents.end(), joint) == parents.end();
+  return leaf ? 0.006 : 0.02;
+}
 
 TEST(HumanGenerator, HandsHave25JointsNearTheSurface) {
   REQUIRE_MAKEHUMAN();
@@ -102,7 +107,7 @@ TEST(HumanGenerator, HandsHave25JointsNearTheSurface) {
       const Joint& jt = s.skeleton.joints[j];
       EXPECT_EQ(jt.name, layout.joint_names[j]);
       EXPECT_EQ(jt.parent, layout.parents[j]);
-      EXPECT_LT(test::distance_to_mesh(s.mesh, jt.pos), kHandJointDepth) << jt.name << " seed " << seed;
+      EXPECT_LT(test::distance_to_mesh(s.mesh, jt.pos), hand_joint_depth_bound(int(j))) << jt.name << " seed " << seed;
     }
   }
 }
@@ -480,7 +485,7 @@ TEST(HumanGenerator, VariedHandsAreDrawnApartWithLongerOrShorterFingers) {
     longer += ratio > 1.05;
     ASSERT_EQ(b.skeleton.joints.size(), 25u);
     for (std::size_t j = 0; j < b.skeleton.joints.size(); ++j)  // as HandsHave25JointsNearTheSurface
-      EXPECT_LT(test::distance_to_mesh(b.mesh, b.skeleton.joints[j].pos), kHandJointDepth) << j << " seed " << seed;
+      EXPECT_LT(test::distance_to_mesh(b.mesh, b.skeleton.joints[j].pos), hand_joint_depth_bound(int(j))) << j << " seed " << seed;
   });
   EXPECT_GE(longer, 1);
 }
