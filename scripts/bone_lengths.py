@@ -2,8 +2,10 @@
 """Bone-length priors of a category: per joint, the median and the standard deviation of the
 distance to its parent (a left joint pooled with its right image), in canonical units (the shape's bounding radius about its vertex mean
 is 1), over shapes that `supple generate` wrote (mesh .ply + skeleton .json pairs); and of the
-distance between the two joints of each mirror pair that shares its parent (collars, hips).
-Prints the two C++ tables of src/category/bone_lengths.cpp (bone_lengths, pair_separations).
+distance between the two joints of each mirror pair that shares its parent (collars, hips); and
+per joint the least cosine between its bone and its parent's bone (how far a chain bends there).
+Prints the three C++ tables of src/category/bone_lengths.cpp (bone_lengths, pair_separations,
+bend_limits).
 Usage: python3 scripts/bone_lengths.py DIR"""
 import json, math, os, statistics, struct, sys
 
@@ -26,7 +28,7 @@ def mirrored(name):
 
 
 def main(folder):
-    lengths, separations = {}, {}
+    lengths, separations, bends = {}, {}, {}
     names = None
     for f in sorted(x for x in os.listdir(folder) if x.endswith(".json")):
         joints = json.load(open(os.path.join(folder, f)))["joints"]
@@ -38,6 +40,14 @@ def main(folder):
             if j["parent"] >= 0:
                 d = math.dist(j["pos"], joints[j["parent"]]["pos"]) / radius
                 lengths.setdefault(k, []).append(d)
+        for k, j in enumerate(joints):
+            p = j["parent"]
+            if p >= 0 and joints[p]["parent"] >= 0:
+                a = [x - y for x, y in zip(joints[p]["pos"], joints[joints[p]["parent"]]["pos"])]
+                b = [x - y for x, y in zip(j["pos"], joints[p]["pos"])]
+                norms = math.hypot(*a) * math.hypot(*b)
+                if norms > 0:
+                    bends.setdefault(k, []).append(sum(x * y for x, y in zip(a, b)) / norms)
         for k, j in enumerate(joints):
             m = names.index(mirrored(j["name"])) if mirrored(j["name"]) in names else k
             if m != k and j["parent"] >= 0 and joints[m]["parent"] == j["parent"]:
@@ -56,6 +66,12 @@ def main(folder):
     print("\n".join(
         f"{{{statistics.median(separations[k]):.4f}, {statistics.pstdev(separations[k]):.4f}}},  // {name}" if k in separations
         else f"{{0, 0}},  // {name}" for k, name in enumerate(names)))
+    print("// bend_limits")
+    rows = []
+    for k, name in enumerate(names):
+        pooled = bends.get(k, []) + (bends.get(names.index(mirrored(name)), []) if mirrored(name) != name else [])
+        rows.append(f"{min(pooled):.4f},  // {name}" if pooled else f"-1,  // {name} (no parent bone)")
+    print("\n".join(rows))
 
 
 if __name__ == "__main__":

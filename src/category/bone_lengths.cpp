@@ -180,4 +180,106 @@ std::vector<BoneLength> pair_separations(Category category) {
   return {};
 }
 
+std::vector<double> bend_limits(Category category) {
+  switch (category) {
+    case Category::body:
+      return {
+      -1,  // pelvis (no parent bone)
+      -1,  // left_hip (no parent bone)
+      -1,  // right_hip (no parent bone)
+      -1,  // spine1 (no parent bone)
+      -0.2005,  // left_knee
+      -0.2005,  // right_knee
+      0.8765,  // spine2
+      -0.7199,  // left_ankle
+      -0.7199,  // right_ankle
+      0.8532,  // spine3
+      -0.5020,  // left_foot
+      -0.5020,  // right_foot
+      0.7738,  // neck
+      0.2400,  // left_collar
+      0.2400,  // right_collar
+      0.8572,  // head
+      -0.2283,  // left_shoulder
+      -0.2283,  // right_shoulder
+      -0.5960,  // left_elbow
+      -0.5960,  // right_elbow
+      -0.7168,  // left_wrist
+      -0.7168,  // right_wrist
+      0.3987,  // left_hand
+      0.3987,  // right_hand
+      };
+    case Category::quadruped:
+      return {
+      -1,  // pelvis (no parent bone)
+      -1,  // spine1 (no parent bone)
+      0.9932,  // spine2
+      0.9927,  // spine3
+      0.9920,  // spine4
+      0.9913,  // spine5
+      0.9929,  // spine6
+      0.2519,  // neck1
+      0.8464,  // neck2
+      0.6950,  // head
+      -0.5195,  // front_left_upper
+      -0.3719,  // front_left_lower
+      0.2396,  // front_left_ankle
+      0.2788,  // front_left_paw
+      -0.5195,  // front_right_upper
+      -0.3719,  // front_right_lower
+      0.2396,  // front_right_ankle
+      0.2788,  // front_right_paw
+      -1,  // hind_left_upper (no parent bone)
+      -0.1530,  // hind_left_lower
+      -0.8778,  // hind_left_ankle
+      -0.2885,  // hind_left_paw
+      -1,  // hind_right_upper (no parent bone)
+      -0.1530,  // hind_right_lower
+      -0.8778,  // hind_right_ankle
+      -0.2885,  // hind_right_paw
+      -1,  // tail1 (no parent bone)
+      0.1911,  // tail2
+      0.5812,  // tail3
+      0.5704,  // tail4
+      0.5691,  // tail5
+      0.5691,  // tail6
+      0.0457,  // left_ear1
+      0.8200,  // left_ear2
+      1.0000,  // left_ear3
+      0.0457,  // right_ear1
+      0.8200,  // right_ear2
+      1.0000,  // right_ear3
+      };
+    case Category::hand:
+      return {
+      -1,  // wrist (no parent bone)
+      -1,  // thumb1 (no parent bone)
+      -0.3575,  // thumb2
+      -0.0580,  // thumb3
+      -0.1485,  // thumb4
+      -1,  // index0 (no parent bone)
+      0.7411,  // index1
+      -0.5076,  // index2
+      -0.3702,  // index3
+      -0.1366,  // index4
+      -1,  // middle0 (no parent bone)
+      0.7183,  // middle1
+      -0.4938,  // middle2
+      -0.2928,  // middle3
+      -0.1799,  // middle4
+      -1,  // ring0 (no parent bone)
+      0.6705,  // ring1
+      -0.5347,  // ring2
+      -0.3067,  // ring3
+      -0.1766,  // ring4
+      -1,  // pinky0 (no parent bone)
+      0.6995,  // pinky1
+      -0.5703,  // pinky2
+      -0.3044,  // pinky3
+      -0.1879,  // pinky4
+      };
+  }
+  return {};
+}
+
 }  // namespace supple

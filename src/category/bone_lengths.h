@@ -24,6 +24,12 @@ std::vector<BoneLength> bone_lengths(Category category);
 /// ears; measured with bone_lengths by the same script on the same shapes); {0, 0} elsewhere.
 std::vector<BoneLength> pair_separations(Category category);
 
+/// Per joint in layout order, the least cosine between its bone and its parent's bone over 100
+/// training-seed shapes (measured by the same script; quadrupeds of the current training mix,
+/// `--varied-share 0.4 --tail-carriage-share 0.3` added): 1 for a chain that never bends there,
+/// -1 where any bend occurs or the parent is the root (no parent bone).
+std::vector<double> bend_limits(Category category);
+
 /// The least spread a z-score divides by (canonical units), so a prior of no spread stays finite.
 inline constexpr double kBoneSpreadFloor = 1e-3;
 

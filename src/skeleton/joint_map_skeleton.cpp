@@ -89,56 +89,84 @@ struct Separation {
 };
 constexpr Separation kMirrorApart{kMirrorSeparation, kMirrorSeparation};
 
+/// Penalty of the bend at `b` between the bones a -> b and b -> c (choose_chains): kBendWeight
+/// times how far the cosine between them falls below `limit`; 0 for a bone of no length.
+double bend_penalty(const Vec3& a, const Vec3& b, const Vec3& c, double limit) {
+  const Vec3 u = b - a, v = c - b;
+  const double norms = u.norm() * v.norm();
+  if (!(norms > 0)) return 0;
+  return kBendWeight * std::max(0.0, limit - u.dot(v) / norms);
+}
+
 /// The best chain of candidates for branch `b` (choose_chains), none within `separation` of
-/// `taken`.
-ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
+/// `taken`. Dynamic programming over pairs of consecutive joints' candidates (a bend spans three
+/// joints): score[k][o][p] is the best chain up to joint k at option o with joint k - 1 at
+/// option p (the junction, the only one, for k = 0).
+ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors, const std::vector<double>& bends,
                        const std::vector<std::vector<ParsedJoint>>& candidates, const std::vector<ParsedJoint>& parsed,
                        const std::vector<Vec3>& taken, const Separation& separation, BoneOutside& outside) {
   constexpr double kFloor = 1e-3;  // the least confidence a log is taken of
-  struct State {
-    ParsedJoint joint;
-    Vec3 x;
-    double score;
-    int from;
-  };
-  std::vector<std::vector<State>> levels;
-  std::vector<State> prev = {{ParsedJoint{}, position(parsed, b.junction), 0.0, -1}};
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
   struct Option {
     ParsedJoint joint;
     Vec3 x;
     double confidence;  // what it scores
   };
+  const Vec3 junction = position(parsed, b.junction);
+  std::vector<std::vector<Option>> options;
   for (int j : b.joints) {
     const double apart = j == b.joints.front() ? separation.first : separation.rest;
-    std::vector<Option> options;
+    std::vector<Option> level;
     for (const ParsedJoint& c : candidates[j]) {
       const Vec3 x = to_cartesian(c.position);
       if (std::all_of(taken.begin(), taken.end(), [&](const Vec3& y) { return (x - y).norm() >= apart; }))
-        options.push_back({c, x, c.confidence});
+        level.push_back({c, x, c.confidence});
     }
-    if (options.empty()) options.push_back({parsed[j], position(parsed, j), kFloor});
-    std::vector<State> level;
-    for (const Option& o : options) {
-      State s{o.joint, o.x, -std::numeric_limits<double>::infinity(), -1};
-      const double own = std::log(std::max(o.confidence, kFloor));
-      for (int i = 0; i < int(prev.size()); ++i) {
-        const double z = bone_z(priors[j], (s.x - prev[i].x).norm());
-        const double v = prev[i].score + own - kBonePriorWeight * z * z - kOutsideWeight * outside(prev[i].x, s.x);
-        if (v > s.score) s.score = v, s.from = i;
-      }
-      level.push_back(s);
-    }
-    levels.push_back(level);
-    prev = std::move(level);
+    if (level.empty()) level.push_back({parsed[j], position(parsed, j), kFloor});
+    options.push_back(std::move(level));
   }
-  int at = int(std::max_element(prev.begin(), prev.end(), [](const State& a, const State& c) { return a.score < c.score; }) -
-               prev.begin());
+  const std::size_t n = b.joints.size();
+  if (n == 0) return {};
+  // score[k][o][p], from[k][o][p]: the option of joint k - 2 it came from
+  std::vector<std::vector<std::vector<double>>> score(n);
+  std::vector<std::vector<std::vector<int>>> from(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int j = b.joints[k];
+    const std::size_t before = k == 0 ? 1 : options[k - 1].size();
+    score[k].assign(options[k].size(), std::vector<double>(before, kNone));
+    from[k].assign(options[k].size(), std::vector<int>(before, -1));
+    for (std::size_t o = 0; o < options[k].size(); ++o) {
+      const Vec3& x = options[k][o].x;
+      const double own = std::log(std::max(options[k][o].confidence, kFloor));
+      for (std::size_t p = 0; p < before; ++p) {
+        const Vec3& y = k == 0 ? junction : options[k - 1][p].x;
+        const double z = bone_z(priors[j], (x - y).norm());
+        const double local = own - kBonePriorWeight * z * z - kOutsideWeight * outside(y, x);
+        if (k == 0) {
+          score[k][o][p] = local;
+          continue;
+        }
+        for (std::size_t q = 0; q < score[k - 1][p].size(); ++q) {
+          if (score[k - 1][p][q] == kNone) continue;
+          const Vec3& w = k == 1 ? junction : options[k - 2][q].x;
+          const double bend = bends.empty() || (k == 1 && b.junction < 0) ? 0.0 : bend_penalty(w, y, x, bends[j]);
+          const double v = score[k - 1][p][q] + local - bend;
+          if (v > score[k][o][p]) score[k][o][p] = v, from[k][o][p] = int(q);
+        }
+      }
+    }
+  }
   ChainChoice out;
-  out.score = prev[at].score;
-  out.joints.resize(b.joints.size());
-  for (int k = int(levels.size()) - 1; k >= 0; --k) {
-    out.joints[k] = levels[k][at].joint;
-    at = levels[k][at].from;
+  out.score = kNone;
+  std::size_t o = 0, p = 0;
+  for (std::size_t a = 0; a < score[n - 1].size(); ++a)
+    for (std::size_t c = 0; c < score[n - 1][a].size(); ++c)
+      if (score[n - 1][a][c] > out.score) out.score = score[n - 1][a][c], o = a, p = c;
+  out.joints.resize(n);
+  for (std::size_t k = n; k-- > 0;) {
+    out.joints[k] = options[k][o].joint;
+    const int q = from[k][o][p];
+    o = p, p = std::size_t(std::max(q, 0));
   }
   return out;
 }
@@ -147,9 +175,10 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors,
 
 double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
                      const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
-                     const SurfaceWinding* shape) {
+                     const SurfaceWinding* shape, const std::vector<double>& bends) {
   if (priors.empty()) return 0;
   SUPPLE_CHECK(int(priors.size()) == layout.num_joints(), "choose_chains: one bone length per joint");
+  SUPPLE_CHECK(bends.empty() || int(bends.size()) == layout.num_joints(), "choose_chains: one bend limit per joint");
   BoneOutside outside(shape);
   // the groups: each mirror pair of branches, the layout's alike branches, every other branch
   // alone; in layout order (by their first branch), so junctions are chosen before the chains
@@ -189,7 +218,7 @@ double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>
       std::vector<std::vector<ParsedJoint>> picks(layout.num_branches());
       double total = 0;
       for (int b : order) {
-        const ChainChoice c = best_chain(layout.branches[b], priors, candidates, parsed, taken, separation, outside);
+        const ChainChoice c = best_chain(layout.branches[b], priors, bends, candidates, parsed, taken, separation, outside);
         total += c.score;
         for (const ParsedJoint& p : c.joints) taken.push_back(to_cartesian(p.position));
         picks[b] = c.joints;
@@ -204,7 +233,7 @@ double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>
 }
 
 void choose_root_and_chains(const ImageStack& maps, const CategoryLayout& layout, const std::vector<BoneLength>& priors,
-                            const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
+                            const std::vector<double>& bends, const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
                             const JointMapOptions& options) {
   const int r = layout.root;
   int k = 0;  // the joint the root lies on, if any
@@ -226,11 +255,11 @@ void choose_root_and_chains(const ImageStack& maps, const CategoryLayout& layout
     if (root.confidence < least || !(root.confidence > 0)) continue;
     std::vector<ParsedJoint> trial = parsed;
     trial[r] = root;
-    const double v = std::log(root.confidence) + choose_chains(layout, priors, candidates, trial, options.shape);
+    const double v = std::log(root.confidence) + choose_chains(layout, priors, candidates, trial, options.shape, bends);
     if (v > best) best = v, chosen = std::move(trial);
   }
   if (chosen.empty())
-    choose_chains(layout, priors, candidates, parsed, options.shape);
+    choose_chains(layout, priors, candidates, parsed, options.shape, bends);
   else
     parsed = std::move(chosen);
 }
@@ -307,7 +336,8 @@ Skeleton skeleton_from_joint_maps(const ImageStack& maps, const CategoryLayout& 
     parsed[j] = q.joint;
     candidates[j] = std::move(q.candidates);
   }
-  choose_root_and_chains(maps, layout, bone_lengths(layout.category), candidates, parsed, options);
+  choose_root_and_chains(maps, layout, bone_lengths(layout.category), bend_limits(layout.category), candidates, parsed,
+                         options);
   for (int j = 0; j < J; ++j) parsed[j] = refine_joint(channel_group(maps, j), parsed[j], kRefineReach, frame);
   separate_mirror_pairs(maps, layout, parsed, frame);
   Skeleton sk;

@@ -86,12 +86,24 @@ constexpr double kBonePriorWeight = 0.04;
 /// candidate that close to an earlier one's, and of every order the best total wins. With `shape`
 /// (the canonical surface), a bone also loses kOutsideWeight times the share of its points at 1/4,
 /// 1/2 and 3/4 that lie outside (|winding number| < kOutsideWinding and farther than kOutsideMargin
-/// from the surface samples): a leg's chain does not jump through the air to another leg's paw. A
-/// joint without an admissible candidate keeps its parse. Returns the total of the groups' best
-/// scores. No-op (0) when `priors` is empty.
+/// from the surface samples): a leg's chain does not jump through the air to another leg's paw.
+/// With `bends` (one per joint: category/bone_lengths.h bend_limits), a joint also loses
+/// kBendWeight times how far the cosine between its bone and its parent's falls below its limit:
+/// a tail's outer joints do not fold back onto its middle, nor a hand onto its forearm. A joint
+/// without an admissible candidate keeps its parse. Returns the total of the groups' best scores.
+/// No-op (0) when `priors` is empty.
 double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>& priors,
                      const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
-                     const SurfaceWinding* shape = nullptr);
+                     const SurfaceWinding* shape = nullptr, const std::vector<double>& bends = {});
+
+/// Weight of a bend beyond the training shapes' in choose_chains, against the candidates' log
+/// confidences. Chosen on 120 validation-seed shapes (`supple eval`, all passes), CDJ / IoU % at
+/// 0 / 0.5 / 1 / 2 / 4: animals 1.841, 75.8 / 1.789, 77.4 / 1.779, 77.2 / 1.781, 77.3 / 1.820,
+/// 76.4; bodies with hair and clothes 2.419, 53.6 / - / 2.412, 54.2 / 2.423, 54.1; long-limbed
+/// bodies 1.655, 45.7 / - / 1.525, 50.3 / 1.528, 50.4; hands 2.757, 74.5 / - / 2.720, 74.7 /
+/// 2.717, 74.9; varied hands 2.967, 72.4 / - / 2.869, 73.3 / 2.922, 73.0. At 1 (against 0) also
+/// chibi bodies 1.930 -> 1.871, blocky 2.154 -> 2.086, symmetric 1.154 -> 1.127.
+constexpr double kBendWeight = 1.0;
 
 /// Weight of a bone lying wholly outside the shape in choose_chains, against the candidates'
 /// log confidences. Chosen on 120 generated shapes per category of the validation seed
@@ -134,7 +146,7 @@ struct JointMapOptions {
 /// / 2.172 / 3.002 / 1.841 (50.9 %); counting spine1 and the hips as collisions too 2.689.
 /// `parsed`: one per joint, each its own maps' parse; `priors`, `candidates` as choose_chains'.
 void choose_root_and_chains(const ImageStack& maps, const CategoryLayout& layout, const std::vector<BoneLength>& priors,
-                            const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
+                            const std::vector<double>& bends, const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
                             const JointMapOptions& options = {});
 
 /// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs

@@ -23,6 +23,31 @@ TEST(BoneLengths, OnePerJointPositiveAndEqualForMirrorImages) {
   }
 }
 
+// One bend limit per joint, a cosine; -1 exactly where the parent is the root (no parent bone);
+// equal for mirror images; the hind leg's hock folds (an animal's ankle bends back on its lower
+// leg) while the tail and the spine stay near straight.
+TEST(BoneLengths, BendLimitsPerJointWithTheRootsChildrenFree) {
+  for (Category c : {Category::body, Category::hand, Category::quadruped}) {
+    const CategoryLayout layout = category_layout(c);
+    const std::vector<double> bends = bend_limits(c);
+    ASSERT_EQ(int(bends.size()), layout.num_joints()) << category_name(c);
+    const std::vector<int> mirror = mirror_joints(layout);
+    for (int j = 0; j < layout.num_joints(); ++j) {
+      EXPECT_GE(bends[j], -1.0) << layout.joint_names[j];
+      EXPECT_LE(bends[j], 1.0) << layout.joint_names[j];
+      EXPECT_EQ(bends[j], bends[mirror[j]]) << layout.joint_names[j];
+      if (j == layout.root || layout.parents[j] == layout.root) {
+        EXPECT_EQ(bends[j], -1.0) << layout.joint_names[j];
+      }
+    }
+  }
+  const CategoryLayout q = category_layout(Category::quadruped);
+  const std::vector<double> bends = bend_limits(Category::quadruped);
+  EXPECT_LT(bends[q.joint("hind_left_ankle")], -0.5);
+  EXPECT_GT(bends[q.joint("tail4")], 0.5);
+  EXPECT_GT(bends[q.joint("spine3")], 0.9);
+}
+
 // A separation exactly where a joint and its mirror image share their parent, the same for both,
 // and shorter than the pair's bones reach apart; the body's collars nearer than its hips.
 TEST(BoneLengths, PairSeparationsForTheMirrorPairsThatShareTheirParent) {

@@ -305,6 +305,38 @@ TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
   EXPECT_LT((to_cartesian(parsed[rk].position) - x[lk]).norm(), 1e-12);
 }
 
+// The left hand's map is stronger at a point folded back from the wrist onto the forearm, at the
+// hand's prior length (so the length prior cannot tell): with the bend limits the chain takes
+// the weaker candidate straight on, without them the folded one.
+TEST(JointMapSkeleton, AChainDoesNotFoldBackBeyondTheTrainingShapesBends) {
+  const CategoryLayout layout = category_layout(Category::body);
+  const std::vector<BoneLength> prior = bone_lengths(Category::body);
+  const std::vector<double> bends = bend_limits(Category::body);
+  const std::vector<Vec3> x = body_at_prior_lengths(layout, prior);
+  std::vector<std::vector<ParsedJoint>> candidates;
+  std::vector<ParsedJoint> parsed;
+  exact_candidates(x, candidates, parsed);
+  const int elbow = layout.joint("left_elbow"), wrist = layout.joint("left_wrist"), hand = layout.joint("left_hand");
+  const Vec3 folded = x[wrist] + (x[elbow] - x[wrist]).normalized() * (x[hand] - x[wrist]).norm();
+  ASSERT_LT(-1.0, bends[hand]);
+  candidates[hand] = {{to_spherical(folded), 0.6}, {to_spherical(x[hand]), 0.5}};
+  parsed[hand] = candidates[hand][0];
+  std::vector<ParsedJoint> blind = parsed;
+  choose_chains(layout, prior, candidates, blind);
+  EXPECT_LT((to_cartesian(blind[hand].position) - folded).norm(), 1e-12);
+  choose_chains(layout, prior, candidates, parsed, nullptr, bends);
+  expect_at(layout, parsed, x);
+}
+
+TEST(JointMapSkeleton, ABendPenaltyNeedsOneLimitPerJoint) {
+  const CategoryLayout layout = category_layout(Category::body);
+  const std::vector<BoneLength> prior = bone_lengths(Category::body);
+  std::vector<std::vector<ParsedJoint>> candidates;
+  std::vector<ParsedJoint> parsed;
+  exact_candidates(body_at_prior_lengths(layout, prior), candidates, parsed);
+  EXPECT_THROW(choose_chains(layout, prior, candidates, parsed, nullptr, {0.5, 0.5}), std::exception);
+}
+
 // The pelvis's maps peak on spine2's blob (a joint other than its children), with weaker blobs
 // of 0.7 at a decoy in front of it and 0.6 at its own place: the pelvis is chosen again off
 // spine2, at the place its chains fit (the decoy is 0.2 off every bone of the priors; by
@@ -328,11 +360,13 @@ TEST(JointMapSkeleton, ARootParsedOntoAnotherJointIsChosenAgainWhereItsChainsFit
     parsed[pelvis] = {to_spherical(top), 1.0};
     candidates[pelvis] = {parsed[pelvis], {to_spherical(decoy), 0.7}};
     if (on >= 0) candidates[pelvis].push_back({to_spherical(x[pelvis]), 0.6});
-    choose_root_and_chains(maps, layout, prior, candidates, parsed);
+    choose_root_and_chains(maps, layout, prior, {}, candidates, parsed);
     const Vec3 want = on == hip ? x[hip] : x[pelvis];
     EXPECT_LT((to_cartesian(parsed[pelvis].position) - want).norm(), 1.0 / 128) << on;
-    for (int j = 0; j < layout.num_joints(); ++j)
-      if (j != pelvis) EXPECT_LT((to_cartesian(parsed[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j] << " " << on;
+    for (int j = 0; j < layout.num_joints(); ++j) {
+      if (j == pelvis) continue;
+      EXPECT_LT((to_cartesian(parsed[j].position) - x[j]).norm(), 1e-12) << layout.joint_names[j] << " " << on;
+    }
   }
 }
 
