@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "geometry/mirror_geometry.h"
+#include "geometry/triangle_distance.h"
 #include "heatmap/joint_heatmap.h"
 #include "skeleton/mirror_pass.h"
 
@@ -86,8 +87,12 @@ struct ChainChoice {
 /// group took: its first joint, and the rest.
 struct Separation {
   double first = 0, rest = 0;
+  double bones = 0;  ///< and the rest from the bones other branches took past their first (0: none)
 };
-constexpr Separation kMirrorApart{kMirrorSeparation, kMirrorSeparation};
+constexpr Separation kMirrorApart{kMirrorSeparation, kMirrorSeparation, kPartnerBoneSeparation};
+
+/// A bone: its two ends.
+using Bone = std::pair<Vec3, Vec3>;
 
 /// Penalty of the bend at `b` between the bones a -> b and b -> c (choose_chains): kBendWeight
 /// times how far the cosine between them falls below `limit`; 0 for a bone of no length.
@@ -104,7 +109,8 @@ double bend_penalty(const Vec3& a, const Vec3& b, const Vec3& c, double limit) {
 /// option p (the junction, the only one, for k = 0).
 ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors, const std::vector<double>& bends,
                        const std::vector<std::vector<ParsedJoint>>& candidates, const std::vector<ParsedJoint>& parsed,
-                       const std::vector<Vec3>& taken, const Separation& separation, BoneOutside& outside) {
+                       const std::vector<Vec3>& taken, const std::vector<Bone>& taken_bones, const Separation& separation,
+                       BoneOutside& outside) {
   constexpr double kFloor = 1e-3;  // the least confidence a log is taken of
   constexpr double kNone = -std::numeric_limits<double>::infinity();
   struct Option {
@@ -119,7 +125,13 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors, c
     std::vector<Option> level;
     for (const ParsedJoint& c : candidates[j]) {
       const Vec3 x = to_cartesian(c.position);
-      if (std::all_of(taken.begin(), taken.end(), [&](const Vec3& y) { return (x - y).norm() >= apart; }))
+      const auto off_bones = [&] {
+        return j == b.joints.front() || separation.bones <= 0 ||
+               std::all_of(taken_bones.begin(), taken_bones.end(), [&](const Bone& e) {
+                 return (closest_point_on_segment(x, e.first, e.second) - x).norm() >= separation.bones;
+               });
+      };
+      if (std::all_of(taken.begin(), taken.end(), [&](const Vec3& y) { return (x - y).norm() >= apart; }) && off_bones())
         level.push_back({c, x, c.confidence});
     }
     if (level.empty()) level.push_back({parsed[j], position(parsed, j), kFloor});
@@ -215,12 +227,16 @@ double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>
     std::vector<std::vector<ParsedJoint>> chosen(layout.num_branches());
     do {
       std::vector<Vec3> taken;
+      std::vector<Bone> taken_bones;
       std::vector<std::vector<ParsedJoint>> picks(layout.num_branches());
       double total = 0;
       for (int b : order) {
-        const ChainChoice c = best_chain(layout.branches[b], priors, bends, candidates, parsed, taken, separation, outside);
+        const ChainChoice c = best_chain(layout.branches[b], priors, bends, candidates, parsed, taken, taken_bones,
+                                          separation, outside);
         total += c.score;
         for (const ParsedJoint& p : c.joints) taken.push_back(to_cartesian(p.position));
+        for (std::size_t k = 1; k < c.joints.size(); ++k)
+          taken_bones.push_back({to_cartesian(c.joints[k - 1].position), to_cartesian(c.joints[k].position)});
         picks[b] = c.joints;
       }
       if (total > best) best = total, chosen = std::move(picks);

@@ -66,6 +66,16 @@ constexpr double kMergedPair = 0.3;
 void separate_mirror_pairs(const ImageStack& maps, const CategoryLayout& layout, std::vector<ParsedJoint>& parsed,
                            HeatmapFrame frame = HeatmapFrame::spherical);
 
+/// Joints past a branch's first keep this far (canonical units) from the bones past the first
+/// that the other branches of its group took, in the groups that hold mirror pairs
+/// (choose_chains): one arm's chain does not run along the other arm. On 100 training-seed shapes
+/// no such joint comes within 0.126 of the other arm, 0.086 of the other leg, 0.041 of an
+/// animal's other legs (1st percentile over the pairs of legs) or 0.070 of its other ear. Chosen on
+/// 120 validation-seed shapes (`supple eval`, all passes), CDJ at 0 / 0.03 / 0.05 / 0.08: bodies
+/// with hair and clothes 2.412 / 2.376 / 2.374 / -, animals 1.779 / 1.777 / 1.778 / 1.797; chibi,
+/// long-limbed, blocky and symmetric bodies within 0.003 of 0 throughout.
+constexpr double kPartnerBoneSeparation = 0.03;
+
 /// Weight of the bone-length prior against the candidates' log confidences in choose_chains.
 /// Chosen on 120 generated shapes per category of the validation seed (`supple eval`, mirror
 /// pass): CDJ body 2.84 / 2.77 / 2.72 / 2.82, hand 3.83 / 3.76 / 3.71 / 3.72 at 0.01 / 0.02 /

@@ -328,6 +328,29 @@ TEST(JointMapSkeleton, AChainDoesNotFoldBackBeyondTheTrainingShapesBends) {
   expect_at(layout, parsed, x);
 }
 
+// Two mirror chains of three joints hanging from a root, 0.2 apart: the right chain's maps are
+// stronger on the left chain's bones (between its joints, so more than kMirrorSeparation from
+// them, at bone lengths the priors allow). Each chain keeps off the other's bones: both stay.
+TEST(JointMapSkeleton, AChainKeepsOffItsMirrorPartnersBones) {
+  CategoryLayout layout;
+  layout.category = Category::body;
+  layout.joint_names = {"root", "left_a", "left_b", "left_c", "right_a", "right_b", "right_c"};
+  layout.parents = {-1, 0, 1, 2, 0, 4, 5};
+  layout.branches = {{"left", 0, {1, 2, 3}}, {"right", 0, {4, 5, 6}}};
+  const std::vector<BoneLength> prior = {{0, 0}, {0.1, 0.05}, {0.2, 0.05}, {0.2, 0.05}, {0.1, 0.05}, {0.2, 0.05}, {0.2, 0.05}};
+  const std::vector<Vec3> x = {Vec3(0, 0.1, 0),   Vec3(0.1, 0, 0),  Vec3(0.1, -0.2, 0), Vec3(0.1, -0.4, 0),
+                               Vec3(-0.1, 0, 0), Vec3(-0.1, -0.2, 0), Vec3(-0.1, -0.4, 0)};
+  std::vector<std::vector<ParsedJoint>> candidates;
+  std::vector<ParsedJoint> parsed;
+  exact_candidates(x, candidates, parsed);
+  for (const auto& [joint, on] : {std::pair{5, Vec3(0.1, -0.1, 0)}, std::pair{6, Vec3(0.1, -0.3, 0)}}) {
+    candidates[joint] = {{to_spherical(on), 1.0}, {to_spherical(x[joint]), 0.5}};
+    parsed[joint] = candidates[joint][0];
+  }
+  choose_chains(layout, prior, candidates, parsed);
+  expect_at(layout, parsed, x);
+}
+
 TEST(JointMapSkeleton, ABendPenaltyNeedsOneLimitPerJoint) {
   const CategoryLayout layout = category_layout(Category::body);
   const std::vector<BoneLength> prior = bone_lengths(Category::body);
