@@ -106,11 +106,12 @@ double bend_penalty(const Vec3& a, const Vec3& b, const Vec3& c, double limit) {
 /// The best chain of candidates for branch `b` (choose_chains), none within `separation` of
 /// `taken`. Dynamic programming over pairs of consecutive joints' candidates (a bend spans three
 /// joints): score[k][o][p] is the best chain up to joint k at option o with joint k - 1 at
-/// option p (the junction, the only one, for k = 0).
+/// option p (the junction, the only one, for k = 0). `above`: the junction's parent, for the
+/// bend at the junction (none at the root).
 ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors, const std::vector<double>& bends,
                        const std::vector<std::vector<ParsedJoint>>& candidates, const std::vector<ParsedJoint>& parsed,
                        const std::vector<Vec3>& taken, const std::vector<Bone>& taken_bones, const Separation& separation,
-                       BoneOutside& outside) {
+                       BoneOutside& outside, const std::optional<Vec3>& above) {
   constexpr double kFloor = 1e-3;  // the least confidence a log is taken of
   constexpr double kNone = -std::numeric_limits<double>::infinity();
   struct Option {
@@ -155,7 +156,7 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors, c
         const double z = bone_z(priors[j], (x - y).norm());
         const double local = own - kBonePriorWeight * z * z - kOutsideWeight * outside(y, x);
         if (k == 0) {
-          score[k][o][p] = local;
+          score[k][o][p] = local - (bends.empty() || !above ? 0.0 : bend_penalty(*above, y, x, bends[j]));
           continue;
         }
         for (std::size_t q = 0; q < score[k - 1][p].size(); ++q) {
@@ -231,8 +232,12 @@ double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>
       std::vector<std::vector<ParsedJoint>> picks(layout.num_branches());
       double total = 0;
       for (int b : order) {
+        const int junction = layout.branches[b].junction;
+        const std::optional<Vec3> above = junction >= 0 && layout.parents[junction] >= 0
+                                              ? std::optional<Vec3>(position(parsed, layout.parents[junction]))
+                                              : std::nullopt;
         const ChainChoice c = best_chain(layout.branches[b], priors, bends, candidates, parsed, taken, taken_bones,
-                                          separation, outside);
+                                          separation, outside, above);
         total += c.score;
         for (const ParsedJoint& p : c.joints) taken.push_back(to_cartesian(p.position));
         for (std::size_t k = 1; k < c.joints.size(); ++k)

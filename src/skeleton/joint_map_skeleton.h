@@ -112,7 +112,9 @@ double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>
 /// 76.4; bodies with hair and clothes 2.419, 53.6 / - / 2.412, 54.2 / 2.423, 54.1; long-limbed
 /// bodies 1.655, 45.7 / - / 1.525, 50.3 / 1.528, 50.4; hands 2.757, 74.5 / - / 2.720, 74.7 /
 /// 2.717, 74.9; varied hands 2.967, 72.4 / - / 2.869, 73.3 / 2.922, 73.0. At 1 (against 0) also
-/// chibi bodies 1.930 -> 1.871, blocky 2.154 -> 2.086, symmetric 1.154 -> 1.127.
+/// chibi bodies 1.930 -> 1.871, blocky 2.154 -> 2.086, symmetric 1.154 -> 1.127. The bend at a
+/// branch's junction (its first bone against the junction's own) counts too: animals (the
+/// step-15000 model) 1.763 -> 1.759, chibi bodies 1.871 -> 1.869, the other sets unchanged.
 constexpr double kBendWeight = 1.0;
 
 /// Weight of a bone lying wholly outside the shape in choose_chains, against the candidates'
