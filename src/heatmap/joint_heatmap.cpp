@@ -378,8 +378,9 @@ JointParse parse_joint_with_candidates(const ImageStack& h, double merge, Heatma
   const FrameMaps m{h, frame};
   ChannelPeak p[3];
   channel_peaks(m, p);
-  const std::vector<Completion> completions = peak_completions(m, p, {});
-  return {*best_supported(m, p, completions, nullptr), distinct_candidates(completions, merge, frame)};
+  const CandidateSearch parse;  // parse_joint's search
+  const std::vector<Completion> wide = peak_completions(m, p, {parse.floor, kCandidatePeaks, nullptr});
+  return {*best_supported(m, p, peak_completions(m, p, parse), nullptr), distinct_candidates(wide, merge, frame)};
 }
 
 int count_peaks(const ImageStack& h, const PeakOptions& o, HeatmapFrame frame) {

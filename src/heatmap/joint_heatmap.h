@@ -7,6 +7,7 @@
 // axis (k+2) % 3, each over [-1, 1]. In both, channel k lacks coordinate k and every coordinate
 // appears in two channels; a coordinate c of range [lo, lo + R] maps to the continuous pixel
 // position (c - lo) / R * n - 0.5 (pixel i's centre is at i).
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -81,13 +82,23 @@ std::optional<ParsedJoint> parse_joint_outside(const ImageStack& heatmap, const 
 std::vector<ParsedJoint> joint_candidates(const ImageStack& heatmap, double floor, std::size_t peaks, double merge,
                                           HeatmapFrame frame = HeatmapFrame::spherical);
 
+/// How many of each channel's strongest local maxima parse_joint_with_candidates offers as
+/// candidates (parse_joint itself looks through 4). Chosen on 120 validation-seed shapes
+/// (`supple eval`, all passes), CDJ at 4 / 6 / 8 / 12: animals (the step-15000 model) 1.759 /
+/// 1.736 / 1.729 / 1.719, bodies with hair and clothes 2.375 / 2.365 / 2.381 / 2.398, varied
+/// hands 2.869 / 2.831 / 2.830 / 2.800, the hands' embedding 137 / 197 / - / 380 ms beside a
+/// training run; at 4 / 6: animals with carried tails 2.039 / 2.009, beyond the breeds 2.311 /
+/// 2.270, long-limbed bodies 1.524 / 1.518, chibi 1.869 / 1.872, symmetric 1.121 / 1.113, hands
+/// 2.720 / 2.642. A floor of 0.15 instead of 0.25 changed CDJ by at most 0.014 either way.
+constexpr std::size_t kCandidatePeaks = 6;
+
 /// A joint's parse and its map's other blobs.
 struct JointParse {
   ParsedJoint joint;                    ///< parse_joint's point
-  std::vector<ParsedJoint> candidates;  ///< joint_candidates(heatmap, 0.25, 4, merge): parse_joint's floor and peaks
+  std::vector<ParsedJoint> candidates;  ///< joint_candidates(heatmap, 0.25, kCandidatePeaks, merge)
 };
 
-/// parse_joint and joint_candidates from one search of the maps (the same points as the two calls).
+/// parse_joint and joint_candidates (parse_joint's floor, kCandidatePeaks) from the maps.
 JointParse parse_joint_with_candidates(const ImageStack& heatmap, double merge, HeatmapFrame frame = HeatmapFrame::spherical);
 
 struct PeakOptions {

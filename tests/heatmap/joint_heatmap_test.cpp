@@ -210,7 +210,7 @@ TEST(JointHeatmap, ParseWithCandidatesEqualsTheTwoCalls) {
       for (std::size_t i = 0; i < h.data.size(); i += 7) h.data[i] *= 0.9f;  // unequal blobs
       const JointParse both = parse_joint_with_candidates(h, 0.05);
       const ParsedJoint one = parse_joint(h);
-      const std::vector<ParsedJoint> cands = joint_candidates(h, 0.25, 4, 0.05);
+      const std::vector<ParsedJoint> cands = joint_candidates(h, 0.25, kCandidatePeaks, 0.05);
       EXPECT_EQ(both.joint.position.rho, one.position.rho);
       EXPECT_EQ(both.joint.position.theta, one.position.theta);
       EXPECT_EQ(both.joint.position.phi, one.position.phi);
