@@ -270,6 +270,14 @@ void exact_candidates(const std::vector<Vec3>& x, std::vector<std::vector<Parsed
   }
 }
 
+/// Joint j's maps peak at `decoy` (confidence `strong`), its own place x[j] weaker (`weak`); it
+/// is parsed at the decoy.
+void decoy_for(int j, const Vec3& decoy, double strong, double weak, const std::vector<Vec3>& x,
+               std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed) {
+  candidates[j] = {{to_spherical(decoy), strong}, {to_spherical(x[j]), weak}};
+  parsed[j] = candidates[j][0];
+}
+
 /// Every parsed joint at its position in x.
 void expect_at(const CategoryLayout& layout, const std::vector<ParsedJoint>& parsed, const std::vector<Vec3>& x) {
   for (int j = 0; j < layout.num_joints(); ++j)
@@ -289,12 +297,10 @@ TEST(JointMapSkeleton, MirrorChainsTakeTheCandidatesTheirBonesFit) {
 
   // the left elbow's map is stronger at the wrist (a bone of twice the length, then none)
   const int elbow = layout.joint("left_elbow"), wrist = layout.joint("left_wrist");
-  candidates[elbow] = {{to_spherical(x[wrist]), 0.6}, {to_spherical(x[elbow]), 0.5}};
-  parsed[elbow] = candidates[elbow][0];
+  decoy_for(elbow, x[wrist], 0.6, 0.5, x, candidates, parsed);
   // the right knee's map is stronger at the left knee, which the left leg keeps
   const int lk = layout.joint("left_knee"), rk = layout.joint("right_knee");
-  candidates[rk] = {{to_spherical(x[lk]), 1.0}, {to_spherical(x[rk]), 0.5}};
-  parsed[rk] = candidates[rk][0];
+  decoy_for(rk, x[lk], 1.0, 0.5, x, candidates, parsed);
   choose_chains(layout, prior, candidates, parsed);
   expect_at(layout, parsed, x);
   EXPECT_DOUBLE_EQ(parsed[elbow].confidence, 0.5);
@@ -319,8 +325,7 @@ TEST(JointMapSkeleton, AChainDoesNotFoldBackBeyondTheTrainingShapesBends) {
   const int elbow = layout.joint("left_elbow"), wrist = layout.joint("left_wrist"), hand = layout.joint("left_hand");
   const Vec3 folded = x[wrist] + (x[elbow] - x[wrist]).normalized() * (x[hand] - x[wrist]).norm();
   ASSERT_LT(-1.0, bends[hand]);
-  candidates[hand] = {{to_spherical(folded), 0.6}, {to_spherical(x[hand]), 0.5}};
-  parsed[hand] = candidates[hand][0];
+  decoy_for(hand, folded, 0.6, 0.5, x, candidates, parsed);
   std::vector<ParsedJoint> blind = parsed;
   choose_chains(layout, prior, candidates, blind);
   EXPECT_LT((to_cartesian(blind[hand].position) - folded).norm(), 1e-12);
@@ -344,8 +349,7 @@ TEST(JointMapSkeleton, AChainKeepsOffItsMirrorPartnersBones) {
   std::vector<ParsedJoint> parsed;
   exact_candidates(x, candidates, parsed);
   for (const auto& [joint, on] : {std::pair{5, Vec3(0.1, -0.1, 0)}, std::pair{6, Vec3(0.1, -0.3, 0)}}) {
-    candidates[joint] = {{to_spherical(on), 1.0}, {to_spherical(x[joint]), 0.5}};
-    parsed[joint] = candidates[joint][0];
+    decoy_for(joint, on, 1.0, 0.5, x, candidates, parsed);
   }
   choose_chains(layout, prior, candidates, parsed);
   expect_at(layout, parsed, x);
@@ -419,8 +423,7 @@ TEST(JointMapSkeleton, ChainsKeepTheirBonesInsideTheShape) {
   const int hand = layout.joint("left_hand"), wrist = layout.parents[hand];
   ASSERT_EQ(layout.joint_names[wrist], "left_wrist");
   const Vec3 decoy = x[wrist] + (x[hand] - x[wrist]).norm() * Vec3(0, 0, -1);
-  candidates[hand] = {{to_spherical(decoy), 0.6}, {to_spherical(x[hand]), 0.4}};
-  parsed[hand] = candidates[hand][0];
+  decoy_for(hand, decoy, 0.6, 0.4, x, candidates, parsed);
   std::vector<ParsedJoint> blind = parsed;
   choose_chains(layout, prior, candidates, blind);
   EXPECT_LT((to_cartesian(blind[hand].position) - decoy).norm(), 1e-12);  // the stronger peak
@@ -443,8 +446,7 @@ TEST(JointMapSkeleton, FingersChooseApartFromEachOther) {
   exact_candidates(x, candidates, parsed);
   // the ring tip's map is stronger at the little fingertip, which the little finger needs
   const int ring = layout.joint("ring4"), pinky = layout.joint("pinky4");
-  candidates[ring] = {{to_spherical(x[pinky]), 1.0}, {to_spherical(x[ring]), 0.5}};
-  parsed[ring] = candidates[ring][0];
+  decoy_for(ring, x[pinky], 1.0, 0.5, x, candidates, parsed);
   choose_chains(layout, prior, candidates, parsed);
   expect_at(layout, parsed, x);
 }
@@ -474,8 +476,7 @@ TEST(JointMapSkeleton, FrontAndHindLegsChooseApartFromEachOther) {
   // the hind left paw's map is much stronger at the front left paw, which the front leg takes
   // (a bone to it from the hind ankle is 4.7 spreads longer than the prior's median: a penalty
   // of 0.9 against the confidences' log ratio of 1.6)
-  candidates[hind] = {{to_spherical(x[front]), 1.0}, {to_spherical(x[hind]), 0.2}};
-  parsed[hind] = candidates[hind][0];
+  decoy_for(hind, x[front], 1.0, 0.2, x, candidates, parsed);
   choose_chains(layout, prior, candidates, parsed);
   expect_at(layout, parsed, x);
 }
