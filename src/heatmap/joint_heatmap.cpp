@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <vector>
 
 #include "core/errors.h"
@@ -242,10 +243,12 @@ struct CandidateSearch {
   const ExcludedRegion* region = nullptr;
 };
 
-/// A point through one of a channel's strongest local maxima, with its three channels' sum.
+/// A point through one of a channel's strongest local maxima, with its three channels' sum and
+/// that maximum's rank among its channel's (0: the strongest).
 struct Completion {
   Coords x;
   double score;
+  std::size_t rank;
 };
 
 /// The points through each channel's `search.peaks` strongest local maxima of at least
@@ -253,9 +256,12 @@ struct Completion {
 /// channel by channel, strongest peak first. `p`: the channels' peaks.
 std::vector<Completion> peak_completions(const FrameMaps& m, const ChannelPeak (&p)[3], const CandidateSearch& search) {
   std::vector<Completion> out;
-  for (int c = 0; c < 3; ++c)
-    for (const ChannelPeak& peak : local_peaks(m, c, search.floor * p[c].value, search.peaks))
-      if (const std::optional<Coords> x = complete_peak(m, c, peak, search.region)) out.push_back({*x, m.score_of(*x)});
+  for (int c = 0; c < 3; ++c) {
+    const std::vector<ChannelPeak> peaks = local_peaks(m, c, search.floor * p[c].value, search.peaks);
+    for (std::size_t k = 0; k < peaks.size(); ++k)
+      if (const std::optional<Coords> x = complete_peak(m, c, peaks[k], search.region))
+        out.push_back({*x, m.score_of(*x), k});
+  }
   return out;
 }
 
@@ -378,9 +384,13 @@ JointParse parse_joint_with_candidates(const ImageStack& h, double merge, Heatma
   const FrameMaps m{h, frame};
   ChannelPeak p[3];
   channel_peaks(m, p);
-  const CandidateSearch parse;  // parse_joint's search
-  const std::vector<Completion> wide = peak_completions(m, p, {parse.floor, kCandidatePeaks, nullptr});
-  return {*best_supported(m, p, peak_completions(m, p, parse), nullptr), distinct_candidates(wide, merge, frame)};
+  // one search through the candidates' peaks; parse_joint's are the strongest of them
+  const CandidateSearch parse;
+  const std::vector<Completion> wide =
+      peak_completions(m, p, {parse.floor, std::max(parse.peaks, kCandidatePeaks), nullptr});
+  std::vector<Completion> own;
+  std::copy_if(wide.begin(), wide.end(), std::back_inserter(own), [&](const Completion& q) { return q.rank < parse.peaks; });
+  return {*best_supported(m, p, own, nullptr), distinct_candidates(wide, merge, frame)};
 }
 
 int count_peaks(const ImageStack& h, const PeakOptions& o, HeatmapFrame frame) {

@@ -148,6 +148,10 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors, c
     const std::size_t before = k == 0 ? 1 : options[k - 1].size();
     score[k].assign(options[k].size(), std::vector<double>(before, kNone));
     from[k].assign(options[k].size(), std::vector<int>(before, -1));
+    // the bend at y (joint k - 1, or the junction) between w -> y and y -> x; none without w
+    const auto bend = [&](const Vec3* w, const Vec3& y, const Vec3& x) {
+      return bends.empty() || !w ? 0.0 : bend_penalty(*w, y, x, bends[j]);
+    };
     for (std::size_t o = 0; o < options[k].size(); ++o) {
       const Vec3& x = options[k][o].x;
       const double own = std::log(std::max(options[k][o].confidence, kFloor));
@@ -156,14 +160,12 @@ ChainChoice best_chain(const Branch& b, const std::vector<BoneLength>& priors, c
         const double z = bone_z(priors[j], (x - y).norm());
         const double local = own - kBonePriorWeight * z * z - kOutsideWeight * outside(y, x);
         if (k == 0) {
-          score[k][o][p] = local - (bends.empty() || !above ? 0.0 : bend_penalty(*above, y, x, bends[j]));
+          score[k][o][p] = local - bend(above ? &*above : nullptr, y, x);
           continue;
         }
         for (std::size_t q = 0; q < score[k - 1][p].size(); ++q) {
           if (score[k - 1][p][q] == kNone) continue;
-          const Vec3& w = k == 1 ? junction : options[k - 2][q].x;
-          const double bend = bends.empty() || (k == 1 && b.junction < 0) ? 0.0 : bend_penalty(w, y, x, bends[j]);
-          const double v = score[k - 1][p][q] + local - bend;
+          const double v = score[k - 1][p][q] + local - bend(k == 1 ? &junction : &options[k - 2][q].x, y, x);
           if (v > score[k][o][p]) score[k][o][p] = v, from[k][o][p] = int(q);
         }
       }
@@ -233,7 +235,7 @@ double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>
       double total = 0;
       for (int b : order) {
         const int junction = layout.branches[b].junction;
-        const std::optional<Vec3> above = junction >= 0 && layout.parents[junction] >= 0
+        const std::optional<Vec3> above = layout.parents[junction] >= 0
                                               ? std::optional<Vec3>(position(parsed, layout.parents[junction]))
                                               : std::nullopt;
         const ChainChoice c = best_chain(layout.branches[b], priors, bends, candidates, parsed, taken, taken_bones,
@@ -254,8 +256,8 @@ double choose_chains(const CategoryLayout& layout, const std::vector<BoneLength>
 }
 
 void choose_root_and_chains(const ImageStack& maps, const CategoryLayout& layout, const std::vector<BoneLength>& priors,
-                            const std::vector<double>& bends, const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
-                            const JointMapOptions& options) {
+                            const std::vector<double>& bends, const std::vector<std::vector<ParsedJoint>>& candidates,
+                            std::vector<ParsedJoint>& parsed, const JointMapOptions& options) {
   const int r = layout.root;
   int k = 0;  // the joint the root lies on, if any
   while (k < layout.num_joints() &&

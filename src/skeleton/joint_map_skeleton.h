@@ -156,10 +156,10 @@ struct JointMapOptions {
 /// passes; bodies with hair and clothes / chibi / hands / animals): CDJ without 2.648 / 2.170 /
 /// 3.002 / 1.838 (IoU bodies 50.2 %); the re-parse alone 2.642 (50.6 %); chosen this way 2.624
 /// / 2.172 / 3.002 / 1.841 (50.9 %); counting spine1 and the hips as collisions too 2.689.
-/// `parsed`: one per joint, each its own maps' parse; `priors`, `candidates` as choose_chains'.
+/// `parsed`: one per joint, each its own maps' parse; `priors`, `bends`, `candidates` as choose_chains'.
 void choose_root_and_chains(const ImageStack& maps, const CategoryLayout& layout, const std::vector<BoneLength>& priors,
-                            const std::vector<double>& bends, const std::vector<std::vector<ParsedJoint>>& candidates, std::vector<ParsedJoint>& parsed,
-                            const JointMapOptions& options = {});
+                            const std::vector<double>& bends, const std::vector<std::vector<ParsedJoint>>& candidates,
+                            std::vector<ParsedJoint>& parsed, const JointMapOptions& options = {});
 
 /// Joints in canonical Cartesian coordinates with the layout's names and parents, mirror pairs
 /// separated (separate_mirror_pairs); confidence =
