@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/errors.h"
 #include "io/mesh_reader.h"
@@ -20,7 +21,8 @@ namespace supple::cli {
 
 struct MethodArgs {
   std::string method = "joints", counts = "layout", points = "splat", models = "models";
-  bool single_pass = false;  ///< no second estimate from the mirror image
+  bool single_pass = false;  ///< no estimate from the mirror image or from turned views
+  std::vector<double> long_axis_turns = ExtractOptions{}.long_axis_turns;  ///< degrees (ExtractOptions::long_axis_turns)
   bool turn_test = true;     ///< also estimate from the half-turned shape (ExtractOptions::turn_test)
   bool stretch_tips = true;  ///< lay collapsed chain ends along the surface (ExtractOptions::stretch_tips)
   bool centre_limbs = true;  ///< centre limb joints in their cross-sections (ExtractOptions::centre_limbs)
@@ -33,7 +35,14 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
   cmd->add_option("--joint-counts", a.counts, "branches: joints per branch from the layout | LocNet's peaks");
   cmd->add_option("--points", a.points, "point clouds (.xyz .pts .pcd, .ply without faces): splat | ball-pivoting");
   cmd->add_option("--models", a.models, "model directory (<category>/ and eraser/ below it)");
-  cmd->add_flag("--single-pass", a.single_pass, "no mirror pass (no average with the estimate from the mirror image)");
+  cmd->add_flag("--single-pass", a.single_pass,
+                "one estimate: no mirror pass and no turned views (nothing combined with the first estimate)");
+  cmd->add_option("--long-axis-turns", a.long_axis_turns,
+                  "degrees, comma-separated: also estimate from the shape (and its mirror image) turned about its long axis "
+                  "by each, combined joint by joint (default 16,-16)")
+      ->delimiter(',')
+      ->expected(0, -1)
+      ->check(CLI::Range(-180.0, 180.0));
   cmd->add_flag("--turn-test,!--no-turn-test", a.turn_test,
                 "also estimate from the shape turned head for tail and keep the more confident (default on)");
   cmd->add_flag("--stretch-tips,!--no-stretch-tips", a.stretch_tips,
@@ -65,13 +74,14 @@ inline ShapeInput read_shape_input(const std::filesystem::path& path, const Inpu
 struct Estimator {
   SkeletonEstimator estimate;
   ProfileVariant profile = ProfileVariant::standard;
-  double mirror_bone_weight = kMirrorPassBoneWeight;  ///< ExtractOptions::mirror_bone_weight for this method
+  double mirror_bone_weight = kViewBoneWeight;  ///< ExtractOptions::mirror_bone_weight for this method
 };
 
 /// The skeleton of either kind of input; point clouds by the method of --points.
 inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a, const Estimator& e) {
   ExtractOptions o;
   o.mirror_pass = !a.single_pass;
+  o.long_axis_turns = a.single_pass ? std::vector<double>{} : a.long_axis_turns;
   o.turn_test = a.turn_test;
   o.stretch_tips = a.stretch_tips;
   o.centre_limbs = a.centre_limbs;

@@ -6,6 +6,8 @@
 // det(A) = +1; s: largest distance from c to a vertex used by a face.
 #include <cstdint>
 
+#include <Eigen/Geometry>
+
 #include "core/mesh.h"
 
 namespace supple {
@@ -46,6 +48,11 @@ struct CanonicalFrame {
   Mat3 mirror_reflection() const {
     const Vec3 n = mirror_normal();
     return Mat3::Identity() - 2 * n * n.transpose();
+  }
+  /// The rotation by `radians` about the canonical image of the first principal axis (the
+  /// shape's long axis; (1,1,1)/sqrt(3) in the lambda alignment), right-handed.
+  Mat3 long_axis_turn(double radians) const {
+    return Eigen::AngleAxisd(radians, rotation() * axes.col(0)).toRotationMatrix();
   }
   /// The half turn about the canonical image of the second principal axis: the frame the shape
   /// would get with the first and third axes' signs flipped (an animal turned head for tail

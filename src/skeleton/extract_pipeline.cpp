@@ -3,6 +3,9 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <tbb/parallel_for.h>
 
 #include "core/errors.h"
 #include "geometry/mirror_plane.h"
@@ -35,9 +38,9 @@ struct ViewSource {
 
 /// One view's networks' input and surface.
 struct View {
-  /// A linear map of the canonical frame that is its own inverse (the identity, the mirror
-  /// reflection, the half turn, or the two together): the view is the shape seen through it,
-  /// and joints estimated on the view come back by the same map.
+  /// An orthogonal map of the canonical frame (the identity, the mirror reflection, the half
+  /// turn, turns about the long axis, and their products): the view is the shape seen through
+  /// it, and joints estimated on the view come back by its transpose.
   Mat3 map = Mat3::Identity();
   ImageStack full;                      ///< unpooled profile [3, Ha, Wa]
   std::optional<SurfaceWinding> shape;  ///< canonical surface of the view (meshes only)
@@ -67,8 +70,33 @@ View make_view(const ViewSource& src, const Mat3& map) {
 /// The estimate from one view, in the frame's canonical coordinates.
 Skeleton estimate_view(const View& v, int pool, const SkeletonEstimator& estimate, AssemblyTrace* trace) {
   Skeleton s = estimate(average_pool(v.full, pool), v.shape ? &*v.shape : nullptr, trace);
-  for (Joint& j : s.joints) j.pos = v.map * j.pos;
+  for (Joint& j : s.joints) j.pos = v.map.transpose() * j.pos;
   return s;
+}
+
+/// Views of the shape through `maps` and their estimates (canonical coordinates), each view on
+/// a thread of its own: all conversions (timed into convert_ms), then all estimates (embed_ms).
+/// The networks run single-threaded, so no estimate depends on how many run at once.
+struct ViewEstimates {
+  std::vector<View> views;
+  std::vector<Skeleton> skeletons;
+  std::vector<AssemblyTrace> traces;
+};
+ViewEstimates estimate_views(const ViewSource& src, const std::vector<Mat3>& maps, int pool, const SkeletonEstimator& estimate,
+                             double& convert_ms, double& embed_ms) {
+  ViewEstimates out;
+  const std::size_t n = maps.size();
+  out.views.resize(n);
+  out.skeletons.resize(n);
+  out.traces.resize(n);
+  auto t = Clock::now();
+  tbb::parallel_for(std::size_t(0), n, std::size_t(1), [&](std::size_t i) { out.views[i] = make_view(src, maps[i]); });
+  convert_ms += ms_since(t);
+  t = Clock::now();
+  tbb::parallel_for(std::size_t(0), n, std::size_t(1),
+                    [&](std::size_t i) { out.skeletons[i] = estimate_view(out.views[i], pool, estimate, &out.traces[i]); });
+  embed_ms += ms_since(t);
+  return out;
 }
 
 double mean_confidence(const Skeleton& s) {
@@ -83,39 +111,36 @@ double mean_confidence(const Skeleton& s) {
 /// in r; the later conversions count there too.
 void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack* outer, const SkeletonEstimator& estimate,
                        const ExtractOptions& options) {
-  auto t = Clock::now();
-  View chosen = make_view(src, Mat3::Identity());
-  double convert_ms = ms_since(t), embed_ms = 0;
+  double convert_ms = 0, embed_ms = 0;
   const int pool = 2;
-  t = Clock::now();
-  r.canonical = estimate_view(chosen, pool, estimate, &r.trace);
-  embed_ms += ms_since(t);
-  if (options.turn_test) {
-    t = Clock::now();
-    View turned = make_view(src, r.frame.half_turn());
-    convert_ms += ms_since(t);
-    t = Clock::now();
-    AssemblyTrace trace;
-    Skeleton other = estimate_view(turned, pool, estimate, &trace);
-    if (mean_confidence(other) > mean_confidence(r.canonical)) {
-      r.canonical = std::move(other);
-      r.trace = std::move(trace);
-      chosen = std::move(turned);
-    }
-    embed_ms += ms_since(t);
-  }
+  std::vector<Mat3> first = {Mat3::Identity()};
+  if (options.turn_test) first.push_back(r.frame.half_turn());
+  ViewEstimates a = estimate_views(src, first, pool, estimate, convert_ms, embed_ms);
+  const std::size_t k = a.skeletons.size() > 1 && mean_confidence(a.skeletons[1]) > mean_confidence(a.skeletons[0]);
+  View chosen = std::move(a.views[k]);
+  r.canonical = std::move(a.skeletons[k]);
+  r.trace = std::move(a.traces[k]);
   r.view = chosen.map;
   r.profile = average_pool(chosen.full, pool);
-  if (options.mirror_pass) {
-    t = Clock::now();
-    const View mirrored = make_view(src, r.frame.mirror_reflection() * chosen.map);
-    convert_ms += ms_since(t);
-    t = Clock::now();
-    AssemblyTrace unused;
-    r.canonical = average_with_mirror_pass(r.canonical, estimate_view(mirrored, pool, estimate, &unused), options.mirror_bone_weight);
+  // the chosen view turned, and its mirror image and that turned
+  std::vector<Mat3> more;
+  const Mat3 mirror = r.frame.mirror_reflection() * chosen.map;
+  if (options.mirror_pass) more.push_back(mirror);
+  for (double degrees : options.long_axis_turns) {
+    const Mat3 turn = r.frame.long_axis_turn(degrees * M_PI / 180);
+    more.push_back(turn * chosen.map);
+    if (options.mirror_pass) more.push_back(turn * mirror);
+  }
+  if (!more.empty()) {
+    ViewEstimates b = estimate_views(src, more, pool, estimate, convert_ms, embed_ms);
+    const auto t = Clock::now();
+    b.skeletons.insert(b.skeletons.begin(), r.canonical);
+    ViewCombineOptions combine;
+    combine.bone_weight = options.mirror_bone_weight;
+    r.canonical = combine_view_estimates(b.skeletons, combine);
     embed_ms += ms_since(t);
   }
-  t = Clock::now();
+  const auto t = Clock::now();
   if (options.metacarpal_row) lay_metacarpal_row(r.canonical);
   // the bound needs a surface: a splatted cloud has no inside test, and open or partial clouds
   // lost more to it than closed ones gained (skeleton/joint_containment.h)

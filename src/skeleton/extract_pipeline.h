@@ -1,10 +1,11 @@
 #pragma once
 // Mesh or point cloud -> skeleton in the input's own coordinates: canonicalize, convert to P_rsc
 // (Ha = Wa = 2 Hb), pool to the heatmap size, sample the canonical surface for inside tests
-// (geometry/winding_number.h; meshes only), estimate the skeleton (by default three times: from
+// (geometry/winding_number.h; meshes only), estimate the skeleton (by default seven times: from
 // the shape and from it turned head for tail, keeping the more confident, then from that view's
-// mirror image, averaged), lay a hand's metacarpal bases in the row its wrist and knuckles give
-// (skeleton/metacarpal_row.h), keep its joints under the outer surface where they lie outside it
+// mirror image and from both turned about the long axis, combined joint by joint:
+// skeleton/mirror_pass.h; the views of each round on threads of their own), lay a hand's
+// metacarpal bases in the row its wrist and knuckles give (skeleton/metacarpal_row.h), keep its joints under the outer surface where they lie outside it
 // (skeleton/joint_containment.h; meshes only), uncross its mirror chains (skeleton/mirror_pass.h),
 // centre limb joints in their cross-sections (skeleton/limb_centring.h; meshes only), lay chain
 // ends the maps collapsed along the surface (skeleton/collapsed_tips.h), name left and right by
@@ -12,6 +13,7 @@
 // Times each stage.
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "category/category_layout.h"
 #include "core/mesh.h"
@@ -49,13 +51,23 @@ using SkeletonEstimator = std::function<Skeleton(const ImageStack& profile, cons
 
 struct ExtractOptions {
   /// Estimate a second time from the shape's mirror image (CanonicalFrame::mirror_reflection)
-  /// and average the two (skeleton/mirror_pass.h): twice the conversion and network time.
+  /// and combine the two (skeleton/mirror_pass.h): one more conversion and estimate.
   bool mirror_pass = true;
-  /// Where the two passes disagree, the weight of how a joint's bones fit the priors against its
-  /// confidence (average_with_mirror_pass; 0: the more confident). The one-pass joint maps take
-  /// kMirrorPassBoneWeight; the recurrent assembly 0 (30 validation-seed bodies, `supple eval
-  /// --method branches`: CDJ 11.86 at 0, 12.24 at kMirrorPassBoneWeight).
-  double mirror_bone_weight = kMirrorPassBoneWeight;
+  /// Estimate also from the chosen view turned about the shape's long axis by each of these
+  /// angles (degrees; CanonicalFrame::long_axis_turn), and from its mirror image turned the same
+  /// when mirror_pass, all combined with the first estimate (combine_view_estimates); each angle
+  /// costs one or two more conversions and estimates (on two cores, one or two more in sequence
+  /// where they run in pairs). On 120 validation-seed shapes per category (`supple eval`, CDJ /
+  /// IoU %), none / +-8 / +-16 / +-20 / +-25: bodies with hair and clothes 2.365 / 54.2, 2.203 /
+  /// 56.3, 2.146 / 58.3, 2.152 / 58.0, 2.182 / 57.4; hands 2.642 / 75.4, 2.438 / 78.0, 2.404 /
+  /// 78.5; animals 1.729 / 78.6, 1.638 / 80.9, 1.651 / 81.0. Four angles (+-8 and +-16): bodies
+  /// 2.131 / 58.4. Turns about an axis across the long one (+-8): bodies 2.159 to 2.207.
+  std::vector<double> long_axis_turns = {16, -16};
+  /// Where the views' estimates of a joint tie in agreement, the weight of how its bones fit the
+  /// priors against its confidence (combine_view_estimates; 0: the more confident). The one-pass joint maps take
+  /// kViewBoneWeight; the recurrent assembly 0 (30 validation-seed bodies, `supple eval
+  /// --method branches`: CDJ 11.86 at 0, 12.24 at kViewBoneWeight).
+  double mirror_bone_weight = kViewBoneWeight;
   /// Estimate also from the shape half-turned (CanonicalFrame::half_turn: the first and third
   /// principal axes' signs flipped, which the third-moment rule can get wrong when a shape is
   /// nearly balanced along them) and go on with the estimate of the higher mean joint

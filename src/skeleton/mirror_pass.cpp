@@ -46,30 +46,61 @@ double bone_misfit(const Skeleton& s, std::size_t k, const std::vector<std::opti
 
 }  // namespace
 
-Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second, double bone_weight) {
+Skeleton combine_view_estimates(const std::vector<Skeleton>& estimates, const ViewCombineOptions& options) {
+  if (estimates.empty()) return {};
+  const Skeleton& first = estimates.front();
   const std::size_t n = first.joints.size();
-  if (second.joints.size() != n) return first;
-  for (std::size_t j = 0; j < n; ++j)
-    if (first.joints[j].name != second.joints[j].name) return first;
-  Skeleton out = first;
+  // of each estimate with the first's joints (by name), the joint standing for each of the
+  // first's: of a left/right pair, the one nearer the first's
+  std::vector<const Skeleton*> views;
+  std::vector<std::vector<std::size_t>> from;
+  for (const Skeleton& e : estimates) {
+    bool same = e.joints.size() == n;
+    for (std::size_t j = 0; same && j < n; ++j) same = first.joints[j].name == e.joints[j].name;
+    if (!same) continue;
+    std::vector<std::size_t> f(n);
+    std::vector<double> d(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      f[j] = j;
+      const int m = first.find_joint(mirrored_name(first.joints[j].name));
+      if (m >= 0 && std::size_t(m) != j &&
+          crossed_matching_is_shorter(first.joints[j].pos, first.joints[m].pos, e.joints[j].pos, e.joints[m].pos))
+        f[j] = std::size_t(m);
+      d[j] = (e.joints[f[j]].pos - first.joints[j].pos).norm();
+    }
+    if (n > 0) {
+      std::nth_element(d.begin(), d.begin() + n / 2, d.end());
+      if (d[n / 2] > options.reading) continue;  // another reading of the shape
+    }
+    views.push_back(&e);
+    from.push_back(std::move(f));
+  }
   const std::vector<std::optional<BoneLength>> priors = priors_by_joint(first);
   const auto score = [&](const Skeleton& s, std::size_t k) {
-    return std::log(std::max(s.joints[k].confidence, 1e-6)) - bone_weight * bone_misfit(s, k, priors);
+    return std::log(std::max(s.joints[k].confidence, 1e-6)) - options.bone_weight * bone_misfit(s, k, priors);
   };
+  Skeleton out = first;
+  const std::size_t v = views.size();
+  std::vector<const Joint*> e(v);
+  std::vector<double> scores(v);
   for (std::size_t j = 0; j < n; ++j) {
-    std::size_t from = j;
-    const int m = first.find_joint(mirrored_name(first.joints[j].name));
-    if (m >= 0 && std::size_t(m) != j &&
-        crossed_matching_is_shorter(first.joints[j].pos, first.joints[m].pos, second.joints[j].pos, second.joints[m].pos))
-      from = std::size_t(m);
-    const Joint &a = first.joints[j], &b = second.joints[from];
-    if ((a.pos - b.pos).norm() < kMirrorPassAgreement) {
-      out.joints[j].pos = 0.5 * (a.pos + b.pos);
-      out.joints[j].confidence = 0.5 * (a.confidence + b.confidence);
-    } else if (score(second, from) > score(first, j)) {
-      out.joints[j].pos = b.pos;
-      out.joints[j].confidence = b.confidence;
+    for (std::size_t i = 0; i < v; ++i) {
+      e[i] = &views[i]->joints[from[i][j]];
+      scores[i] = score(*views[i], from[i][j]);
     }
+    // the estimate most others agree with (ties: the higher score), averaged with those
+    std::size_t best = 0, best_support = 0;
+    for (std::size_t i = 0; i < v; ++i) {
+      std::size_t support = 0;
+      for (std::size_t k = 0; k < v; ++k) support += (e[i]->pos - e[k]->pos).norm() < options.agreement;
+      if (support > best_support || (support == best_support && scores[i] > scores[best])) best = i, best_support = support;
+    }
+    Vec3 sum = Vec3::Zero();
+    double confidence = 0;
+    for (std::size_t k = 0; k < v; ++k)
+      if ((e[best]->pos - e[k]->pos).norm() < options.agreement) sum += e[k]->pos, confidence += e[k]->confidence;
+    out.joints[j].pos = sum / double(best_support);
+    out.joints[j].confidence = confidence / double(best_support);
   }
   return out;
 }

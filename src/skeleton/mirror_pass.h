@@ -1,34 +1,51 @@
 #pragma once
-// Test-time mirroring: a second estimate from the shape's mirror image (canonical frame:
-// CanonicalFrame::mirror_reflection, the same frame the mirrored input would get), brought back
-// and averaged with the first. Left and right are the networks' guess (training compares each
-// shape with its mirrored labelling too), so each left/right pair is matched before averaging.
+// Test-time views: estimates from the shape's mirror image (canonical frame:
+// CanonicalFrame::mirror_reflection, the same frame the mirrored input would get) and from it
+// turned about its long axis, brought back and combined joint by joint. Left and right are the
+// networks' guess (training compares each shape with its mirrored labelling too), so each
+// left/right pair is matched to the first estimate's before combining.
+#include <vector>
+
 #include "core/skeleton.h"
 
 namespace supple {
 
-/// Estimates of a joint farther apart than this (canonical units) disagree: the one that scores
-/// higher is kept instead of their average.
-constexpr double kMirrorPassAgreement = 0.05;
+/// Estimates of a joint closer than this (canonical units) agree.
+constexpr double kViewAgreement = 0.05;
 
-/// Where the passes disagree, each estimate of a joint scores its log confidence minus this
-/// times the squared z-scores of the bones it makes in its own pass (to its parent and its
+/// Where estimates of a joint tie in agreement, each scores its log confidence minus this times
+/// the squared z-scores of the bones it makes in its own estimate (to its parent and its
 /// children) against the category's priors (category/bone_lengths.h): a knee parsed onto its
 /// ankle loses to the other pass's knee even when more confident. Chosen on 120 validation-seed
 /// shapes per category (`supple eval`, all passes), CDJ at 0 / 0.02 / 0.04 / 0.1: quadruped
 /// 2.19 / 2.15 / 2.14 / 2.17, body 2.78 / 2.77 / 2.78 / 2.83, hand 3.74 / 3.70 / 3.68 / 3.72
 /// (the weight of choose_chains, skeleton/joint_map_skeleton.h).
-constexpr double kMirrorPassBoneWeight = 0.04;
+constexpr double kViewBoneWeight = 0.04;
 
-/// The joint-wise average of `first` and `second` (the mirror pass, its joints already mapped
-/// back into the first's frame), confidences averaged; where they disagree, the higher scoring
-/// estimate (`bone_weight`, kMirrorPassBoneWeight by default; by confidence alone when 0, for a
-/// skeleton without a known category or for names outside its layout). For each left/right
-/// pair (mirrored_name) the second's two joints are taken in the order nearer the first's.
-/// `first` unchanged when the two differ in joint count or names (a branch assembly may give
-/// other chain lengths).
-Skeleton average_with_mirror_pass(const Skeleton& first, const Skeleton& second,
-                                  double bone_weight = kMirrorPassBoneWeight);
+/// An estimate whose median joint lies farther than this (canonical units) from the first
+/// estimate's reads the shape otherwise (head for tail, or one limb for another) and takes no
+/// part. Without it a majority of views could outvote the view the turn test chose, joint by
+/// joint; on 120 validation-seed shapes per category (`supple eval`, turns +-16) it leaves CDJ
+/// as it was at 0.2 (bodies 2.146, hands 2.403, animals 1.650) and costs at 0.1 (2.170, 2.425,
+/// 1.650) and 0.05 (2.250, 2.528, 1.649).
+constexpr double kViewReading = 0.2;
+
+struct ViewCombineOptions {
+  double bone_weight = kViewBoneWeight;
+  double agreement = kViewAgreement;
+  double reading = kViewReading;
+};
+
+/// Per joint, the estimate with the most estimates in agreement (itself included; ties: the
+/// higher score, log confidence minus `bone_weight` times its bones' misfit; by confidence alone
+/// when 0, for a skeleton without a known category or for names outside its layout), averaged
+/// with them, confidences too. For two estimates: their average where they agree, the higher
+/// scoring one where not. Estimates are skeletons in one frame (the views' already mapped back);
+/// the first names the joints, and of each other estimate's left/right pairs (mirrored_name)
+/// the two joints are taken in the order nearer the first's. Estimates with other joints than
+/// the first (a branch assembly may give other chain lengths), or farther off than `reading`,
+/// take no part. Empty: empty.
+Skeleton combine_view_estimates(const std::vector<Skeleton>& estimates, const ViewCombineOptions& options = {});
 
 /// Parents first, every left/right pair (mirrored_name) with distinct parents whose joints lie
 /// nearer the other's parent (crossed_matching_is_shorter) swaps positions and confidences, so

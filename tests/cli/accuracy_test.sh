@@ -11,20 +11,15 @@ source "$(dirname "$0")/check.sh"
 
 # category, shapes, CDJ bound, bound on the percent of left/right joints named on their true side
 # (the networks alone name about half of them right, the skeleton's own up and forward
-# (skeleton/anatomical_sides.h) the rest: body 98.6 and quadruped 98.3 here; for the hand the
-# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 18-20 %
-# above what the shipped models measured on these sets with the default extraction (body 2.27
-# with the 41500-step model and the chain choice's bend prior, partner bones and six candidates
-# per channel (2.27 before them; 2.26 with the 34000-step one, 2.36 with the 26000-step one),
-# hand 3.10 with the 25-joint one of 18000 steps and fingertip labels at the fingertips' centres
-# (3.21 before those rules; the hand of 14000 steps on the labels before: 3.57), 3.26 with the
-# one of 10000 steps and the metacarpal row (skeleton/metacarpal_row.h; 3.76 with the step-5000
-# one before the row; the 21-joint hand of 24000 steps: 3.78 on that layout's labels),
-# quadruped 1.41 with the 38-joint model of 18000 steps (1.59 with the one of 12000 steps before
-# those rules); the 20000-step body model: 2.50; before the collars were parted
-# from the neck and each other: body 2.58; before limb joints were centred in their cross-sections: 2.64, 3.87, 1.71; before
-# the chosen joints were refined on their maps: 2.72, 3.94, 1.82), so a broken model, parser,
-# loader or coordinate mapping fails.
+# (skeleton/anatomical_sides.h) the rest: body 100 and quadruped 99.4 here; for the hand the
+# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 18-21 %
+# above what the shipped models measured on these sets with the default extraction: body 2.01
+# (41500 steps), hand 2.96 (25 joints, 18000 steps), quadruped 1.32 (38 joints, 18000 steps),
+# with the views turned about the long axis (ExtractOptions::long_axis_turns; 2.27, 3.10 and 1.41
+# without them; before the chain choice's bend prior, partner bones and six candidates: 2.27,
+# 3.21, 1.59 with the quadruped of 12000 steps; before limb joints were centred in their
+# cross-sections: 2.64, 3.87, 1.71 with older models), so a broken model, parser, loader or
+# coordinate mapping fails.
 while read -r category count bound sides; do
   data="$tmp/$category"
   "$supple" generate --category "$category" --count "$count" --seed 4242 -o "$data" \
@@ -39,9 +34,9 @@ while read -r category count bound sides; do
   [ "$sides" = - ] || check "$category sides named right >= $sides %" python3 -c \
     'import json,sys; s=json.loads(sys.argv[1]); sys.exit(not (s["sides_meshes"] == s["meshes"] and s["sides_mean"] >= float(sys.argv[2])))' "$summary" "$sides"
 done <<'EOF'
-body 16 2.7 85
-hand 16 3.7 85
-quadruped 16 1.7 90
+body 16 2.4 85
+hand 16 3.5 85
+quadruped 16 1.6 90
 EOF
 
 # every bundled example (examples/README.md) runs out of the box with its category's shipped

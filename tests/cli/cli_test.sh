@@ -125,6 +125,17 @@ if "$supple" train --help > /dev/null 2>&1 && [ -f "$root/../shared/makehuman/ba
   "$supple" --threads 2 extract "$root/examples/base_character.obj" --category hand --models "$tmp/models" -o "$tmp/t2.json" --bvh "$tmp/t2.bvh" > /dev/null
   check "extract deterministic (joints)" bash -c "diff <(grep -v '\"load\"\|\"convert\"\|\"embed\"' '$tmp/t1.json') <(grep -v '\"load\"\|\"convert\"\|\"embed\"' '$tmp/t2.json')"
   check "extract deterministic (bvh)" cmp -s "$tmp/t1.bvh" "$tmp/t2.bvh"
+  # the views turned about the long axis: other angles give another skeleton, none or
+  # --single-pass run, an angle out of range is refused
+  "$supple" extract "$root/examples/base_character.obj" --category hand --models "$tmp/models" -o "$tmp/turns.json" --long-axis-turns 8,-8 > /dev/null
+  check "extract --long-axis-turns 8,-8 gives another skeleton" bash -c "! diff -q <(grep -v '\"load\"\|\"convert\"\|\"embed\"' '$tmp/t1.json') <(grep -v '\"load\"\|\"convert\"\|\"embed\"' '$tmp/turns.json') > /dev/null"
+  "$supple" extract "$root/examples/base_character.obj" --category hand --models "$tmp/models" -o "$tmp/noturns.json" --long-axis-turns > /dev/null
+  check "extract without turned views exits 0" test $? -eq 0
+  "$supple" extract "$root/examples/base_character.obj" --category hand --models "$tmp/models" -o "$tmp/single.json" --single-pass > /dev/null
+  check "extract --single-pass exits 0" test $? -eq 0
+  "$supple" extract "$root/examples/base_character.obj" --category hand --models "$tmp/models" -o "$tmp/none.json" --long-axis-turns 400 2> "$tmp/stderr"
+  check "extract refuses a turn out of range" test $? -ne 0
+  check "the refusal names the option" grep -q -- "--long-axis-turns" "$tmp/stderr"
   # eval: a tiny run on generated hands with ground truth
   "$supple" generate --category hand --count 2 --seed 99 -o "$tmp/evaldata" --makehuman "$root/../shared/makehuman" -q
   "$supple" eval --category hand --data "$tmp/evaldata" --models "$tmp/models" --json --csv "$tmp/eval.csv" \

@@ -80,6 +80,21 @@ TEST(CanonicalFrame, HalfTurnIsTheFrameWithTheFirstAndThirdAxesFlipped) {
   EXPECT_GT(moved, 0.5);
 }
 
+// A turn about the long axis keeps the canonical first axis and turns the second by its angle.
+TEST(CanonicalFrame, LongAxisTurnTurnsAboutTheFirstAxis) {
+  const CanonicalFrame f = estimate_canonical_frame(skewed_blob());
+  const Vec3 first = f.rotation() * f.axes.col(0), second = f.rotation() * f.axes.col(1);
+  EXPECT_NEAR((first - Vec3(1, 1, 1).normalized()).norm(), 0, 1e-12);  // the lambda alignment
+  const double angle = 0.3;
+  const Mat3 R = f.long_axis_turn(angle);
+  EXPECT_NEAR((R * R.transpose() - Mat3::Identity()).norm(), 0, 1e-12);
+  EXPECT_NEAR(R.determinant(), 1, 1e-12);
+  EXPECT_NEAR((R * first - first).norm(), 0, 1e-12);
+  EXPECT_NEAR((R * second).dot(second), std::cos(angle), 1e-12);
+  EXPECT_NEAR((R * second).dot(first.cross(second)), std::sin(angle), 1e-12);  // right-handed
+  EXPECT_NEAR((f.long_axis_turn(-angle) * R - Mat3::Identity()).norm(), 0, 1e-12);
+}
+
 TEST(CanonicalFrame, PointCloudFramesAreInvariantToo) {
   const std::vector<Vec3> pts = skewed_blob().vertices;
   const CanonicalFrame f0 = estimate_canonical_frame(pts);

@@ -1,6 +1,7 @@
 #include "skeleton/extract_pipeline.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,21 +18,27 @@ namespace {
 
 using test::skewed_blob;
 
-/// A network-free estimator: one joint at the view's farthest surface point (the largest P_r),
-/// confident by `confidence` of that point (view coordinates).
-SkeletonEstimator farthest_point(std::function<double(const Vec3&)> confidence) {
-  return [confidence](const ImageStack& profile, const SurfaceWinding*, AssemblyTrace*) {
+/// A network-free estimator: one joint at the view's surface point (P_r on each pixel's ray) of
+/// the largest `extent` (by default the farthest from the centre), confident by `confidence` of
+/// that point (view coordinates).
+SkeletonEstimator farthest_point(std::function<double(const Vec3&)> confidence,
+                                 std::function<double(const Vec3&)> extent = [](const Vec3& p) { return p.norm(); }) {
+  return [confidence, extent](const ImageStack& profile, const SurfaceWinding*, AssemblyTrace*) {
     const float* ray = profile.channel(int(ProfileChannel::ray));
-    const int n = profile.rows * profile.cols;
-    const int best = int(std::max_element(ray, ray + n) - ray);
-    Spherical s;
-    s.rho = ray[best];
-    s.phi = pixel_center(best / profile.cols, profile.rows, 2 * M_PI);
-    s.theta = pixel_center(best % profile.cols, profile.cols, M_PI);
+    const auto point = [&](int pixel) {
+      Spherical s;
+      s.rho = ray[pixel];
+      s.phi = pixel_center(pixel / profile.cols, profile.rows, 2 * M_PI);
+      s.theta = pixel_center(pixel % profile.cols, profile.cols, M_PI);
+      return to_cartesian(s);
+    };
+    int best = 0;
+    for (int p = 1; p < profile.rows * profile.cols; ++p)
+      if (extent(point(p)) > extent(point(best))) best = p;
     Skeleton sk;
     Joint j;
     j.name = "tip";
-    j.pos = to_cartesian(s);
+    j.pos = point(best);
     j.confidence = confidence(j.pos);
     sk.joints.push_back(j);
     return sk;
@@ -44,6 +51,7 @@ TEST(ExtractPipeline, TurnTestKeepsTheMoreConfidentViewAndMapsItBack) {
   const Mesh m = skewed_blob();
   ExtractOptions o;
   o.mirror_pass = false;
+  o.long_axis_turns.clear();
   o.turn_test = false;
   const ExtractResult plain = extract_skeleton(m, farthest_point([](const Vec3&) { return 0.5; }), o);
   const Vec3 tip = plain.canonical.joints[0].pos;  // canonical; its turned image lies elsewhere
@@ -68,10 +76,46 @@ TEST(ExtractPipeline, WithoutTheTurnTestTheFirstViewStays) {
   const Mesh m = skewed_blob();
   ExtractOptions o;
   o.mirror_pass = false;
+  o.long_axis_turns.clear();
   o.turn_test = false;
   const ExtractResult r = extract_skeleton(m, farthest_point([](const Vec3& p) { return 0.5 + 0.4 * p.x(); }), o);
   EXPECT_FALSE(r.turned());
   EXPECT_NEAR((r.view - Mat3::Identity()).norm(), 0, 1e-12);
+}
+
+// Views turned about the long axis see the point farthest from that axis elsewhere in their
+// images, and their estimates come back onto the first's (made surer of points farther from
+// where the first view sees it, so a turned estimate brought back wrong would win); run one at a
+// time or side by side, the skeleton is the same.
+TEST(ExtractPipeline, TurnedViewsComeBackOntoTheFirstAndDoNotDependOnThreads) {
+  const Mesh m = skewed_blob();
+  const Vec3 axis = Vec3(1, 1, 1).normalized();  // the long axis in every view (lambda alignment)
+  const auto off_axis = [axis](const Vec3& p) { return (p - p.dot(axis) * axis).norm(); };
+  ExtractOptions o;
+  o.turn_test = false;
+  o.mirror_pass = false;
+  o.long_axis_turns.clear();
+  const Vec3 first = extract_skeleton(m, farthest_point([](const Vec3&) { return 0.5; }, off_axis), o).canonical.joints[0].pos;
+  const SkeletonEstimator tip = farthest_point([first](const Vec3& p) { return 0.5 + 0.1 * (p - first).norm(); }, off_axis);
+  const double pixel = 2 * M_PI / 128;
+  for (const std::vector<double>& turns : {std::vector<double>{16, -16}, std::vector<double>{30}}) {
+    o.long_axis_turns = turns;
+    const ExtractResult r = extract_skeleton(m, tip, o);
+    EXPECT_LT((r.canonical.joints[0].pos - first).norm(), 2 * pixel) << turns.size() << " turns";
+    EXPECT_GT(r.canonical.joints[0].confidence, 0.5 + 0.05 * 0.1) << "a turned view's estimate took part";
+  }
+  const ExtractResult plain = extract_skeleton(m, tip, ExtractOptions{});
+  ASSERT_GT((plain.frame.long_axis_turn(M_PI / 6) * first - first).norm(), 0.1);
+  o.mirror_pass = true;
+  o.long_axis_turns = {16, -16};
+  const ExtractResult side_by_side = extract_skeleton(m, tip, o);
+  ExtractResult alone;
+  {
+    tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    alone = extract_skeleton(m, tip, o);
+  }
+  EXPECT_EQ(alone.canonical.joints[0].pos, side_by_side.canonical.joints[0].pos);
+  EXPECT_EQ(alone.canonical.joints[0].confidence, side_by_side.canonical.joints[0].confidence);
 }
 
 // Limb centring runs on the estimate in the canonical frame: a knee off its leg's axis inside a
@@ -97,6 +141,7 @@ TEST(ExtractPipeline, CentresLimbJointsInTheirSectionsUnlessTurnedOff) {
   };
   ExtractOptions o;
   o.mirror_pass = false;
+  o.long_axis_turns.clear();
   o.turn_test = false;
   const ExtractResult on = extract_skeleton(m, leg, o);
   const Vec3 moved = on.canonical.joints[1].pos - origin;
@@ -121,6 +166,7 @@ TEST(ExtractPipeline, LaysAHandsMetacarpalRowUnlessTurnedOff) {
   ASSERT_TRUE(lay_metacarpal_row(laid));
   ExtractOptions o;
   o.mirror_pass = false;
+  o.long_axis_turns.clear();
   o.turn_test = false;
   const ExtractResult on = extract_skeleton(m, estimate, o);
   o.metacarpal_row = false;

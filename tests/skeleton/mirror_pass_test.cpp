@@ -19,7 +19,7 @@ TEST(MirrorPass, AveragesJointsAndMatchesLeftAndRight) {
   // the second pass labels the hips the other way round, and is off by 0.02 in y
   Skeleton second = three_joints(Vec3(-1, 0.02, 0), Vec3(1, 0.02, 0));
   second.joints[0].pos = Vec3(0, 0.02, 0);
-  const Skeleton avg = average_with_mirror_pass(first, second);
+  const Skeleton avg = combine_view_estimates({first, second});
   EXPECT_LT((avg.joints[0].pos - Vec3(0, 0.01, 0)).norm(), 1e-12);
   EXPECT_LT((avg.joints[1].pos - Vec3(1, 0.01, 0)).norm(), 1e-12);
   EXPECT_LT((avg.joints[2].pos - Vec3(-1, 0.01, 0)).norm(), 1e-12);
@@ -27,13 +27,14 @@ TEST(MirrorPass, AveragesJointsAndMatchesLeftAndRight) {
   EXPECT_EQ(avg.joints[2].parent, 0);
 }
 
-// Estimates farther apart than kMirrorPassAgreement: the more confident one, not the average.
+// Estimates farther apart than kViewAgreement (within kViewReading): the more confident one, not
+// the average.
 TEST(MirrorPass, KeepsTheMoreConfidentWhereThePassesDisagree) {
   const Skeleton first = three_joints(Vec3(1, 0, 0), Vec3(-1, 0, 0));
-  Skeleton second = three_joints(Vec3(1, 0.3, 0), Vec3(-1, 0.3, 0));
+  Skeleton second = three_joints(Vec3(1, 0.1, 0), Vec3(-1, 0.1, 0));
   second.joints[1].confidence = 0.9;  // above the first's 0.6
-  const Skeleton out = average_with_mirror_pass(first, second);
-  EXPECT_EQ(out.joints[1].pos, Vec3(1, 0.3, 0));
+  const Skeleton out = combine_view_estimates({first, second});
+  EXPECT_EQ(out.joints[1].pos, Vec3(1, 0.1, 0));
   EXPECT_DOUBLE_EQ(out.joints[1].confidence, 0.9);
   EXPECT_EQ(out.joints[2].pos, Vec3(-1, 0, 0));  // the first's 0.4 ties the second's: the first stays
 }
@@ -52,18 +53,49 @@ TEST(MirrorPass, WhereThePassesDisagreeBonesThatFitThePriorsWin) {
   Skeleton second = first;
   second.joints[1].pos = Vec3(0, -knee, 0);
   second.joints[1].confidence = 0.4;
-  EXPECT_EQ(average_with_mirror_pass(first, second).joints[1].pos, Vec3(0, -knee, 0));
+  EXPECT_EQ(combine_view_estimates({first, second}).joints[1].pos, Vec3(0, -knee, 0));
   first.category = second.category = "";  // no priors: the more confident
-  EXPECT_EQ(average_with_mirror_pass(first, second).joints[1].pos, Vec3(0, -knee - ankle, 0));
+  EXPECT_EQ(combine_view_estimates({first, second}).joints[1].pos, Vec3(0, -knee - ankle, 0));
+}
+
+// Of three views, the two that agree outvote a more confident third; their average is kept.
+TEST(MirrorPass, TheEstimateMostViewsAgreeWithWins) {
+  const Skeleton first = three_joints(Vec3(1, 0, 0), Vec3(-1, 0, 0));
+  Skeleton second = three_joints(Vec3(1, 0.3, 0), Vec3(-1, 0, 0));
+  second.joints[1].confidence = 0.9;
+  Skeleton third = three_joints(Vec3(1, 0.02, 0), Vec3(-1, 0, 0));
+  third.joints[1].confidence = 0.2;
+  EXPECT_EQ(combine_view_estimates({first, second}).joints[1].pos, Vec3(1, 0.3, 0));  // two: the more confident
+  for (const std::vector<Skeleton>& order : {std::vector<Skeleton>{first, second, third}, std::vector<Skeleton>{first, third, second}}) {
+    const Skeleton out = combine_view_estimates(order);
+    EXPECT_LT((out.joints[1].pos - Vec3(1, 0.01, 0)).norm(), 1e-12);
+    EXPECT_DOUBLE_EQ(out.joints[1].confidence, 0.4);  // (0.6 + 0.2) / 2
+    EXPECT_LT((out.joints[2].pos - Vec3(-1, 0, 0)).norm(), 1e-12);  // all three agree
+  }
+  EXPECT_TRUE(combine_view_estimates({}).joints.empty());
+}
+
+// Two views that read the shape otherwise (every joint 0.5 off) would outvote the first joint by
+// joint; their median joint lies beyond kViewReading, so they take no part.
+TEST(MirrorPass, EstimatesThatReadTheShapeOtherwiseTakeNoPart) {
+  const Skeleton first = three_joints(Vec3(1, 0, 0), Vec3(-1, 0, 0));
+  Skeleton other = three_joints(Vec3(1, 0.5, 0), Vec3(-1, 0.5, 0));
+  other.joints[0].pos = Vec3(0, 0.5, 0);
+  const Skeleton kept = combine_view_estimates({first, other, other});
+  for (std::size_t j = 0; j < 3; ++j) EXPECT_EQ(kept.joints[j].pos, first.joints[j].pos) << j;
+  ViewCombineOptions any;
+  any.reading = 1;
+  const Skeleton outvoted = combine_view_estimates({first, other, other}, any);
+  for (std::size_t j = 0; j < 3; ++j) EXPECT_EQ(outvoted.joints[j].pos, other.joints[j].pos) << j;
 }
 
 TEST(MirrorPass, KeepsTheFirstWhenTheSkeletonsDiffer) {
   const Skeleton first = three_joints(Vec3(1, 0, 0), Vec3(-1, 0, 0));
   Skeleton second = three_joints(Vec3(5, 0, 0), Vec3(-5, 0, 0));
   second.joints[2].name = "joint_2";
-  EXPECT_EQ(average_with_mirror_pass(first, second).joints[1].pos, first.joints[1].pos);
+  EXPECT_EQ(combine_view_estimates({first, second}).joints[1].pos, first.joints[1].pos);
   second.joints.pop_back();
-  EXPECT_EQ(average_with_mirror_pass(first, second).joints.size(), 3u);
+  EXPECT_EQ(combine_view_estimates({first, second}).joints.size(), 3u);
 }
 
 /// Pelvis, hips, knees and ankles: the left leg at x = +1, the right at x = -1, y down the leg.
