@@ -74,14 +74,16 @@ Skeleton estimate_view(const View& v, int pool, const SkeletonEstimator& estimat
   return s;
 }
 
-/// Views of the shape through `maps` and their estimates (canonical coordinates), each view on
-/// a thread of its own: all conversions (timed into convert_ms), then all estimates (embed_ms).
-/// The networks run single-threaded, so no estimate depends on how many run at once.
+/// Views of the shape and their estimates (canonical coordinates), one per map.
 struct ViewEstimates {
   std::vector<View> views;
   std::vector<Skeleton> skeletons;
   std::vector<AssemblyTrace> traces;
 };
+
+/// The views through `maps` and their estimates, each view on a thread of its own: all
+/// conversions (timed into convert_ms), then all estimates (embed_ms). The networks run
+/// single-threaded, so no estimate depends on how many run at once.
 ViewEstimates estimate_views(const ViewSource& src, const std::vector<Mat3>& maps, int pool, const SkeletonEstimator& estimate,
                              double& convert_ms, double& embed_ms) {
   ViewEstimates out;
@@ -105,8 +107,9 @@ double mean_confidence(const Skeleton& s) {
   return s.joints.empty() ? 0 : sum / double(s.joints.size());
 }
 
-/// Everything after the canonical frame: the first view (and the turned one, keeping the more
-/// confident), the mirror pass, the joints kept under the outer surface (`outer`'s standard
+/// Everything after the canonical frame: the first view (and the half-turned one, keeping the
+/// more confident), the mirror pass and the views turned about the long axis, combined, the
+/// joints kept under the outer surface (`outer`'s standard
 /// ray channel; null: the chosen view's own), uncrossed and mapped back. `convert_ms` so far is
 /// in r; the later conversions count there too.
 void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack* outer, const SkeletonEstimator& estimate,

@@ -61,7 +61,9 @@ struct ExtractOptions {
   /// IoU %), none / +-8 / +-16 / +-20 / +-25: bodies with hair and clothes 2.365 / 54.2, 2.203 /
   /// 56.3, 2.146 / 58.3, 2.152 / 58.0, 2.182 / 57.4; hands 2.642 / 75.4, 2.438 / 78.0, 2.404 /
   /// 78.5; animals 1.729 / 78.6, 1.638 / 80.9, 1.651 / 81.0. Four angles (+-8 and +-16): bodies
-  /// 2.131 / 58.4. Turns about an axis across the long one (+-8): bodies 2.159 to 2.207.
+  /// 2.131 / 58.4. Turns about an axis across the long one (+-8): bodies 2.159 to 2.207. The
+  /// turn test's other estimate among them too (no more conversions): bodies 2.160, hands 2.432,
+  /// animals 1.612 (+-16): not kept.
   std::vector<double> long_axis_turns = {16, -16};
   /// Where the views' estimates of a joint tie in agreement, the weight of how its bones fit the
   /// priors against its confidence (combine_view_estimates; 0: the more confident). The one-pass joint maps take

@@ -10,7 +10,11 @@
 
 namespace supple {
 
-/// Estimates of a joint closer than this (canonical units) agree.
+/// Estimates of a joint closer than this (canonical units) agree. With the seven estimates of
+/// extraction (turns +-16, skeleton/extract_pipeline.h) on 120 validation-seed shapes per
+/// category (`supple eval`, CDJ), 0.035 / 0.05 / 0.07: bodies 2.175 / 2.146 / 2.157, hands
+/// 2.422 / 2.404 / 2.384, animals 1.664 / 1.650 / 1.662. The agreeing estimates weighted by
+/// their confidences: 2.140, 2.396, 1.647 (within 0.01; the plain mean kept).
 constexpr double kViewAgreement = 0.05;
 
 /// Where estimates of a joint tie in agreement, each scores its log confidence minus this times
