@@ -74,7 +74,7 @@ inline ShapeInput read_shape_input(const std::filesystem::path& path, const Inpu
 struct Estimator {
   SkeletonEstimator estimate;
   ProfileVariant profile = ProfileVariant::standard;
-  double mirror_bone_weight = kViewBoneWeight;  ///< ExtractOptions::mirror_bone_weight for this method
+  double view_bone_weight = kViewBoneWeight;  ///< ExtractOptions::view_bone_weight for this method
 };
 
 /// The skeleton of either kind of input; point clouds by the method of --points.
@@ -88,7 +88,7 @@ inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a,
   o.metacarpal_row = a.metacarpal_row;
   o.mirror_symmetry = a.mirror_symmetry;
   o.profile = e.profile;
-  o.mirror_bone_weight = e.mirror_bone_weight;
+  o.view_bone_weight = e.view_bone_weight;
   return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), e.estimate, o)
                    : extract_skeleton(in.mesh, e.estimate, o);
 }

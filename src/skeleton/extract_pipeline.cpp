@@ -82,21 +82,22 @@ struct ViewEstimates {
 };
 
 /// The views through `maps` and their estimates, each view on a thread of its own: all
-/// conversions (timed into convert_ms), then all estimates (embed_ms). The networks run
-/// single-threaded, so no estimate depends on how many run at once.
-ViewEstimates estimate_views(const ViewSource& src, const std::vector<Mat3>& maps, int pool, const SkeletonEstimator& estimate,
-                             double& convert_ms, double& embed_ms) {
+/// conversions (timed into convert_ms), then all estimates (embed_ms), with their traces when
+/// `traced` (none otherwise: the estimators skip them). The networks run single-threaded, so no
+/// estimate depends on how many run at once.
+ViewEstimates estimate_views(const ViewSource& src, const std::vector<Mat3>& maps, bool traced, int pool,
+                             const SkeletonEstimator& estimate, double& convert_ms, double& embed_ms) {
   ViewEstimates out;
   const std::size_t n = maps.size();
   out.views.resize(n);
   out.skeletons.resize(n);
-  out.traces.resize(n);
+  if (traced) out.traces.resize(n);
   auto t = Clock::now();
   tbb::parallel_for(std::size_t(0), n, std::size_t(1), [&](std::size_t i) { out.views[i] = make_view(src, maps[i]); });
   convert_ms += ms_since(t);
   t = Clock::now();
   tbb::parallel_for(std::size_t(0), n, std::size_t(1),
-                    [&](std::size_t i) { out.skeletons[i] = estimate_view(out.views[i], pool, estimate, &out.traces[i]); });
+                    [&](std::size_t i) { out.skeletons[i] = estimate_view(out.views[i], pool, estimate, traced ? &out.traces[i] : nullptr); });
   embed_ms += ms_since(t);
   return out;
 }
@@ -109,8 +110,8 @@ double mean_confidence(const Skeleton& s) {
 
 /// Everything after the canonical frame: the first view (and the half-turned one, keeping the
 /// more confident), the mirror pass and the views turned about the long axis, combined, the
-/// joints kept under the outer surface (`outer`'s standard
-/// ray channel; null: the chosen view's own), uncrossed and mapped back. `convert_ms` so far is
+/// joints kept under the outer surface (`outer`'s standard ray channel; null: the chosen view's
+/// own), uncrossed and mapped back. `convert_ms` so far is
 /// in r; the later conversions count there too.
 void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack* outer, const SkeletonEstimator& estimate,
                        const ExtractOptions& options) {
@@ -118,7 +119,7 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
   const int pool = 2;
   std::vector<Mat3> first = {Mat3::Identity()};
   if (options.turn_test) first.push_back(r.frame.half_turn());
-  ViewEstimates a = estimate_views(src, first, pool, estimate, convert_ms, embed_ms);
+  ViewEstimates a = estimate_views(src, first, true, pool, estimate, convert_ms, embed_ms);
   const std::size_t k = a.skeletons.size() > 1 && mean_confidence(a.skeletons[1]) > mean_confidence(a.skeletons[0]);
   View chosen = std::move(a.views[k]);
   r.canonical = std::move(a.skeletons[k]);
@@ -135,11 +136,11 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
     if (options.mirror_pass) more.push_back(turn * mirror);
   }
   if (!more.empty()) {
-    ViewEstimates b = estimate_views(src, more, pool, estimate, convert_ms, embed_ms);
+    ViewEstimates b = estimate_views(src, more, false, pool, estimate, convert_ms, embed_ms);
     const auto t = Clock::now();
     b.skeletons.insert(b.skeletons.begin(), r.canonical);
     ViewCombineOptions combine;
-    combine.bone_weight = options.mirror_bone_weight;
+    combine.bone_weight = options.view_bone_weight;
     r.canonical = combine_view_estimates(b.skeletons, combine);
     embed_ms += ms_since(t);
   }

@@ -5,8 +5,9 @@
 // the shape and from it turned head for tail, keeping the more confident, then from that view's
 // mirror image and from both turned about the long axis, combined joint by joint:
 // skeleton/mirror_pass.h; the views of each round on threads of their own), lay a hand's
-// metacarpal bases in the row its wrist and knuckles give (skeleton/metacarpal_row.h), keep its joints under the outer surface where they lie outside it
-// (skeleton/joint_containment.h; meshes only), uncross its mirror chains (skeleton/mirror_pass.h),
+// metacarpal bases in the row its wrist and knuckles give (skeleton/metacarpal_row.h), keep its
+// joints under the outer surface where they lie outside it (skeleton/joint_containment.h;
+// meshes only), uncross its mirror chains (skeleton/mirror_pass.h),
 // centre limb joints in their cross-sections (skeleton/limb_centring.h; meshes only), lay chain
 // ends the maps collapsed along the surface (skeleton/collapsed_tips.h), name left and right by
 // the character's own sides (skeleton/anatomical_sides.h), map back.
@@ -66,10 +67,10 @@ struct ExtractOptions {
   /// animals 1.612 (+-16): not kept.
   std::vector<double> long_axis_turns = {16, -16};
   /// Where the views' estimates of a joint tie in agreement, the weight of how its bones fit the
-  /// priors against its confidence (combine_view_estimates; 0: the more confident). The one-pass joint maps take
-  /// kViewBoneWeight; the recurrent assembly 0 (30 validation-seed bodies, `supple eval
+  /// priors against its confidence (combine_view_estimates; 0: the more confident). The one-pass
+  /// joint maps take kViewBoneWeight; the recurrent assembly 0 (30 validation-seed bodies, `supple eval
   /// --method branches`: CDJ 11.86 at 0, 12.24 at kViewBoneWeight).
-  double mirror_bone_weight = kViewBoneWeight;
+  double view_bone_weight = kViewBoneWeight;
   /// Estimate also from the shape half-turned (CanonicalFrame::half_turn: the first and third
   /// principal axes' signs flipped, which the third-moment rule can get wrong when a shape is
   /// nearly balanced along them) and go on with the estimate of the higher mean joint
