@@ -282,4 +282,108 @@ std::vector<double> bend_limits(Category category) {
   return {};
 }
 
+std::vector<BendLead> bend_leads(Category category) {
+  // python3 scripts/bend_leads.py DIR JOINT... on the shapes of bone_lengths, JOINT the axial
+  // joints (skeleton/limb_centring.h) of the left side that have one child
+  switch (category) {
+    case Category::quadruped:
+      return {
+      {0, 0},  // pelvis
+      {0, 0},  // spine1
+      {0, 0},  // spine2
+      {0, 0},  // spine3
+      {0, 0},  // spine4
+      {0, 0},  // spine5
+      {0, 0},  // spine6
+      {0, 0},  // neck1
+      {0, 0},  // neck2
+      {0, 0},  // head
+      {0, 0},  // front_left_upper
+      {-0.0001, 0.0049},  // front_left_lower
+      {-0.0014, 0.0067},  // front_left_ankle
+      {0, 0},  // front_left_paw
+      {0, 0},  // front_right_upper
+      {-0.0001, 0.0049},  // front_right_lower
+      {-0.0014, 0.0067},  // front_right_ankle
+      {0, 0},  // front_right_paw
+      {0, 0},  // hind_left_upper
+      {0.0003, 0.0019},  // hind_left_lower
+      {-0.0019, 0.0081},  // hind_left_ankle
+      {0, 0},  // hind_left_paw
+      {0, 0},  // hind_right_upper
+      {0.0003, 0.0019},  // hind_right_lower
+      {-0.0019, 0.0081},  // hind_right_ankle
+      {0, 0},  // hind_right_paw
+      {0, 0},  // tail1
+      {-0.0021, 0.0247},  // tail2
+      {0.0005, 0.0084},  // tail3
+      {-0.0003, 0.0083},  // tail4
+      {-0.0017, 0.0099},  // tail5
+      {0, 0},  // tail6
+      {0, 0},  // left_ear1
+      {0, 0},  // left_ear2
+      {0, 0},  // left_ear3
+      {0, 0},  // right_ear1
+      {0, 0},  // right_ear2
+      {0, 0},  // right_ear3
+      };
+    case Category::hand:
+      return {
+      {0, 0},  // wrist
+      {0, 0},  // thumb1
+      {0, 0},  // thumb2
+      {0.0025, 0.0015},  // thumb3
+      {0, 0},  // thumb4
+      {0, 0},  // index0
+      {0, 0},  // index1
+      {-0.0020, 0.0127},  // index2
+      {0.0006, 0.0028},  // index3
+      {0, 0},  // index4
+      {0, 0},  // middle0
+      {0, 0},  // middle1
+      {-0.0053, 0.0047},  // middle2
+      {0.0003, -0.0040},  // middle3
+      {0, 0},  // middle4
+      {0, 0},  // ring0
+      {0, 0},  // ring1
+      {-0.0019, -0.0008},  // ring2
+      {0.0008, -0.0003},  // ring3
+      {0, 0},  // ring4
+      {0, 0},  // pinky0
+      {0, 0},  // pinky1
+      {-0.0019, 0.0020},  // pinky2
+      {0.0001, -0.0009},  // pinky3
+      {0, 0},  // pinky4
+      };
+    case Category::body:
+      return {
+      {0, 0},  // pelvis
+      {0, 0},  // left_hip
+      {0, 0},  // right_hip
+      {0, 0},  // spine1
+      {0.0055, 0.0038},  // left_knee
+      {0.0055, 0.0038},  // right_knee
+      {0, 0},  // spine2
+      {-0.0160, 0.0130},  // left_ankle
+      {-0.0160, 0.0130},  // right_ankle
+      {0, 0},  // spine3
+      {0, 0},  // left_foot
+      {0, 0},  // right_foot
+      {0, 0},  // neck
+      {0, 0},  // left_collar
+      {0, 0},  // right_collar
+      {0, 0},  // head
+      {0, 0},  // left_shoulder
+      {0, 0},  // right_shoulder
+      {0.0115, 0.0021},  // left_elbow
+      {0.0115, 0.0021},  // right_elbow
+      {0.0045, -0.0004},  // left_wrist
+      {0.0045, -0.0004},  // right_wrist
+      {0, 0},  // left_hand
+      {0, 0},  // right_hand
+      };
+  }
+  return {};
+}
+
 }  // namespace supple

@@ -30,6 +30,23 @@ std::vector<BoneLength> pair_separations(Category category);
 /// -1 where any bend occurs or the parent is the root (no parent bone).
 std::vector<double> bend_limits(Category category);
 
+/// Where a bent joint's label lies from the centre of its limb's cross-section: toward the outside
+/// of the bend by `base + per_radian * bend` (canonical units; bend = the angle between its bone
+/// and its child's, radians). Skinned rigs place an elbow toward its point, not mid-arm.
+struct BendLead {
+  double base = 0;
+  double per_radian = 0;
+  double at(double bend) const { return base + per_radian * bend; }
+};
+
+/// Per joint in layout order, its bend lead: a least-squares line over the 100 training-seed
+/// shapes of bone_lengths (quadrupeds: those of bend_limits), measured by scripts/bend_leads.py
+/// with the centring of centre_joints_in_limbs (skeleton/limb_centring.h), a left joint pooled
+/// with its right image; {0, 0} for the joints that are not centred or have no child. On the
+/// bodies: elbows 0.0115 + 0.0021 bend (residual spread 0.0044; the bend explains 4 % of the variance),
+/// knees 0.0055 + 0.0038 bend (0.0061; 16 %).
+std::vector<BendLead> bend_leads(Category category);
+
 /// The least spread a z-score divides by (canonical units), so a prior of no spread stays finite.
 inline constexpr double kBoneSpreadFloor = 1e-3;
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "category/bone_lengths.h"
 #include "geometry/triangle_distance.h"
 
 namespace supple {
@@ -107,7 +108,8 @@ Vec3 cross_section_centre(const Mesh& mesh, const Vec3& p, const Vec3& axis, con
 std::vector<std::string> axial_joints(Category category) {
   switch (category) {
     case Category::body:
-      return {"left_knee", "right_knee", "left_ankle", "right_ankle", "left_wrist", "right_wrist", "left_hand", "right_hand"};
+      return {"left_knee",  "right_knee",  "left_ankle", "right_ankle", "left_elbow",
+              "right_elbow", "left_wrist", "right_wrist", "left_hand",  "right_hand"};
     case Category::hand: {
       std::vector<std::string> out = {"thumb3", "thumb4"};
       for (const char* finger : kHandFingers)
@@ -129,18 +131,27 @@ int centre_joints_in_limbs(Skeleton& s, const Mesh& mesh, const LimbCentringOpti
   const std::optional<Category> category = find_category(s.category);
   if (!category) return 0;
   const std::vector<std::string> names = axial_joints(*category);
+  const CategoryLayout layout = category_layout(*category);
+  const std::vector<BendLead> leads = bend_leads(*category);
   const int n = int(s.joints.size());
   const std::vector<std::vector<int>> children = s.children();
   // the joints to centre and their axes: the mean direction of their bones
   std::vector<int> centred;
-  std::vector<Vec3> starts, axes;
+  std::vector<Vec3> starts, axes, leans;  // leans: the lead's offset from the centre
   for (int j = 0; j < n; ++j) {
     const int parent = s.joints[j].parent;
     if (parent < 0 || parent >= n || std::find(names.begin(), names.end(), s.joints[j].name) == names.end()) continue;
-    Vec3 axis = (s.joints[j].pos - s.joints[parent].pos).normalized();
-    if (children[j].size() == 1) axis += (s.joints[children[j][0]].pos - s.joints[j].pos).normalized();
+    const Vec3 in = (s.joints[j].pos - s.joints[parent].pos).normalized();
+    const Vec3 out = children[j].size() == 1 ? (s.joints[children[j][0]].pos - s.joints[j].pos).normalized() : in;
+    const Vec3 axis = in + out;
     if (!axis.allFinite() || axis.squaredNorm() < 1e-12) continue;
-    centred.push_back(j), starts.push_back(s.joints[j].pos), axes.push_back(axis);
+    // toward the outside of the bend, normal to the axis (in - out is, both being unit)
+    const Vec3 outside = in - out;
+    const double bend = std::acos(std::clamp(in.dot(out), -1.0, 1.0));
+    const int l = layout.find_joint(s.joints[j].name);  // -1 for a generic name (no lead)
+    const double lead = l >= 0 ? leads[l].at(bend) : 0.0;
+    const Vec3 lean = outside.norm() > 1e-9 ? lead * outside.normalized() : Vec3::Zero().eval();
+    centred.push_back(j), starts.push_back(s.joints[j].pos), axes.push_back(axis), leans.push_back(lean);
   }
   // every round stays within `reach` of the start, so its sections lie among these faces
   const std::vector<std::vector<std::size_t>> near = faces_near(mesh, starts, options.max_hit + options.reach);
@@ -150,7 +161,7 @@ int centre_joints_in_limbs(Skeleton& s, const Mesh& mesh, const LimbCentringOpti
     for (int r = 0; r < options.rounds && (p - starts[i]).norm() <= options.reach; ++r)
       p = centre_among(mesh, near[i], p, axes[i], options);
     if (p == starts[i] || (p - starts[i]).norm() > options.reach) continue;
-    s.joints[centred[i]].pos = p;
+    s.joints[centred[i]].pos = p + leans[i];
     ++moved;
   }
   return moved;

@@ -40,24 +40,34 @@ struct LimbCentringOptions {
 /// rounds of it converge there. Returns p when fewer than `options.min_pairs` pairs hit.
 Vec3 cross_section_centre(const Mesh& mesh, const Vec3& p, const Vec3& axis, const LimbCentringOptions& options = {});
 
-/// The joints of a category's layout that lie on their limb's axis. Centring every joint with
-/// one child below a parent with one child (the same 120-shape sets, reach 0.05; mean error per
-/// joint): the knees, ankles, wrists and hands of bodies, the legs' joints below the upper one
-/// and the tail past its base of animals, and the fingers' joints past the knuckle came closer,
-/// while the spine (it lies toward the back, not in the middle of the trunk), the head, the
-/// shoulders (their section cuts the chest), the elbows and feet of bodies (within their IoU
-/// thresholds 47.5 -> 37.5 % and 35 -> 12 %), the ears of animals (flat) and the thumb's second
-/// joint (its section cuts the palm) went further off. Added to the chosen ones (CDJ with the
-/// chosen alone: hands 3.002, bodies 2.701, chibi 2.158, animals 1.838): the body's neck 2.691
-/// (chibi 2.158), elbows 2.731, head 2.722; the thumb's second joint 3.020, the knuckles 3.024;
-/// the animals' neck and head 1.833, the tail's base 1.842: none kept (the neck's gain is noise
-/// beside the others').
+/// The joints of a category's layout that lie on their limb's axis, or off it by a measured
+/// bend lead. Centring every joint with one child below a parent with one child (the same
+/// 120-shape sets, reach 0.05; mean error per joint): the knees, ankles, wrists and hands of
+/// bodies, the legs' joints below the upper one and the tail past its base of animals, and the
+/// fingers' joints past the knuckle came closer, while the spine (it lies toward the back, not in
+/// the middle of the trunk), the head, the shoulders (their section cuts the chest), the elbows
+/// and feet of bodies (within their IoU thresholds 47.5 -> 37.5 % and 35 -> 12 %), the ears of
+/// animals (flat) and the thumb's second joint (its section cuts the palm) went further off.
+/// Added to the chosen ones (CDJ with the chosen alone: hands 3.002, bodies 2.701, chibi 2.158,
+/// animals 1.838): the body's neck 2.691 (chibi 2.158), elbows 2.731, head 2.722; the thumb's
+/// second joint 3.020, the knuckles 3.024; the animals' neck and head 1.833, the tail's base
+/// 1.842: none kept (the neck's gain is noise beside the others'). The elbows came in later with
+/// their bend lead: an elbow's label lies toward its point, 0.014 from the centre at a bend of
+/// 60 degrees (bend_leads); later models, `supple eval` on bodies with hair and clothes: not
+/// centred 2.146, centred without the lead 2.178, with it 2.120.
 std::vector<std::string> axial_joints(Category category);
 
 /// Each joint of `skeleton` named in axial_joints of its category (none for an empty or other
 /// category) moves to the centre of its limb's cross-section, the plane normal to the mean
 /// direction of its bones (from its parent, and to its child when it has one), iterated
-/// `options.rounds` times and kept only within `options.reach`. Returns how many joints moved.
+/// `options.rounds` times and kept only within `options.reach`; then, where it has one child,
+/// on from the centre toward the outside of its bend by its lead (bend_leads of
+/// category/bone_lengths.h; none for the generic names of adaptive chains). The leads on 120
+/// validation-seed shapes per set (`supple eval`, CDJ without -> with): bodies with hair and
+/// clothes 2.120 -> 2.088 (the elbows' lead in both), chibi 1.744 -> 1.734, symmetric 1.102 ->
+/// 1.092, long-limbed 1.393 -> 1.390; hands 2.403 -> 2.391, varied hands 2.675 -> 2.664; animals
+/// 1.650 -> 1.644, with carried tails 1.861 -> 1.851, varied 2.135 -> 2.132. Returns how many
+/// joints moved.
 /// One pass over the faces finds those near each joint: on a generated body of 856,194 vertices
 /// (`supple generate --augment subdivide=3`) extraction's embed time 76 ms without, 124 ms with.
 int centre_joints_in_limbs(Skeleton& skeleton, const Mesh& mesh, const LimbCentringOptions& options = {});

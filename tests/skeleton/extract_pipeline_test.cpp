@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "category/bone_lengths.h"
 #include "category/category_layout.h"
 #include "geometry/canonical_frame.h"
 #include "geometry/primitive_shapes.h"
@@ -145,8 +146,12 @@ TEST(ExtractPipeline, CentresLimbJointsInTheirSectionsUnlessTurnedOff) {
   o.turn_test = false;
   const ExtractResult on = extract_skeleton(m, leg, o);
   const Vec3 moved = on.canonical.joints[1].pos - origin;
-  EXPECT_LT((moved - moved.dot(along) * along).norm(), 2e-3);  // on the axis
-  EXPECT_NEAR(moved.dot(along), 0, 1e-9);                     // and no further along it
+  // on the axis but for the knee's bend lead, toward the outside of its bend (+across)
+  const double bend = 2 * std::atan2(0.02, 0.5);
+  const Vec3 lean = bend_leads(Category::body)[category_layout(Category::body).joint("left_knee")].at(bend) * across;
+  EXPECT_GT(lean.norm(), 0.005);
+  EXPECT_LT((moved - moved.dot(along) * along - lean).norm(), 2e-3);
+  EXPECT_NEAR(moved.dot(along), 0, 1e-9);  // and no further along it
   o.centre_limbs = false;
   const ExtractResult off = extract_skeleton(m, leg, o);
   EXPECT_LT((off.canonical.joints[1].pos - knee).norm(), 1e-12);
