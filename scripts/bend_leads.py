@@ -20,6 +20,7 @@ import json, math, os, statistics, struct, sys
 
 sys.path.insert(0, os.path.dirname(__file__))
 from bone_lengths import mirrored, vertices  # noqa: E402
+from vectors import cross, dot, sub, unit  # noqa: E402
 
 # as LimbCentringOptions: rays in the section plane, the farthest hit that counts, the least
 # number of opposite pairs that must hit, rounds of re-centring, the farthest a joint may move
@@ -32,23 +33,6 @@ def faces(ply, count):
     end = data.index(b"end_header\n") + len(b"end_header\n") + 12 * count
     n = int(next(l for l in data[:end].decode(errors="replace").split("\n") if l.startswith("element face")).split()[-1])
     return [struct.unpack_from("<3i", data, end + 13 * i + 1) for i in range(n)]
-
-
-def sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def dot(a, b):
-    return sum(x * y for x, y in zip(a, b))
-
-
-def cross(a, b):
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-
-
-def unit(a):
-    n = math.sqrt(dot(a, a))
-    return [x / n for x in a] if n > 1e-12 else None
 
 
 def section(tris, p, axis, e1, e2):

@@ -8,19 +8,10 @@ means (least squares per hand, then the mean over hands) and their standard devi
 Usage: python3 scripts/metacarpal_row.py DIR"""
 import json, os, statistics, sys
 
+sys.path.insert(0, os.path.dirname(__file__))
+from vectors import cross, dot, sub  # noqa: E402
+
 FINGERS = ("index", "middle", "ring", "pinky")
-
-
-def sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def dot(a, b):
-    return sum(x * y for x, y in zip(a, b))
-
-
-def cross(a, b):
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
 
 def mean(points):

@@ -30,7 +30,7 @@ add_executable(supple_tests
   profile/spherical_profile_test.cpp
   skeleton/skeleton_assembly_test.cpp
   skeleton/joint_map_skeleton_test.cpp
-  skeleton/mirror_pass_test.cpp
+  skeleton/view_combination_test.cpp
   skeleton/anatomical_sides_test.cpp
   skeleton/joint_containment_test.cpp
   skeleton/collapsed_tips_test.cpp

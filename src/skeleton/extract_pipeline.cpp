@@ -18,7 +18,7 @@
 #include "skeleton/joint_containment.h"
 #include "skeleton/limb_centring.h"
 #include "skeleton/metacarpal_row.h"
-#include "skeleton/mirror_pass.h"
+#include "skeleton/view_combination.h"
 #include "skeleton/mirror_symmetry.h"
 
 namespace supple {

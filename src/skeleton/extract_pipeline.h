@@ -4,10 +4,10 @@
 // (geometry/winding_number.h; meshes only), estimate the skeleton (by default seven times: from
 // the shape and from it turned head for tail, keeping the more confident, then from that view's
 // mirror image and from both turned about the long axis, combined joint by joint:
-// skeleton/mirror_pass.h; the views of each round on threads of their own), lay a hand's
+// skeleton/view_combination.h; the views of each round on threads of their own), lay a hand's
 // metacarpal bases in the row its wrist and knuckles give (skeleton/metacarpal_row.h), keep its
 // joints under the outer surface where they lie outside it (skeleton/joint_containment.h;
-// meshes only), uncross its mirror chains (skeleton/mirror_pass.h),
+// meshes only), uncross its mirror chains (skeleton/view_combination.h),
 // centre limb joints in their cross-sections (skeleton/limb_centring.h; meshes only), lay chain
 // ends the maps collapsed along the surface (skeleton/collapsed_tips.h), name left and right by
 // the character's own sides (skeleton/anatomical_sides.h), map back.
@@ -23,7 +23,7 @@
 #include "geometry/canonical_frame.h"
 #include "geometry/winding_number.h"
 #include "profile/spherical_profile.h"
-#include "skeleton/mirror_pass.h"
+#include "skeleton/view_combination.h"
 #include "skeleton/skeleton_assembly.h"
 
 namespace supple {
@@ -52,7 +52,7 @@ using SkeletonEstimator = std::function<Skeleton(const ImageStack& profile, cons
 
 struct ExtractOptions {
   /// Estimate a second time from the shape's mirror image (CanonicalFrame::mirror_reflection)
-  /// and combine the two (skeleton/mirror_pass.h): one more conversion and estimate.
+  /// and combine the two (skeleton/view_combination.h): one more conversion and estimate.
   bool mirror_pass = true;
   /// Estimate also from the chosen view turned about the shape's long axis by each of these
   /// angles (degrees; CanonicalFrame::long_axis_turn), and from its mirror image turned the same

@@ -12,7 +12,7 @@
 #include "geometry/mirror_geometry.h"
 #include "geometry/triangle_distance.h"
 #include "heatmap/joint_heatmap.h"
-#include "skeleton/mirror_pass.h"
+#include "skeleton/view_combination.h"
 
 namespace supple {
 

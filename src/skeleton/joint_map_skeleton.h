@@ -165,7 +165,7 @@ void choose_root_and_chains(const ImageStack& maps, const CategoryLayout& layout
 /// separated (separate_mirror_pairs); confidence =
 /// the parsed peak value (clamped to [0, 1]). Order: parse, choose_root_and_chains (with the
 /// category's bone_lengths and options.shape), refine_joint on each joint's maps (kRefineReach),
-/// separate_mirror_pairs, uncross_mirror_pairs (skeleton/mirror_pass.h:
+/// separate_mirror_pairs, uncross_mirror_pairs (skeleton/view_combination.h:
 /// no limb crosses the body). `trace` (optional) receives per-branch maps (the
 /// pixel-wise maximum of the root's and the branch joints' maps), the layout's joint counts and
 /// each joint's branch. Throws InvalidArgument unless maps has 3 J channels.

@@ -66,8 +66,12 @@ std::vector<std::string> axial_joints(Category category);
 /// validation-seed shapes per set (`supple eval`, CDJ without -> with): bodies with hair and
 /// clothes 2.120 -> 2.088 (the elbows' lead in both), chibi 1.744 -> 1.734, symmetric 1.102 ->
 /// 1.092, long-limbed 1.393 -> 1.390; hands 2.403 -> 2.391, varied hands 2.675 -> 2.664; animals
-/// 1.650 -> 1.644, with carried tails 1.861 -> 1.851, varied 2.135 -> 2.132. Returns how many
-/// joints moved.
+/// 1.650 -> 1.644, with carried tails 1.861 -> 1.851, varied 2.135 -> 2.132. Tried and not kept
+/// (bodies with hair and clothes, 2.088 with the leads): a lead across the bend as well (the
+/// labels' mean offset along the axis cross the outward direction, mirrored for right joints:
+/// knees -0.0053, feet 0.0144 toward the big toe, the rest under 0.0035) 2.099; the feet centred
+/// too, with leads from their parents' bend, 2.153 (2.142 without the one across). Returns how
+/// many joints moved.
 /// One pass over the faces finds those near each joint: on a generated body of 856,194 vertices
 /// (`supple generate --augment subdivide=3`) extraction's embed time 76 ms without, 124 ms with.
 int centre_joints_in_limbs(Skeleton& skeleton, const Mesh& mesh, const LimbCentringOptions& options = {});

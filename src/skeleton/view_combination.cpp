@@ -1,4 +1,4 @@
-#include "skeleton/mirror_pass.h"
+#include "skeleton/view_combination.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "skeleton/mirror_pass.h"
+#include "skeleton/view_combination.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ Skeleton three_joints(const Vec3& left, const Vec3& right) {
   return s;
 }
 
-TEST(MirrorPass, AveragesJointsAndMatchesLeftAndRight) {
+TEST(ViewCombination, AveragesJointsAndMatchesLeftAndRight) {
   const Skeleton first = three_joints(Vec3(1, 0, 0), Vec3(-1, 0, 0));
   // the second pass labels the hips the other way round, and is off by 0.02 in y
   Skeleton second = three_joints(Vec3(-1, 0.02, 0), Vec3(1, 0.02, 0));
@@ -29,7 +29,7 @@ TEST(MirrorPass, AveragesJointsAndMatchesLeftAndRight) {
 
 // Estimates farther apart than kViewAgreement (within kViewReading): the more confident one, not
 // the average.
-TEST(MirrorPass, KeepsTheMoreConfidentWhereThePassesDisagree) {
+TEST(ViewCombination, KeepsTheMoreConfidentWhereThePassesDisagree) {
   const Skeleton first = three_joints(Vec3(1, 0, 0), Vec3(-1, 0, 0));
   Skeleton second = three_joints(Vec3(1, 0.1, 0), Vec3(-1, 0.1, 0));
   second.joints[1].confidence = 0.9;  // above the first's 0.6
@@ -41,7 +41,7 @@ TEST(MirrorPass, KeepsTheMoreConfidentWhereThePassesDisagree) {
 
 // A knee parsed onto its ankle makes one bone too long and the next none: the other pass's knee,
 // at the prior lengths, wins although less confident.
-TEST(MirrorPass, WhereThePassesDisagreeBonesThatFitThePriorsWin) {
+TEST(ViewCombination, WhereThePassesDisagreeBonesThatFitThePriorsWin) {
   const CategoryLayout layout = category_layout(Category::body);
   const std::vector<BoneLength> priors = bone_lengths(Category::body);
   const double knee = priors[layout.joint("left_knee")].median, ankle = priors[layout.joint("left_ankle")].median;
@@ -59,7 +59,7 @@ TEST(MirrorPass, WhereThePassesDisagreeBonesThatFitThePriorsWin) {
 }
 
 // Of three views, the two that agree outvote a more confident third; their average is kept.
-TEST(MirrorPass, TheEstimateMostViewsAgreeWithWins) {
+TEST(ViewCombination, TheEstimateMostViewsAgreeWithWins) {
   const Skeleton first = three_joints(Vec3(1, 0, 0), Vec3(-1, 0, 0));
   Skeleton second = three_joints(Vec3(1, 0.3, 0), Vec3(-1, 0, 0));
   second.joints[1].confidence = 0.9;
@@ -77,7 +77,7 @@ TEST(MirrorPass, TheEstimateMostViewsAgreeWithWins) {
 
 // Two views that read the shape otherwise (every joint 0.5 off) would outvote the first joint by
 // joint; their median joint lies beyond kViewReading, so they take no part.
-TEST(MirrorPass, EstimatesThatReadTheShapeOtherwiseTakeNoPart) {
+TEST(ViewCombination, EstimatesThatReadTheShapeOtherwiseTakeNoPart) {
   const Skeleton first = three_joints(Vec3(1, 0, 0), Vec3(-1, 0, 0));
   Skeleton other = three_joints(Vec3(1, 0.5, 0), Vec3(-1, 0.5, 0));
   other.joints[0].pos = Vec3(0, 0.5, 0);
@@ -89,7 +89,7 @@ TEST(MirrorPass, EstimatesThatReadTheShapeOtherwiseTakeNoPart) {
   for (std::size_t j = 0; j < 3; ++j) EXPECT_EQ(outvoted.joints[j].pos, other.joints[j].pos) << j;
 }
 
-TEST(MirrorPass, KeepsTheFirstWhenTheSkeletonsDiffer) {
+TEST(ViewCombination, KeepsTheFirstWhenTheSkeletonsDiffer) {
   const Skeleton first = three_joints(Vec3(1, 0, 0), Vec3(-1, 0, 0));
   Skeleton second = three_joints(Vec3(5, 0, 0), Vec3(-5, 0, 0));
   second.joints[2].name = "joint_2";
@@ -108,7 +108,7 @@ Skeleton two_legs() {
   return s;
 }
 
-TEST(MirrorPass, UncrossingLeavesUncrossedChainsAlone) {
+TEST(ViewCombination, UncrossingLeavesUncrossedChainsAlone) {
   Skeleton s = two_legs();
   uncross_mirror_pairs(s);
   const Skeleton legs = two_legs();
@@ -120,7 +120,7 @@ TEST(MirrorPass, UncrossingLeavesUncrossedChainsAlone) {
 
 // Knees on the wrong legs: they swap, and then the ankles, which hung from the crossed knees,
 // are checked against the mended knees (parents first).
-TEST(MirrorPass, CrossedChainsSwapParentsFirst) {
+TEST(ViewCombination, CrossedChainsSwapParentsFirst) {
   for (bool ankles_crossed_too : {false, true}) {
     Skeleton s = two_legs();
     std::swap(s.joints[3].pos, s.joints[4].pos);  // the knees
@@ -139,7 +139,7 @@ TEST(MirrorPass, CrossedChainsSwapParentsFirst) {
 }
 
 // Pairs sharing a parent (the hips) have no crossing to mend; nor do names without a partner.
-TEST(MirrorPass, UncrossingSkipsPairsOfOneParentAndUnpairedNames) {
+TEST(ViewCombination, UncrossingSkipsPairsOfOneParentAndUnpairedNames) {
   Skeleton hips = three_joints(Vec3(-1, 0, 0), Vec3(1, 0, 0));  // the other way round, both on the pelvis
   uncross_mirror_pairs(hips);
   EXPECT_EQ(hips.joints[1].pos, Vec3(-1, 0, 0));
