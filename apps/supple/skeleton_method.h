@@ -48,7 +48,7 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
   cmd->add_flag("--stretch-tips,!--no-stretch-tips", a.stretch_tips,
                 "quadrupeds: lay ears, tail tips and paws the maps collapsed onto their base along the surface (default on)");
   cmd->add_flag("--centre-limbs,!--no-centre-limbs", a.centre_limbs,
-                "meshes: move limb joints (knees, wrists, fingers, legs, tails) to the centres of their cross-sections (default on)");
+                "meshes: move limb joints (knees, elbows, wrists, fingers, legs, tails) to the centres of their cross-sections, bent ones on toward the outside of the bend as rigs place them (default on)");
   cmd->add_flag("--metacarpal-row,!--no-metacarpal-row", a.metacarpal_row,
                 "hands: lay the four metacarpal bases as the row the wrist and knuckles give (default on)");
   cmd->add_flag("--mirror-symmetry,!--no-mirror-symmetry", a.mirror_symmetry,
