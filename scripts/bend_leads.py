@@ -2,15 +2,16 @@
 """Bend leads of a category: how far a bent joint's label lies from the centre of its limb's
 cross-section, toward the outside of the bend, as a line in the bend angle.
 
-For each joint with a parent bone and one child bone, over shapes that `supple generate` wrote
-(mesh .ply + skeleton .json pairs), in canonical units (the shape's bounding radius about its
-vertex mean is 1):
-  - the cross-section is the plane through the label normal to the bisector of its two bones
-    (the axis `centre_joints_in_limbs` centres in); its centre is the mean of the vertices
-    within `SLAB` of the plane and `RING` of the label;
-  - the lead is (label - centre) along the outward bend direction (the parent bone's direction
-    less the child bone's, made normal to the axis), the bend the angle between the two bones
-    (radians);
+For each joint named, with a parent bone and one child bone, over shapes that `supple generate`
+wrote (mesh .ply + skeleton .json pairs), in canonical units (the shape's bounding radius about
+its vertex mean is 1):
+  - the label is centred as `centre_joints_in_limbs` (src/skeleton/limb_centring.h) centres a
+    joint: rays in the plane through it normal to the bisector of its two bones, the rounds of
+    `cross_section_centre` with the default LimbCentringOptions; labels it does not move are left
+    out;
+  - the lead is (label - centre) along the outward bend direction (the parent bone's unit
+    direction less the child bone's, normal to the bisector), the bend the angle between the two
+    bones (radians);
   - a least-squares line lead = base + per_radian * bend, a left joint pooled with its right image.
 
 Prints, per joint, the fit with its residual spread and the share of the spread it explains,
@@ -110,8 +111,7 @@ def lead(tris, label, parent, child):
     axis = unit([a + b for a, b in zip(u1, u2)])
     if axis is None:
         return None
-    out = sub(u1, u2)
-    out = unit(sub(out, [dot(out, axis) * a for a in axis]))
+    out = unit(sub(u1, u2))  # normal to the bisector, u1 and u2 being unit
     if out is None:
         return None
     c = centre(tris, label, axis)
@@ -136,6 +136,8 @@ def fit(samples):
 def main(folder, named):
     samples, names = {}, None
     files = sorted(x for x in os.listdir(folder) if x.endswith(".json"))
+    if not files:
+        sys.exit(f"{folder}: no .json skeletons (expected the output of supple generate)")
     for f in files:
         joints = json.load(open(os.path.join(folder, f)))["joints"]
         names = [j["name"] for j in joints]

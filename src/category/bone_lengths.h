@@ -43,8 +43,8 @@ struct BendLead {
 /// shapes of bone_lengths (quadrupeds: those of bend_limits), measured by scripts/bend_leads.py
 /// with the centring of centre_joints_in_limbs (skeleton/limb_centring.h), a left joint pooled
 /// with its right image; {0, 0} for the joints that are not centred or have no child. On the
-/// bodies: elbows 0.0115 + 0.0021 bend (residual spread 0.0044; the bend explains 4 % of the variance),
-/// knees 0.0055 + 0.0038 bend (0.0061; 16 %).
+/// bodies: elbows 0.0115 + 0.0021 bend (residual spread 0.0044; the bend explains 4 % of the
+/// variance), knees 0.0055 + 0.0038 bend (0.0061; 16 %).
 std::vector<BendLead> bend_leads(Category category);
 
 /// The least spread a z-score divides by (canonical units), so a prior of no spread stays finite.
