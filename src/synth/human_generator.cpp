@@ -87,6 +87,10 @@ HumanGenerator::HumanGenerator(const MakeHumanModel& model, HumanGeneratorOption
     if (below_head[k]) head_bones_.push_back(int(k));
     if (below_head[k] || model_.bones()[k].name.rfind("neck", 0) == 0) neck_head.push_back(int(k));
   }
+  for (const bool left : {true, false}) {
+    const std::string side = left ? ".L" : ".R";
+    hanging_arms_.push_back({left, b("upperarm01" + side), b("lowerarm01" + side), model_.bones()[b("clavicle" + side)].parent});
+  }
   head_weight_ = model_.weight_of(head_bones_);
   neck_head_weight_ = model_.weight_of(neck_head);
   for (const char* side : {".L", ".R"})
@@ -220,6 +224,32 @@ HeadFrame HumanGenerator::head_frame(const std::vector<Vec3>& posed, const std::
   return f;
 }
 
+Mat3 HumanGenerator::world_rotation(const std::vector<Mat3>& rot, int bone) const {
+  Mat3 q = Mat3::Identity();
+  for (int b = bone; b >= 0; b = model_.bones()[b].parent) q = rot[b] * q;
+  return q;
+}
+
+void HumanGenerator::hang_arms(std::vector<Mat3>& rot, const std::vector<Vec3>& joints, Random& rng) const {
+  for (const HangingArm& a : hanging_arms_) {
+    const double side = a.left ? 1 : -1;  // the right arm's angles mirrored (y and z negated)
+    const double swing = rng.uniform(kArmsDownSwing[0], kArmsDownSwing[1]);
+    const double twist = rng.uniform(-kArmsDownTwist, kArmsDownTwist);
+    const double abduction = rng.uniform(kArmsDownAbduction[0], kArmsDownAbduction[1]);
+    rot[a.upper] = euler(swing, side * twist, side * abduction);
+    // the elbow bends about the hinge across the posed upper arm and the chest's forward
+    // direction, so the forearm comes forward as a hanging arm's does (rotations are given in
+    // the rest frame: the hinge is taken back through the bones above the forearm)
+    const MakeHumanBone& upper = model_.bones()[a.upper];
+    const Mat3 chest = world_rotation(rot, a.chest);
+    const Mat3 above = world_rotation(rot, model_.bones()[a.fore].parent);
+    const Vec3 arm = above * (joints[model_.bones()[a.fore].head] - joints[upper.head]);
+    const Vec3 hinge = arm.cross(chest * Vec3::UnitZ()).normalized();  // the base mesh faces +z
+    const double bend = rng.uniform(kArmsDownElbow[0], kArmsDownElbow[1]);
+    rot[a.fore] = Eigen::AngleAxisd(bend * kDeg, above.transpose() * hinge).toRotationMatrix();
+  }
+}
+
 void HumanGenerator::mirror_right_side(std::vector<Mat3>& rot, std::vector<double>& stretch) const {
   const Mat3 flip = Vec3(-1, 1, 1).asDiagonal();  // the base mesh's midplane is x = 0
   for (const auto& [left, right] : right_of_left_) {
@@ -240,6 +270,8 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
       chibi && options_.long_limbed_share > 0 && long_rng.uniform() < options_.long_limbed_share;
   Random symmetric_rng(seed ^ 0x73796d6dull);
   const bool symmetric = options_.symmetric_share > 0 && symmetric_rng.uniform() < options_.symmetric_share;
+  Random arms_rng(seed ^ 0x61726d73ull);
+  const bool arms_down = options_.arms_down_share > 0 && arms_rng.uniform() < options_.arms_down_share;
   const std::vector<Vec3> rest = model_.shape(sample_macro(rng));
   const std::vector<Vec3> joints = model_.joint_positions(rest);
   std::vector<Mat3> rot(model_.bones().size(), Mat3::Identity());
@@ -274,6 +306,7 @@ GeneratedShape HumanGenerator::body(std::uint64_t seed) const {
     if (symmetric && midline) e[1] = e[2] = 0;  // a twist or a lean about the midplane's normal breaks the mirror
     rot[l.bone] = euler(e[0], e[1], e[2]);
   }
+  if (arms_down) hang_arms(rot, joints, arms_rng);
   std::vector<double> stretch =
       bone_stretch(rng, {"upperleg", "lowerleg", "foot", "upperarm", "lowerarm", "neck", "spine", "clavicle"});
   if (symmetric) mirror_right_side(rot, stretch);

@@ -45,6 +45,12 @@ struct HumanGeneratorOptions {
   /// the left side's joint angles and bone lengths drawn, the right side's their mirror image
   /// through the body's midplane (x = 0 of the base mesh).
   double symmetric_share = 0;
+  /// Fraction of bodies whose arms hang against the trunk (drawn apart like the clothes; 0 by
+  /// default), in any pose, chibi and symmetric bodies included: each upper arm lowered to
+  /// kArmsDownAbduction degrees from the trunk and swung kArmsDownSwing degrees forward or back,
+  /// its elbow anywhere from straight to folded across the chest (kArmsDownElbow). Everyday poses
+  /// seldom lower an arm that far; scans and characters often do.
+  double arms_down_share = 0;
   /// Fraction of clothed bodies (drawn apart from the rest, so the other bodies do not change;
   /// 0 by default): a MakeHuman suit (85 %), shoes (70 %) and a hat (25 %), each fitted to the
   /// posed body, the body surface each hides removed (synth/makehuman_clothes.h).
@@ -78,6 +84,15 @@ constexpr double kBlockyNeckMin = 0.1, kBlockyNeckMax = 0.5;
 /// The ranges of a long-limbed chibi body's limbs (long_limbed_share): length factor (the upper
 /// bone's stretch, carried down the limb) and thickness factor about the bones.
 constexpr double kLongLimbMin = 0.7;
+/// The ranges of arms_down_share's arms, in degrees about the rest frame (the left arm's signs):
+/// the upper arm's abduction (about z: 0 is MakeHuman's A-pose, -40 straight down, -22 about 20
+/// degrees out from the trunk, -48 a little across it), its swing (about x: negative forward)
+/// and twist (about y); the elbow's bend about its hinge (negative straightens MakeHuman's rest
+/// elbow, itself about 45 degrees bent at its labels; 100 brings the forearm across the chest).
+constexpr double kArmsDownAbduction[2] = {-48, -22};
+constexpr double kArmsDownSwing[2] = {-35, 15};
+constexpr double kArmsDownTwist = 20;
+constexpr double kArmsDownElbow[2] = {-40, 100};
 constexpr double kLongLimbThickMin = 0.8, kLongLimbThickMax = 1.2;
 
 /// The range of a varied hand's finger factor (HumanGeneratorOptions::varied_share).
@@ -113,6 +128,13 @@ class HumanGenerator {
   std::vector<double> bone_stretch(Random& rng, const std::vector<std::string>& prefixes) const;
   /// Sets each right-side bone's rotation (rest-frame, as bone_transforms takes it) and stretch
   /// to the mirror image of its left partner's (symmetric_share).
+  /// Lowers both arms against the trunk (arms_down_share): rot's upper arms and elbows
+  /// replaced by draws from rng within the kArmsDown ranges, the elbow bent about an anatomical
+  /// hinge (across the posed upper arm and the chest's forward direction).
+  void hang_arms(std::vector<Mat3>& rot, const std::vector<Vec3>& joints, Random& rng) const;
+  /// The rotation a bone's rest-frame rotations give it in the world: rot of it and every bone
+  /// above it, composed.
+  Mat3 world_rotation(const std::vector<Mat3>& rot, int bone) const;
   void mirror_right_side(std::vector<Mat3>& rot, std::vector<double>& stretch) const;
   /// Moves the index to little fingers' knuckles (rest joint positions, MakeHuman units) back
   /// along their proximal bones to kProximalToMiddlePhalanx.
@@ -124,6 +146,11 @@ class HumanGenerator {
   HumanGeneratorOptions options_;
   std::vector<JointLimit> body_limits_;
   std::vector<int> smpl_bones_;   // bone whose head is each SMPL joint (-1: special)
+  struct HangingArm {
+    bool left;
+    int upper, fore, chest;  // upperarm01, lowerarm01 and the clavicle's parent
+  };
+  std::vector<HangingArm> hanging_arms_;
   int head_bone_ = -1;            // the head's bone (its head: the neck's top; its tail: the crown)
   std::vector<std::pair<int, int>> right_of_left_;  // (left bone, its right partner) for every ".R" bone
   std::vector<int> hand_bones_;   // bones of the left hand: wrist, metacarpals 1-4, fingers 1-5 x segments 1-3

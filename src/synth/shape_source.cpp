@@ -28,6 +28,8 @@ std::vector<ShapeShare> shape_shares(ShapeSourceOptions& o) {
        &o.humans.long_limbed_share},
       {"symmetric_share", "bodies: share drawn mirror-symmetric in the bind pose (the left side's angles and lengths mirrored)",
        &o.humans.symmetric_share},
+      {"arms_down_share", "bodies: share whose arms hang against the trunk, the elbows straight to folded, in any pose",
+       &o.humans.arms_down_share},
   };
 }
 

@@ -537,5 +537,43 @@ TEST(HumanGenerator, SymmetricBodiesAreDrawnApartAsTheirOwnMirrorImage) {
   });
 }
 
+// Arms-down bodies come from their own random stream: with arms_down_share 0.5 the other bodies
+// are exactly the plain generator's; a drawn body's upper arms hang within 45 degrees of the
+// trunk (pelvis to neck) and its forearms bend forward, never back, while the plain bodies hold
+// their arms out from the trunk.
+TEST(HumanGenerator, ArmsDownBodiesAreDrawnApartWithArmsAgainstTheTrunk) {
+  REQUIRE_MAKEHUMAN();
+  HumanGeneratorOptions hanging;
+  hanging.arms_down_share = 0.5;
+  const HumanGenerator a(model()), b(model(), hanging);
+  const auto plain = [&](std::uint64_t seed) { return a.body(seed); };
+  const auto drawn = [&](std::uint64_t seed) { return b.body(seed); };
+  const CategoryLayout layout = category_layout(Category::body);
+  const auto at = [&](const GeneratedShape& s, const char* name) { return s.skeleton.joints[layout.joint(name)].pos; };
+  // the widest angle of an upper arm from the trunk's down direction, in degrees
+  const auto widest = [&](const GeneratedShape& s) {
+    const Vec3 down = (at(s, "pelvis") - at(s, "neck")).normalized();
+    double w = 0;
+    for (const std::string side : {"left", "right"}) {
+      const Vec3 arm = (at(s, (side + "_elbow").c_str()) - at(s, (side + "_shoulder").c_str())).normalized();
+      w = std::max(w, std::acos(std::clamp(arm.dot(down), -1.0, 1.0)) * 180 / M_PI);
+    }
+    return w;
+  };
+  int plain_out = 0, checked = 0;
+  test::expect_drawn_apart(12, plain, drawn, [&](const GeneratedShape& s0, const GeneratedShape& s1, std::uint64_t seed) {
+    ++checked;
+    plain_out += widest(s0) > 45;
+    EXPECT_LT(widest(s1), 45) << seed;
+    const Vec3 up = (at(s1, "neck") - at(s1, "pelvis")).normalized();
+    const Vec3 forward = (at(s1, "left_shoulder") - at(s1, "right_shoulder")).cross(up).normalized();
+    for (const std::string side : {"left", "right"}) {
+      const Vec3 fore = (at(s1, (side + "_wrist").c_str()) - at(s1, (side + "_elbow").c_str())).normalized();
+      EXPECT_GT(fore.dot(forward), -0.3) << seed << " " << side;
+    }
+  });
+  EXPECT_GE(plain_out, checked / 2);
+}
+
 }  // namespace
 }  // namespace supple

@@ -13,7 +13,7 @@ namespace {
 TEST(ShapeShares, EachNamesOneFieldOfTheOptions) {
   ShapeSourceOptions o;
   const std::vector<ShapeShare> shares = shape_shares(o);
-  ASSERT_EQ(shares.size(), 12u);
+  ASSERT_EQ(shares.size(), 13u);
   std::set<std::string> names;
   std::set<const double*> fields;
   for (std::size_t k = 0; k < shares.size(); ++k) {
@@ -37,6 +37,7 @@ TEST(ShapeShares, EachNamesOneFieldOfTheOptions) {
   EXPECT_DOUBLE_EQ(o.quadrupeds.tail_carriage_share, 0.10);
   EXPECT_DOUBLE_EQ(o.humans.long_limbed_share, 0.11);
   EXPECT_DOUBLE_EQ(o.humans.symmetric_share, 0.12);
+  EXPECT_DOUBLE_EQ(o.humans.arms_down_share, 0.13);
 }
 
 // The source hands its quadrupeds the options' pose strength and varied share: a rest-pose,
