@@ -109,8 +109,8 @@ target_link_libraries(supple_skinning PUBLIC supple_core PRIVATE supple_geometry
 add_library(supple_visual src/visual/colormap.cpp src/visual/drawing.cpp src/visual/profile_picture.cpp src/visual/mesh_render.cpp)
 target_link_libraries(supple_visual PUBLIC supple_core)
 
-add_library(supple_train_data src/train/training_sample.cpp src/train/learning_rate_schedule.cpp)
-target_link_libraries(supple_train_data PUBLIC supple_synth supple_heatmap supple_profile)
+add_library(supple_train_data src/train/training_sample.cpp src/train/learning_rate_schedule.cpp src/train/training_log.cpp)
+target_link_libraries(supple_train_data PUBLIC supple_synth supple_heatmap supple_profile PRIVATE supple_io)
 
 # LibTorch is optional: geometry, profiles, the generator and their tests build without it.
 if(SUPPLE_WITH_TORCH)

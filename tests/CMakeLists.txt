@@ -41,6 +41,7 @@ add_executable(supple_tests
   skeleton/extract_pipeline_test.cpp
   train/learning_rate_schedule_test.cpp
   train/training_sample_test.cpp
+  train/training_log_test.cpp
   synth/human_generator_test.cpp
   synth/makehuman_clothes_test.cpp
   synth/hair_volumes_test.cpp

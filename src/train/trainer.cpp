@@ -22,6 +22,7 @@
 #include "nn/backbone.h"
 #include "nn/module_weights.h"
 #include "train/learning_rate_schedule.h"
+#include "train/training_log.h"
 #include "train/training_sample.h"
 
 namespace supple {
@@ -326,7 +327,8 @@ TrainSummary train(const TrainOptions& o) {
   for (int i = 0; i < o.validation_shapes; ++i)
     val.push_back(make_net_sample(module, source.get(), layout, ShapeSource::shape_seed(o.validation_seed, std::size_t(i)), so));
 
-  const bool new_log = !(o.resume && std::filesystem::exists(log_path));
+  const bool new_log = !(resuming && std::filesystem::exists(log_path));
+  if (!new_log) drop_log_rows_after(log_path, step);  // an interrupted run's rows past its checkpoint
   std::ofstream log(log_path, new_log ? std::ios::trunc : std::ios::app);
   if (new_log) log << "step,loss,aux_loss,samples_per_s,val_loss,val_joint_error,val_count_accuracy\n";
 
