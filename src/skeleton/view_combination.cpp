@@ -9,6 +9,7 @@
 #include "category/bone_lengths.h"
 #include "category/category_layout.h"
 #include "geometry/mirror_geometry.h"
+#include "skeleton/joint_map_skeleton.h"
 
 namespace supple {
 
@@ -42,6 +43,60 @@ double bone_misfit(const Skeleton& s, std::size_t k, const std::vector<std::opti
   for (std::size_t c = 0; c < n; ++c)
     if (s.joints[c].parent == int(k)) sum += z2(c);
   return sum;
+}
+
+
+/// One estimate of a joint with the estimates that agree with it: how many (itself included),
+/// its score, their mean position and confidence.
+struct Cluster {
+  std::size_t support = 0;
+  double score = 0;
+  Vec3 mean = Vec3::Zero();
+  double confidence = 0;
+};
+
+/// In the layout's alike groups without mirror pairs (a hand's fingers), a joint past its
+/// branch's first whose best cluster lies within kLikeSeparation of another branch's joint
+/// already placed takes its next cluster that does not; joints with the most support placed
+/// first. `pick`: per joint, the index into its (best-first) clusters.
+void keep_like_joints_apart(const Skeleton& s, const std::vector<std::vector<Cluster>>& clusters, std::vector<std::size_t>& pick) {
+  const std::optional<Category> c = find_category(s.category);
+  if (!c) return;
+  const CategoryLayout layout = category_layout(*c);
+  const std::vector<int> mirror = mirror_joints(layout);
+  for (const std::vector<int>& group : layout.alike_branches) {
+    // (skeleton joint, branch) of the group's joints past their branch's first found in s
+    struct Member {
+      std::size_t joint;
+      int branch;
+    };
+    std::vector<Member> members;
+    bool holds_pair = false;
+    for (int b : group)
+      for (int j : layout.branches[b].joints) {
+        holds_pair = holds_pair || mirror[j] != j;
+        const int k = s.find_joint(layout.joint_names[j]);
+        if (k >= 0 && !clusters[k].empty() && j != layout.branches[b].joints.front()) members.push_back({std::size_t(k), b});
+      }
+    if (holds_pair) continue;  // a quadruped's legs: left and right stand close at times
+    std::stable_sort(members.begin(), members.end(), [&](const Member& a, const Member& b) {
+      const Cluster &x = clusters[a.joint].front(), &y = clusters[b.joint].front();
+      return x.support != y.support ? x.support > y.support : x.score > y.score;
+    });
+    std::vector<std::pair<Vec3, int>> placed;  // position, branch
+    for (const Member& m : members) {
+      const auto clear = [&](const Cluster& x) {
+        return std::all_of(placed.begin(), placed.end(), [&](const std::pair<Vec3, int>& p) {
+          return p.second == m.branch || (x.mean - p.first).norm() >= kLikeSeparation;
+        });
+      };
+      const std::vector<Cluster>& options = clusters[m.joint];
+      std::size_t k = 0;
+      while (k < options.size() && !clear(options[k])) ++k;
+      pick[m.joint] = k < options.size() ? k : 0;
+      placed.push_back({options[pick[m.joint]].mean, m.branch});
+    }
+  }
 }
 
 }  // namespace
@@ -79,29 +134,30 @@ Skeleton combine_view_estimates(const std::vector<Skeleton>& estimates, const Vi
   const auto score = [&](const Skeleton& s, std::size_t k) {
     return std::log(std::max(s.joints[k].confidence, 1e-6)) - options.bone_weight * bone_misfit(s, k, priors);
   };
-  Skeleton out = first;
+  // per joint, the estimates' clusters: each estimate with those agreeing with it, best first
+  // (the most in agreement; ties: the higher score)
   const std::size_t v = views.size();
-  std::vector<const Joint*> e(v);
-  std::vector<double> scores(v);
+  std::vector<std::vector<Cluster>> clusters(n);
   for (std::size_t j = 0; j < n; ++j) {
+    std::vector<const Joint*> e(v);
+    for (std::size_t i = 0; i < v; ++i) e[i] = &views[i]->joints[from[i][j]];
     for (std::size_t i = 0; i < v; ++i) {
-      e[i] = &views[i]->joints[from[i][j]];
-      scores[i] = score(*views[i], from[i][j]);
+      Cluster c{0, score(*views[i], from[i][j]), Vec3::Zero(), 0};
+      for (std::size_t k = 0; k < v; ++k)
+        if ((e[i]->pos - e[k]->pos).norm() < options.agreement) ++c.support, c.mean += e[k]->pos, c.confidence += e[k]->confidence;
+      c.mean /= double(c.support);
+      c.confidence /= double(c.support);
+      clusters[j].push_back(c);
     }
-    // the estimate most others agree with (ties: the higher score), averaged with those
-    std::size_t best = 0, best_support = 0;
-    for (std::size_t i = 0; i < v; ++i) {
-      std::size_t support = 0;
-      for (std::size_t k = 0; k < v; ++k) support += (e[i]->pos - e[k]->pos).norm() < options.agreement;
-      if (support > best_support || (support == best_support && scores[i] > scores[best])) best = i, best_support = support;
-    }
-    Vec3 sum = Vec3::Zero();
-    double confidence = 0;
-    for (std::size_t k = 0; k < v; ++k)
-      if ((e[best]->pos - e[k]->pos).norm() < options.agreement) sum += e[k]->pos, confidence += e[k]->confidence;
-    out.joints[j].pos = sum / double(best_support);
-    out.joints[j].confidence = confidence / double(best_support);
+    std::stable_sort(clusters[j].begin(), clusters[j].end(), [](const Cluster& a, const Cluster& b) {
+      return a.support != b.support ? a.support > b.support : a.score > b.score;
+    });
   }
+  std::vector<std::size_t> pick(n, 0);
+  if (options.keep_like_apart) keep_like_joints_apart(first, clusters, pick);
+  Skeleton out = first;
+  for (std::size_t j = 0; j < n; ++j)
+    if (!clusters[j].empty()) out.joints[j].pos = clusters[j][pick[j]].mean, out.joints[j].confidence = clusters[j][pick[j]].confidence;
   return out;
 }
 

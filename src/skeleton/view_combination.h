@@ -38,6 +38,14 @@ struct ViewCombineOptions {
   double bone_weight = kViewBoneWeight;
   double agreement = kViewAgreement;
   double reading = kViewReading;
+  /// A hand's fingers keep apart (combine_view_estimates). On 120 validation-seed hands (`supple
+  /// eval`, all passes), CDJ / IoU without 2.391 / 78.47 %, with 2.385 / 79.43 %; varied hands
+  /// (`--varied-share 1`) 2.664 / 76.50 % -> 2.629 / 77.52 %; the 2 real hands unchanged (5.08).
+  /// Before it, 11 of 60 of those hands had two fingertips merged onto one finger (under 0.1 palm
+  /// lengths apart, over 0.2 in truth), none with a single estimate (`--single-pass`). The
+  /// metacarpal bases held kLikeBaseSeparation apart as well gave 2.41 / 79.53 %: they are left
+  /// alone (the metacarpal row lays them afterwards, skeleton/metacarpal_row.h).
+  bool keep_like_apart = true;
 };
 
 /// Per joint, the estimate with the most estimates in agreement (itself included; ties: the
@@ -46,7 +54,13 @@ struct ViewCombineOptions {
 /// with them, confidences too. For two estimates: their average where they agree, the higher
 /// scoring one where not. Estimates are skeletons in one frame (the views' already mapped back);
 /// the first names the joints, and of each other estimate's left/right pairs (mirrored_name)
-/// the two joints are taken in the order nearer the first's. Estimates with other joints than
+/// the two joints are taken in the order nearer the first's. With `keep_like_apart`, in the
+/// layout's alike branches without mirror pairs (a hand's fingers; skeleton/joint_map_skeleton.h
+/// choose_chains keeps each estimate's fingers apart, but joint by joint the views can still put
+/// two fingers' joints on one finger) the joints past their branch's first are placed most
+/// supported first, and one whose best estimate lies within kLikeSeparation of another finger's
+/// joint already placed takes its best estimate that does not (none: its best).
+/// Estimates with other joints than
 /// the first (a branch assembly may give other chain lengths), or farther off than `reading`,
 /// take no part. Empty: empty.
 Skeleton combine_view_estimates(const std::vector<Skeleton>& estimates, const ViewCombineOptions& options = {});

@@ -152,5 +152,51 @@ TEST(ViewCombination, UncrossingSkipsPairsOfOneParentAndUnpairedNames) {
   for (std::size_t j = 0; j < s.joints.size(); ++j) EXPECT_EQ(s.joints[j].pos, before.joints[j].pos) << s.joints[j].name;
 }
 
+// A hand laid out straight, each finger's joints 0.1 apart along y, the fingers 0.2 apart in x.
+Skeleton straight_hand() {
+  const CategoryLayout layout = category_layout(Category::hand);
+  Skeleton s;
+  s.category = "hand";
+  for (int j = 0; j < layout.num_joints(); ++j) s.joints.push_back({layout.joint_names[j], layout.parents[j], Vec3::Zero(), true, 0.5});
+  for (int b = 0; b < layout.num_branches(); ++b)
+    for (std::size_t k = 0; k < layout.branches[b].joints.size(); ++k)
+      s.joints[layout.branches[b].joints[k]].pos = Vec3(0.2 * b, 0.1 * double(k + 1), 0);
+  return s;
+}
+
+// Two of three views put the middle fingertip on the ring fingertip: joint by joint that would
+// merge them; the ring tip, which all three views agree on, is placed first, and the middle tip
+// takes the one view that keeps it off the ring finger. Without the rule (or without a layout)
+// the two tips merge.
+TEST(ViewCombination, FingersKeepApart) {
+  const Skeleton hand = straight_hand();
+  const int middle = hand.find_joint("middle4"), ring = hand.find_joint("ring4");
+  Skeleton merged = hand;
+  merged.joints[middle].pos = hand.joints[ring].pos + Vec3(0.01, 0, 0);
+  const Skeleton apart = combine_view_estimates({hand, merged, merged});
+  for (std::size_t j = 0; j < hand.joints.size(); ++j)
+    EXPECT_LT((apart.joints[j].pos - hand.joints[j].pos).norm(), 1e-12) << hand.joints[j].name;
+  ViewCombineOptions off;
+  off.keep_like_apart = false;
+  EXPECT_LT((combine_view_estimates({hand, merged, merged}, off).joints[middle].pos - merged.joints[middle].pos).norm(), 1e-12);
+  Skeleton a = hand, b = merged;
+  a.category = b.category = "";
+  EXPECT_LT((combine_view_estimates({a, b, b}).joints[middle].pos - merged.joints[middle].pos).norm(), 1e-12);
+}
+
+// With no view that keeps it off, a joint keeps its best estimate; a finger's first joint (a
+// metacarpal base, near its neighbours by nature) is never moved off another's.
+TEST(ViewCombination, FingersWithoutAnotherEstimateAndBasesStay) {
+  const Skeleton hand = straight_hand();
+  const int middle = hand.find_joint("middle4"), ring = hand.find_joint("ring4");
+  Skeleton merged = hand;
+  merged.joints[middle].pos = hand.joints[ring].pos + Vec3(0.01, 0, 0);
+  EXPECT_LT((combine_view_estimates({merged, merged}).joints[middle].pos - merged.joints[middle].pos).norm(), 1e-12);
+  const int base = hand.find_joint("middle0"), ring_base = hand.find_joint("ring0");
+  Skeleton bases = hand;
+  bases.joints[base].pos = hand.joints[ring_base].pos + Vec3(0.01, 0, 0);
+  EXPECT_LT((combine_view_estimates({hand, bases, bases}).joints[base].pos - bases.joints[base].pos).norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace supple
