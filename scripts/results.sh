@@ -85,7 +85,7 @@ subdivided subdivide=1
 components extra_components=5
 rigid rigid
 SUITES
-    for share in chibi clothed hair symmetric; do  # the same 40 bodies' seeds as game characters / in clothes / with hair / mirror-symmetric in the bind pose
+    for share in chibi clothed hair symmetric arms-down; do  # the same 40 bodies' seeds as game characters / in clothes / with hair / mirror-symmetric in the bind pose / arms hanging against the trunk
       "$supple" generate --category body --count "$n" --seed 2024 -o "$work/$share" --$share-share 1 -q
       summary_row "$share bodies (--$share-share 1)" "$(eval_json body "$work/$share")"
     done
