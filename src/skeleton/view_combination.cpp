@@ -45,7 +45,6 @@ double bone_misfit(const Skeleton& s, std::size_t k, const std::vector<std::opti
   return sum;
 }
 
-
 /// One estimate of a joint with the estimates that agree with it: how many (itself included),
 /// its score, their mean position and confidence.
 struct Cluster {
@@ -54,6 +53,11 @@ struct Cluster {
   Vec3 mean = Vec3::Zero();
   double confidence = 0;
 };
+
+/// The order of clusters, best first: the most in agreement; ties: the higher score.
+bool better_cluster(const Cluster& a, const Cluster& b) {
+  return a.support != b.support ? a.support > b.support : a.score > b.score;
+}
 
 /// In the layout's alike groups without mirror pairs (a hand's fingers), a joint past its
 /// branch's first whose best cluster lies within kLikeSeparation of another branch's joint
@@ -80,8 +84,7 @@ void keep_like_joints_apart(const Skeleton& s, const std::vector<std::vector<Clu
       }
     if (holds_pair) continue;  // a quadruped's legs: left and right stand close at times
     std::stable_sort(members.begin(), members.end(), [&](const Member& a, const Member& b) {
-      const Cluster &x = clusters[a.joint].front(), &y = clusters[b.joint].front();
-      return x.support != y.support ? x.support > y.support : x.score > y.score;
+      return better_cluster(clusters[a.joint].front(), clusters[b.joint].front());
     });
     std::vector<std::pair<Vec3, int>> placed;  // position, branch
     for (const Member& m : members) {
@@ -149,9 +152,7 @@ Skeleton combine_view_estimates(const std::vector<Skeleton>& estimates, const Vi
       c.confidence /= double(c.support);
       clusters[j].push_back(c);
     }
-    std::stable_sort(clusters[j].begin(), clusters[j].end(), [](const Cluster& a, const Cluster& b) {
-      return a.support != b.support ? a.support > b.support : a.score > b.score;
-    });
+    std::stable_sort(clusters[j].begin(), clusters[j].end(), better_cluster);
   }
   std::vector<std::size_t> pick(n, 0);
   if (options.keep_like_apart) keep_like_joints_apart(first, clusters, pick);

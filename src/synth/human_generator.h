@@ -84,6 +84,7 @@ constexpr double kBlockyNeckMin = 0.1, kBlockyNeckMax = 0.5;
 /// The ranges of a long-limbed chibi body's limbs (long_limbed_share): length factor (the upper
 /// bone's stretch, carried down the limb) and thickness factor about the bones.
 constexpr double kLongLimbMin = 0.7;
+constexpr double kLongLimbThickMin = 0.8, kLongLimbThickMax = 1.2;
 /// The ranges of arms_down_share's arms, in degrees about the rest frame (the left arm's signs):
 /// the upper arm's abduction (about z: 0 is MakeHuman's A-pose, -40 straight down, -22 about 20
 /// degrees out from the trunk, -48 a little across it), its swing (about x: negative forward)
@@ -93,7 +94,6 @@ constexpr double kArmsDownAbduction[2] = {-48, -22};
 constexpr double kArmsDownSwing[2] = {-35, 15};
 constexpr double kArmsDownTwist = 20;
 constexpr double kArmsDownElbow[2] = {-40, 100};
-constexpr double kLongLimbThickMin = 0.8, kLongLimbThickMax = 1.2;
 
 /// The range of a varied hand's finger factor (HumanGeneratorOptions::varied_share).
 constexpr double kVariedFingerMin = 0.9, kVariedFingerMax = 1.3;
@@ -126,8 +126,6 @@ class HumanGenerator {
     double x[2], y[2], z[2];  // degrees about the rest-frame axes
   };
   std::vector<double> bone_stretch(Random& rng, const std::vector<std::string>& prefixes) const;
-  /// Sets each right-side bone's rotation (rest-frame, as bone_transforms takes it) and stretch
-  /// to the mirror image of its left partner's (symmetric_share).
   /// Lowers both arms against the trunk (arms_down_share): rot's upper arms and elbows
   /// replaced by draws from rng within the kArmsDown ranges, the elbow bent about an anatomical
   /// hinge (across the posed upper arm and the chest's forward direction).
@@ -135,6 +133,8 @@ class HumanGenerator {
   /// The rotation a bone's rest-frame rotations give it in the world: rot of it and every bone
   /// above it, composed.
   Mat3 world_rotation(const std::vector<Mat3>& rot, int bone) const;
+  /// Sets each right-side bone's rotation (rest-frame, as bone_transforms takes it) and stretch
+  /// to the mirror image of its left partner's (symmetric_share).
   void mirror_right_side(std::vector<Mat3>& rot, std::vector<double>& stretch) const;
   /// Moves the index to little fingers' knuckles (rest joint positions, MakeHuman units) back
   /// along their proximal bones to kProximalToMiddlePhalanx.
