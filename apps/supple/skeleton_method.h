@@ -25,6 +25,7 @@ struct MethodArgs {
   std::vector<double> long_axis_turns = ExtractOptions{}.long_axis_turns;  ///< degrees (ExtractOptions::long_axis_turns)
   bool turn_test = true;     ///< also estimate from the half-turned shape (ExtractOptions::turn_test)
   bool stretch_tips = true;  ///< lay collapsed chain ends along the surface (ExtractOptions::stretch_tips)
+  bool tail_ends = true;     ///< a tail's last joint one tip radius inside its end (ExtractOptions::tail_ends)
   bool centre_limbs = true;  ///< centre limb joints in their cross-sections (ExtractOptions::centre_limbs)
   bool metacarpal_row = true;  ///< a hand's metacarpal bases from its knuckles (ExtractOptions::metacarpal_row)
   bool mirror_symmetry = true;  ///< a symmetric skeleton for a symmetric mesh (ExtractOptions::mirror_symmetry)
@@ -47,6 +48,8 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
                 "also estimate from the shape turned head for tail and keep the more confident (default on)");
   cmd->add_flag("--stretch-tips,!--no-stretch-tips", a.stretch_tips,
                 "quadrupeds: lay ears, tail tips and paws the maps collapsed onto their base along the surface (default on)");
+  cmd->add_flag("--tail-ends,!--no-tail-ends", a.tail_ends,
+                "quadrupeds: move a tail's last joint out to one tip radius inside the tail's end on the surface (default on)");
   cmd->add_flag("--centre-limbs,!--no-centre-limbs", a.centre_limbs,
                 "meshes: move limb joints (knees, elbows, wrists, fingers, legs, tails) to the centres of their cross-sections, bent ones on toward the outside of the bend as rigs place them (default on)");
   cmd->add_flag("--metacarpal-row,!--no-metacarpal-row", a.metacarpal_row,
@@ -84,6 +87,7 @@ inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a,
   o.long_axis_turns = a.single_pass ? std::vector<double>{} : a.long_axis_turns;
   o.turn_test = a.turn_test;
   o.stretch_tips = a.stretch_tips;
+  o.tail_ends = a.tail_ends;
   o.centre_limbs = a.centre_limbs;
   o.metacarpal_row = a.metacarpal_row;
   o.mirror_symmetry = a.mirror_symmetry;

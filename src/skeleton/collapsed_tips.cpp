@@ -11,6 +11,24 @@
 
 namespace supple {
 
+namespace {
+
+/// Index of the skeleton's joint nearest bone (parent -> joint) to p; -1 when no joint has a parent.
+int nearest_bone(const Skeleton& s, const Vec3& p) {
+  const int n = int(s.joints.size());
+  double best = std::numeric_limits<double>::infinity();
+  int nearest = -1;
+  for (int j = 0; j < n; ++j) {
+    const int q = s.joints[j].parent;
+    if (q < 0 || q >= n) continue;
+    const double e = (closest_point_on_segment(p, s.joints[q].pos, s.joints[j].pos) - p).squaredNorm();
+    if (e < best) best = e, nearest = j;
+  }
+  return nearest;
+}
+
+}  // namespace
+
 int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const CollapsedTipOptions& options) {
   const std::optional<Category> category = find_category(s.category);
   if (!category || surface.empty()) return 0;
@@ -51,15 +69,7 @@ int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const 
     for (const Vec3& p : surface) {
       const double d2 = (p - base).squaredNorm();
       if (d2 > radius2 || d2 <= far2 || (p - base).dot(onward) < options.cone * std::sqrt(d2)) continue;
-      double best = std::numeric_limits<double>::infinity();
-      int nearest = -1;
-      for (int j = 0; j < n; ++j) {
-        const int q = s.joints[j].parent;
-        if (q < 0 || q >= n) continue;
-        const double e = (closest_point_on_segment(p, s.joints[q].pos, s.joints[j].pos) - p).squaredNorm();
-        if (e < best) best = e, nearest = j;
-      }
-      if (in_suffix.count(nearest)) far2 = d2, tip = p;
+      if (in_suffix.count(nearest_bone(s, p))) far2 = d2, tip = p;
     }
     if (!tip) continue;
     const double reach = std::min(total, options.reach * std::sqrt(far2));
@@ -73,6 +83,57 @@ int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const 
     }
   }
   return moved;
+}
+
+bool reach_tail_end(Skeleton& s, const std::vector<Vec3>& surface, double cone) {
+  if (s.category != category_name(Category::quadruped) || surface.empty()) return false;
+  const CategoryLayout layout = category_layout(Category::quadruped);
+  const auto tail = std::find_if(layout.branches.begin(), layout.branches.end(), [](const Branch& b) { return b.name == "tail"; });
+  if (tail == layout.branches.end()) return false;
+  const int n = int(s.joints.size());
+  const std::vector<std::vector<int>> children = s.children();
+  const auto in_tail = [&](int j) {
+    return std::find(tail->joints.begin(), tail->joints.end(), layout.find_joint(s.joints[j].name)) != tail->joints.end();
+  };
+  int leaf = -1;
+  for (int j = 0; j < n && leaf < 0; ++j)
+    if (children[j].empty() && s.joints[j].parent >= 0 && s.joints[j].parent < n && in_tail(j)) leaf = j;
+  if (leaf < 0) return false;
+  const Vec3 base = s.joints[s.joints[leaf].parent].pos, end = s.joints[leaf].pos;
+  const Vec3 bone = end - base;
+  if (bone.norm() <= 0) return false;
+  const Vec3 onward = bone.normalized();
+  double far2 = bone.squaredNorm(), radius2 = std::numeric_limits<double>::infinity();
+  std::optional<Vec3> tip;
+  for (const Vec3& p : surface) {
+    radius2 = std::min(radius2, (p - end).squaredNorm());
+    const double d2 = (p - base).squaredNorm();
+    if (d2 <= far2 || (p - base).dot(onward) < cone * std::sqrt(d2) || nearest_bone(s, p) != leaf) continue;
+    far2 = d2, tip = p;
+  }
+  if (!tip) return false;
+  const double reach = std::sqrt(far2) - std::sqrt(radius2);
+  if (reach <= bone.norm()) return false;
+  s.joints[leaf].pos = base + (*tip - base).normalized() * reach;
+  // the joints between: equal bones along the chain as it now runs
+  std::vector<int> chain = {leaf};  // the tail's joints up to the leaf, first to last
+  for (int p = s.joints[leaf].parent; p >= 0 && p < n && in_tail(p); p = s.joints[p].parent) chain.push_back(p);
+  std::reverse(chain.begin(), chain.end());
+  std::vector<Vec3> line;
+  std::vector<double> arc = {0};
+  for (int j : chain) {
+    if (!line.empty()) arc.push_back(arc.back() + (s.joints[j].pos - line.back()).norm());
+    line.push_back(s.joints[j].pos);
+  }
+  const int bones = int(chain.size()) - 1;
+  for (int k = 1; k < bones; ++k) {
+    const double at = arc.back() * k / bones;
+    std::size_t i = 1;
+    while (i + 1 < arc.size() && arc[i] < at) ++i;
+    const double f = arc[i] > arc[i - 1] ? (at - arc[i - 1]) / (arc[i] - arc[i - 1]) : 0;
+    s.joints[chain[k]].pos = line[i - 1] + f * (line[i] - line[i - 1]);
+  }
+  return true;
 }
 
 bool stretches_collapsed_tips(const std::string& category) { return category == category_name(Category::quadruped); }

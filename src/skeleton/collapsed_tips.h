@@ -45,4 +45,23 @@ int stretch_collapsed_tips(Skeleton& skeleton, const std::vector<Vec3>& surface,
 /// 0.2 or reach 0.4), hands 3.74 -> 3.74.
 bool stretches_collapsed_tips(const std::string& category);
 
+/// A tail's last joint that stops short of the tail's end (on 120 validation-seed animals, 1.97
+/// of the 9.2 of its bone short in the median, within the IoU's bound in 14 % of shapes): the
+/// training rigs put it one tip radius inside the surface's extremity, and their tails have equal
+/// bones. For a "quadruped" skeleton with a leaf in its layout's "tail" branch: the farthest point
+/// of `surface` from the leaf's parent among those whose nearest bone of the skeleton is the
+/// leaf's, within the cone of that bone's direction (cosine `cone`), is the tip; the leaf moves
+/// onto the ray from its parent to the tip, one radius short of the tip (the radius: the leaf's
+/// distance to `surface` before the move), and the tail's joints between its first and the leaf
+/// are spread to equal bones along the chain as it then runs. Nothing moves when the tip is no
+/// farther from the parent than the leaf already is. `surface`: points on the shape (mesh
+/// vertices or a cloud), canonical frame. Returns whether the tail moved.
+/// On 120 validation-seed animals (`supple eval`, CDJ / IoU %): plain 1.30 / 80.92 without, 1.27 /
+/// 81.98 with the leaf moved only, 1.28 / 82.66 with the spread too; the training mix (bushy
+/// tails 0.3, stocky 0.3, varied 0.4, carried tails 0.3) 1.84 / 79.09, 1.83 / 79.58, 1.81 / 80.49.
+/// A hand's fingertips, whose training labels lie one radius inside too, came out worse (120
+/// validation-seed hands 2.38 / 79.43 without; all five fingers 2.71 / 78.49, the pinky alone
+/// 2.40 / 79.80) and are left alone.
+bool reach_tail_end(Skeleton& skeleton, const std::vector<Vec3>& surface, double cone = 0.5);
+
 }  // namespace supple

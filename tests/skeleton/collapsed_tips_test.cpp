@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "category/bone_lengths.h"
 #include "category/category_layout.h"
@@ -89,6 +90,89 @@ TEST(CollapsedTips, OtherCategoriesAndUnknownNamesAreLeftAlone) {
   EXPECT_TRUE(stretches_collapsed_tips("quadruped"));
   EXPECT_FALSE(stretches_collapsed_tips("body"));
   EXPECT_FALSE(stretches_collapsed_tips("hand"));
+}
+
+
+/// A pelvis at the origin and a straight tail along -z, tail k at z = -0.04 k.
+Skeleton tail() {
+  Skeleton s;
+  s.category = "quadruped";
+  s.joints = {{"pelvis", -1, Vec3::Zero(), true, 1}};
+  for (int k = 1; k <= 6; ++k) s.joints.push_back({"tail" + std::to_string(k), k - 1, Vec3(0, 0, -0.04 * k), true, 1});
+  return s;
+}
+
+/// A tube of radius 0.02 along -z from z = 0 to `end` (rings every 0.02), closed by one cap point
+/// on the axis 0.02 beyond it.
+std::vector<Vec3> tail_tube(double end) {
+  std::vector<Vec3> pts;
+  for (int i = 0; i * 0.02 <= -end + 1e-12; ++i)
+    for (int k = 0; k < 16; ++k) {
+      const double a = 2 * M_PI * k / 16;
+      pts.emplace_back(0.02 * std::cos(a), 0.02 * std::sin(a), -0.02 * i);
+    }
+  pts.emplace_back(0, 0, end - 0.02);
+  return pts;
+}
+
+TEST(TailEnd, TheLastJointMovesToOneRadiusInsideTheTip) {
+  Skeleton s = tail();
+  ASSERT_TRUE(reach_tail_end(s, tail_tube(-0.4)));
+  // the tip at z = -0.42, tail5 at -0.2, the radius 0.02: tail6 at -0.4 on the axis; tail2-5
+  // spread to equal bones from tail1 (z = -0.04) to there
+  EXPECT_LT((s.joints[6].pos - Vec3(0, 0, -0.4)).norm(), 1e-12);
+  for (int k = 0; k <= 1; ++k) EXPECT_EQ(s.joints[k].pos, tail().joints[k].pos);
+  for (int k = 2; k <= 5; ++k) EXPECT_LT((s.joints[k].pos - Vec3(0, 0, -0.04 - 0.072 * (k - 1))).norm(), 1e-12) << k;
+}
+
+TEST(TailEnd, ATailAtOrPastItsEndStays) {
+  Skeleton s = tail();
+  EXPECT_FALSE(reach_tail_end(s, tail_tube(-0.2)));  // the tip at z = -0.22, tail6 at -0.24
+  EXPECT_EQ(s.joints[6].pos, tail().joints[6].pos);
+}
+
+TEST(TailEnd, TheSpreadFollowsABentTail) {
+  Skeleton s = tail();
+  // tail1-4 bunched along -z, then 0.1 down to tail5 and 0.04 across (+x) to tail6
+  for (int k = 1; k <= 4; ++k) s.joints[k].pos = Vec3(0, 0, -0.04 - 0.02 * (k - 1));
+  s.joints[5].pos = Vec3(0, 0, -0.2), s.joints[6].pos = Vec3(0.04, 0, -0.2);
+  // the tail's surface: a ring of radius 0.02 about tail6 and its end 0.16 across
+  const std::vector<Vec3> pts = {{0.04, 0.02, -0.2}, {0.04, -0.02, -0.2}, {0.04, 0, -0.18}, {0.04, 0, -0.22}, {0.16, 0, -0.2}};
+  ASSERT_TRUE(reach_tail_end(s, pts));
+  EXPECT_LT((s.joints[6].pos - Vec3(0.14, 0, -0.2)).norm(), 1e-12);
+  // the chain from tail1: 0.06 and 0.1 down, then 0.14 across (0.3 long): bones of 0.06
+  EXPECT_LT((s.joints[2].pos - Vec3(0, 0, -0.10)).norm(), 1e-12);
+  EXPECT_LT((s.joints[3].pos - Vec3(0, 0, -0.16)).norm(), 1e-12);
+  EXPECT_LT((s.joints[4].pos - Vec3(0.02, 0, -0.2)).norm(), 1e-12);
+  EXPECT_LT((s.joints[5].pos - Vec3(0.08, 0, -0.2)).norm(), 1e-12);
+}
+
+TEST(TailEnd, SurfaceOfAnotherBoneDoesNotCount) {
+  Skeleton s = tail();
+  // a leg beside the tail, x = 0.2, down to z = -1: its surface lies farther out in the cone
+  s.joints.push_back({"hind_left_upper", 0, Vec3(0.2, 0, -0.2), true, 1});
+  s.joints.push_back({"hind_left_lower", 7, Vec3(0.2, 0, -1.0), true, 1});
+  std::vector<Vec3> pts = tail_tube(-0.4);
+  for (int i = 0; i <= 40; ++i) pts.emplace_back(0.2, 0, -0.2 - 0.02 * i);
+  ASSERT_TRUE(reach_tail_end(s, pts));
+  EXPECT_LT((s.joints[6].pos - Vec3(0, 0, -0.4)).norm(), 1e-12);
+}
+
+TEST(TailEnd, SurfaceOutsideTheBonesConeDoesNotCount) {
+  Skeleton s = tail();
+  std::vector<Vec3> pts = tail_tube(-0.4);
+  for (int i = 1; i <= 10; ++i) pts.emplace_back(0.1 * i, 0, -0.23);  // sideways from tail6's bone
+  ASSERT_TRUE(reach_tail_end(s, pts));
+  EXPECT_LT((s.joints[6].pos - Vec3(0, 0, -0.4)).norm(), 1e-12);
+}
+
+TEST(TailEnd, OtherCategoriesAndTaillessSkeletonsAreLeftAlone) {
+  Skeleton s = tail();
+  s.category = "body";
+  EXPECT_FALSE(reach_tail_end(s, tail_tube(-0.4)));
+  s = ear(0.001);
+  EXPECT_FALSE(reach_tail_end(s, head_and_ear(0.2)));
+  EXPECT_FALSE(reach_tail_end(s, {}));
 }
 
 }  // namespace
