@@ -56,9 +56,11 @@ bool stretches_collapsed_tips(const std::string& category);
 /// are spread to equal bones along the chain as it then runs. Nothing moves when the tip is no
 /// farther from the parent than the leaf already is. `surface`: points on the shape (mesh
 /// vertices or a cloud), canonical frame. Returns whether the tail moved.
-/// On 120 validation-seed animals (`supple eval`, CDJ / IoU %): plain 1.30 / 80.92 without, 1.27 /
-/// 81.98 with the leaf moved only, 1.28 / 82.66 with the spread too; the training mix (bushy
-/// tails 0.3, stocky 0.3, varied 0.4, carried tails 0.3) 1.84 / 79.09, 1.83 / 79.58, 1.81 / 80.49.
+/// On 120 validation-seed animals (`supple eval`, CDJ / IoU %; extraction runs it before the limb
+/// centring): plain 1.30 / 80.92 without, 1.27 / 83.30 with; the training mix (bushy tails 0.3,
+/// stocky 0.3, varied 0.4, carried tails 0.3) 1.84 / 79.09 and 1.80 / 80.94. After the
+/// centring instead: 1.28 / 82.66 and 1.81 / 80.49; the leaf moved without the spread, after
+/// the centring: 1.27 / 81.98 and 1.83 / 79.58.
 /// A hand's fingertips, whose training labels lie one radius inside too, came out worse (120
 /// validation-seed hands 2.38 / 79.43 without; all five fingers 2.71 / 78.49, the pinky alone
 /// 2.40 / 79.80) and are left alone.

@@ -162,11 +162,11 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
     }
   }
   uncross_mirror_pairs(r.canonical);
+  const std::vector<Vec3>& surface = src.mesh ? src.mesh->vertices : *src.points;
+  if (options.tail_ends) reach_tail_end(r.canonical, surface);
   // the cross-sections need a surface: a splatted cloud has none
   if (options.centre_limbs && src.mesh) centre_joints_in_limbs(r.canonical, *src.mesh);
-  const std::vector<Vec3>& surface = src.mesh ? src.mesh->vertices : *src.points;
   if (options.stretch_tips && stretches_collapsed_tips(r.canonical.category)) stretch_collapsed_tips(r.canonical, surface);
-  if (options.tail_ends) reach_tail_end(r.canonical, surface);
   if (options.mirror_symmetry && src.mesh && r.canonical.category == "body")
     if (const std::optional<MirrorPlane> plane = symmetry_plane(*src.mesh)) symmetrize_skeleton(r.canonical, *plane);
   name_sides_anatomically(r.canonical, surface);
