@@ -92,7 +92,6 @@ TEST(CollapsedTips, OtherCategoriesAndUnknownNamesAreLeftAlone) {
   EXPECT_FALSE(stretches_collapsed_tips("hand"));
 }
 
-
 /// A pelvis at the origin and a straight tail along -z, tail k at z = -0.04 k.
 Skeleton tail() {
   Skeleton s;
