@@ -36,6 +36,7 @@ add_executable(supple_tests
   skeleton/collapsed_tips_test.cpp
   skeleton/limb_centring_test.cpp
   skeleton/metacarpal_row_test.cpp
+  skeleton/bone_offsets_test.cpp
   skeleton/mirror_symmetry_test.cpp
   skeleton/limb_pairs_test.cpp
   skeleton/extract_pipeline_test.cpp

@@ -29,6 +29,7 @@ struct MethodArgs {
   bool centre_limbs = true;  ///< centre limb joints in their cross-sections (ExtractOptions::centre_limbs)
   bool metacarpal_row = true;  ///< a hand's metacarpal bases from its knuckles (ExtractOptions::metacarpal_row)
   bool mirror_symmetry = true;  ///< a symmetric skeleton for a symmetric mesh (ExtractOptions::mirror_symmetry)
+  bool bone_offsets = true;  ///< the measured along-bone offsets of the joint maps (ExtractOptions::bone_offsets)
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
@@ -56,6 +57,8 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
                 "hands: lay the four metacarpal bases as the row the wrist and knuckles give (default on)");
   cmd->add_flag("--mirror-symmetry,!--no-mirror-symmetry", a.mirror_symmetry,
                 "meshes of bodies: a mirror-symmetric skeleton when the surface is its own mirror image, as in a bind pose (default on)");
+  cmd->add_flag("--bone-offsets,!--no-bone-offsets", a.bone_offsets,
+                "move the joints the shipped models place steadily off along their bones (an animal's ear bases and head) back by the offsets measured on training-seed shapes (default on)");
 }
 
 /// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).
@@ -90,6 +93,7 @@ inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a,
   o.tail_ends = a.tail_ends;
   o.centre_limbs = a.centre_limbs;
   o.metacarpal_row = a.metacarpal_row;
+  o.bone_offsets = a.bone_offsets;
   o.mirror_symmetry = a.mirror_symmetry;
   o.profile = e.profile;
   o.view_bone_weight = e.view_bone_weight;

@@ -9,7 +9,8 @@
 // joints under the outer surface where they lie outside it (skeleton/joint_containment.h;
 // meshes only), uncross its mirror chains (skeleton/view_combination.h),
 // centre limb joints in their cross-sections (skeleton/limb_centring.h; meshes only), lay chain
-// ends the maps collapsed along the surface (skeleton/collapsed_tips.h), name left and right by
+// ends the maps collapsed along the surface (skeleton/collapsed_tips.h), move the joints the maps
+// place steadily off along their bones back (skeleton/bone_offsets.h), name left and right by
 // the character's own sides (skeleton/anatomical_sides.h), map back.
 // Times each stage.
 #include <functional>
@@ -105,6 +106,9 @@ struct ExtractOptions {
   /// posed validation bodies (none symmetric) unchanged. Animals are left out: no generated
   /// set is symmetric to choose it on.
   bool mirror_symmetry = true;
+  /// Move the joints the joint maps place steadily off along their bones by the offsets
+  /// measured for the shipped models (skeleton/bone_offsets.h), last before the sides are named.
+  bool bone_offsets = true;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are
   /// splatted into standard images only).
   ProfileVariant profile = ProfileVariant::standard;

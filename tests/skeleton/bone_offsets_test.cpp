@@ -1,0 +1,72 @@
+#include "skeleton/bone_offsets.h"
+
+#include <gtest/gtest.h>
+
+#include "category/category_layout.h"
+
+namespace supple {
+namespace {
+
+/// A chain root (origin) -> a (0, 0, 2) -> b (0, 0, 3).
+Skeleton chain() {
+  Skeleton s;
+  s.joints.push_back({"root", -1, Vec3::Zero(), true, 1});
+  s.joints.push_back({"a", 0, Vec3(0, 0, 2), true, 1});
+  s.joints.push_back({"b", 1, Vec3(0, 0, 3), true, 1});
+  return s;
+}
+
+TEST(BoneOffsets, MovesAJointByItsFractionOfItsBone) {
+  Skeleton s = chain();
+  EXPECT_EQ(offset_along_bones(s, {{"a", -0.25}}), 1);
+  EXPECT_TRUE(s.joints[1].pos.isApprox(Vec3(0, 0, 1.5)));
+  EXPECT_EQ(s.joints[2].pos, Vec3(0, 0, 3));  // its child stays
+  EXPECT_EQ(s.joints[0].pos, Vec3::Zero());
+}
+
+TEST(BoneOffsets, EachJointMovesAlongTheBoneItWasExtractedWith) {
+  Skeleton s = chain();
+  s.joints[2].pos = Vec3(1, 0, 2);  // b off to the side of a
+  EXPECT_EQ(offset_along_bones(s, {{"a", 0.5}, {"b", -0.5}}), 2);
+  EXPECT_TRUE(s.joints[1].pos.isApprox(Vec3(0, 0, 3)));
+  // b's bone from a's place before the move: (1, 0, 0)
+  EXPECT_TRUE(s.joints[2].pos.isApprox(Vec3(0.5, 0, 2)));
+}
+
+TEST(BoneOffsets, LeavesRootsUnknownJointsAndZeroBonesAlone) {
+  Skeleton s = chain();
+  s.joints[2].pos = s.joints[1].pos;
+  const Skeleton before = s;
+  EXPECT_EQ(offset_along_bones(s, {{"root", 0.5}, {"nowhere", 0.5}, {"b", 0.5}}), 0);
+  for (std::size_t j = 0; j < s.joints.size(); ++j) EXPECT_EQ(s.joints[j].pos, before.joints[j].pos);
+}
+
+TEST(BoneOffsets, TheMeasuredOffsetsNameJointsWithParentsOfTheirLayout) {
+  for (Category c : {Category::body, Category::hand, Category::quadruped}) {
+    const CategoryLayout layout = category_layout(c);
+    for (const BoneOffset& o : measured_bone_offsets(category_name(c))) {
+      const int j = layout.find_joint(o.joint);
+      ASSERT_GE(j, 0) << o.joint;
+      EXPECT_GE(layout.parents[j], 0) << o.joint;
+      EXPECT_LT(std::abs(o.fraction), 0.5) << o.joint;
+    }
+  }
+  EXPECT_FALSE(measured_bone_offsets("quadruped").empty());
+  EXPECT_TRUE(measured_bone_offsets("").empty());
+  EXPECT_TRUE(measured_bone_offsets("robot").empty());
+}
+
+TEST(BoneOffsets, AQuadrupedsEarBasesMoveTowardTheHead) {
+  const CategoryLayout layout = category_layout(Category::quadruped);
+  Skeleton s;
+  s.category = "quadruped";
+  for (int j = 0; j < layout.num_joints(); ++j) s.joints.push_back({layout.joint_names[j], layout.parents[j], Vec3(0, 0.1 * j, 0), true, 1});
+  const int head = s.find_joint("head"), ear = s.find_joint("left_ear1");
+  ASSERT_EQ(s.joints[ear].parent, head);
+  const double before = (s.joints[ear].pos - s.joints[head].pos).norm();
+  offset_along_bones(s, measured_bone_offsets(s.category));
+  EXPECT_LT((s.joints[ear].pos - s.joints[head].pos).norm(), before);
+}
+
+}  // namespace
+}  // namespace supple
