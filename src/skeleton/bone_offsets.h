@@ -21,7 +21,16 @@ struct BoneOffset {
 };
 
 /// The offsets extraction applies to a category's skeletons ("body", "hand", "quadruped"; none
-/// for others), measured for the shipped joint models (models/README.md gives the command).
+/// for others), measured for the shipped joint models on 120 shapes of the training seed and
+/// mix (models/README.md gives the commands). Kept where they helped on 120 validation-seed
+/// shapes (`supple eval`, CDJ / IoU % without -> with): animals, the ear bases and the head:
+/// plain 1.27 / 83.30 -> 1.26 / 84.21, the training mix 1.80 / 80.89 -> 1.79 / 81.55. Not kept:
+/// the neck's second joint, the ankles and the tail's second and last joints of animals too
+/// (plain 83.84 %, the mix 81.66 %); a body's hands and feet (0.104 and 0.042 of their bones
+/// outward; bodies with hair and clothes 2.04 / 59.92 -> 2.06 / 59.42, arms hanging 2.40 / 53.53
+/// -> 2.44 / 52.14), the hands alone as measured on training-seed bodies with hair 0.3 and
+/// clothes 0.3 (0.091: 2.04 / 60.56 but 2.43 / 52.83); a hand's middle fingertip (0.042; 2.38 /
+/// 79.43 -> 2.39 / 79.38).
 std::vector<BoneOffset> measured_bone_offsets(const std::string& category);
 
 /// Moves each joint of `skeleton` named in `offsets` that has a parent by its fraction of its
