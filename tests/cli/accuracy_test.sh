@@ -12,11 +12,11 @@ source "$(dirname "$0")/check.sh"
 # category, shapes, CDJ bound, bound on the percent of left/right joints named on their true side
 # (the networks alone name about half of them right, the skeleton's own up and forward
 # (skeleton/anatomical_sides.h) the rest: body 96.5 and quadruped 99.4 here; for the hand the
-# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 18-22 %
+# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 18-24 %
 # above what the shipped models measured on these sets with the default extraction: body 2.03
 # (58000 steps; 2.02 at 52000, 1.97 at 41500), hand 2.90 (25 joints, 18000 steps, fingers kept
-# apart in the view combination; 2.96 without), quadruped 1.31 (38 joints, 18000 steps, the tail
-# ends; 1.32 without),
+# apart in the view combination; 2.96 without), quadruped 1.29 (38 joints, 18000 steps, the tail
+# ends and the bone offsets; 1.31 without the offsets, 1.32 without either),
 # with the bend leads of limb centring (skeleton/limb_centring.h; body 2.01 without them) and the
 # views turned about the long axis (ExtractOptions::long_axis_turns; 2.27, 3.10 and 1.41 without
 # them; before the chain choice's bend prior, partner bones and six candidates: 2.27,
