@@ -1,8 +1,8 @@
 #pragma once
 // Joints the joint maps place steadily too far along (or short of) their bone. An animal's ear
 // base comes out about 1.4 units (0.16 of its bone from the head) further up the ear than its
-// label in 88 % of training-seed animals, against an IoU bound of about 3: its map's blob sits on
-// the ear's root, where the ear's tube leaves the skull, while the label lies in the skull. Such
+// label in 88 % of training-seed animals, against an IoU bound of about 3 (the label lies where
+// the ear's tube starts on the skull, under the blend that joins the two). Such
 // an offset is a property of the trained weights, measured on shapes of the training seed with
 // the offsets off (scripts/bone_offsets.py over `supple eval --no-bone-offsets --joints-csv`),
 // and is remeasured when the model changes. Frame: any (the offsets are fractions of bones).
