@@ -26,6 +26,11 @@ def pooled(name):
     return name
 
 
+def extracted(row):
+    """The extracted joint matched to a row's true joint: its position plus the error."""
+    return [float(row[k]) + float(row[d]) for k, d in zip("xyz", ("dx", "dy", "dz"))]
+
+
 def main(path, named):
     shapes = defaultdict(dict)
     for row in csv.DictReader(open(path)):
@@ -36,10 +41,8 @@ def main(path, named):
             parent = joints.get(row["parent"])
             if row["error"] == "" or parent is None or parent["error"] == "":
                 continue
-            truth = [float(row[k]) for k in "xyz"]
-            p = [t + float(row[k]) for t, k in zip(truth, ("dx", "dy", "dz"))]
-            q = [float(parent[k]) + float(parent[d]) for k, d in zip("xyz", ("dx", "dy", "dz"))]
-            bone = sub(p, q)
+            truth, p = [float(row[k]) for k in "xyz"], extracted(row)
+            bone = sub(p, extracted(parent))
             length2 = dot(bone, bone)
             if length2 > 1e-12:
                 fractions[pooled(name)].append(dot(sub(truth, p), bone) / length2)
