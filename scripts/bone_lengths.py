@@ -5,7 +5,9 @@ is 1), over shapes that `supple generate` wrote (mesh .ply + skeleton .json pair
 distance between the two joints of each mirror pair that shares its parent (collars, hips); and
 per joint the least cosine between its bone and its parent's bone (how far a chain bends there).
 Prints the three C++ tables of src/category/bone_lengths.cpp (bone_lengths, pair_separations,
-bend_limits).
+bend_limits), then, per joint with one child, where it lies between its parent and its child: the
+median and the standard deviation of (joint - parent).(child - parent) / |child - parent|^2, the
+fractions of measured_chain_fractions (src/skeleton/chain_fractions.cpp).
 Usage: python3 scripts/bone_lengths.py DIR"""
 import json, math, os, statistics, struct, sys
 
@@ -28,7 +30,7 @@ def mirrored(name):
 
 
 def main(folder):
-    lengths, separations, bends = {}, {}, {}
+    lengths, separations, bends, fractions = {}, {}, {}, {}
     names = None
     for f in sorted(x for x in os.listdir(folder) if x.endswith(".json")):
         joints = json.load(open(os.path.join(folder, f)))["joints"]
@@ -48,6 +50,15 @@ def main(folder):
                 norms = math.hypot(*a) * math.hypot(*b)
                 if norms > 0:
                     bends.setdefault(k, []).append(sum(x * y for x, y in zip(a, b)) / norms)
+        for k, j in enumerate(joints):
+            children = [c for c in joints if c["parent"] == k]
+            if j["parent"] >= 0 and len(children) == 1:
+                q = joints[j["parent"]]["pos"]
+                a = [x - y for x, y in zip(children[0]["pos"], q)]
+                b = [x - y for x, y in zip(j["pos"], q)]
+                length2 = sum(x * x for x in a)
+                if length2 > 0:
+                    fractions.setdefault(k, []).append(sum(x * y for x, y in zip(a, b)) / length2)
         for k, j in enumerate(joints):
             m = names.index(mirrored(j["name"])) if mirrored(j["name"]) in names else k
             if m != k and j["parent"] >= 0 and joints[m]["parent"] == j["parent"]:
@@ -72,6 +83,11 @@ def main(folder):
         pooled = bends.get(k, []) + (bends.get(names.index(mirrored(name)), []) if mirrored(name) != name else [])
         rows.append(f"{min(pooled):.4f},  // {name}" if pooled else f"-1,  // {name} (no parent bone)")
     print("\n".join(rows))
+    print("// chain fractions (joints with one child): median, standard deviation")
+    for k, name in enumerate(names):
+        if k in fractions:
+            pooled = fractions[k] + (fractions.get(names.index(mirrored(name)), []) if mirrored(name) != name else [])
+            print(f'{{"{name}", {statistics.median(pooled):.4f}}},  // spread {statistics.pstdev(pooled):.4f}')
 
 
 if __name__ == "__main__":

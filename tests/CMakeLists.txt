@@ -37,6 +37,7 @@ add_executable(supple_tests
   skeleton/limb_centring_test.cpp
   skeleton/metacarpal_row_test.cpp
   skeleton/bone_offsets_test.cpp
+  skeleton/chain_fractions_test.cpp
   skeleton/mirror_symmetry_test.cpp
   skeleton/limb_pairs_test.cpp
   skeleton/extract_pipeline_test.cpp

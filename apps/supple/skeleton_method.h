@@ -30,6 +30,7 @@ struct MethodArgs {
   bool metacarpal_row = true;  ///< a hand's metacarpal bases from its knuckles (ExtractOptions::metacarpal_row)
   bool mirror_symmetry = true;  ///< a symmetric skeleton for a symmetric mesh (ExtractOptions::mirror_symmetry)
   bool bone_offsets = true;  ///< the measured along-bone offsets of the joint maps (ExtractOptions::bone_offsets)
+  bool chain_fractions = true;  ///< joints toward their labels' place between their neighbours (ExtractOptions::chain_fractions)
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
@@ -59,6 +60,8 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
                 "meshes of bodies: a mirror-symmetric skeleton when the surface is its own mirror image, as in a bind pose (default on)");
   cmd->add_flag("--bone-offsets,!--no-bone-offsets", a.bone_offsets,
                 "move the joints the shipped models place steadily off along their bones (an animal's ear bases and head) back by the offsets measured on training-seed shapes (default on)");
+  cmd->add_flag("--chain-fractions,!--no-chain-fractions", a.chain_fractions,
+                "move the joints whose place between their parent and child the labels fix tightly (a body's wrists, collars and spine2, an animal's ears' middle joints) most of the way there (default on)");
 }
 
 /// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).
@@ -94,6 +97,7 @@ inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a,
   o.centre_limbs = a.centre_limbs;
   o.metacarpal_row = a.metacarpal_row;
   o.bone_offsets = a.bone_offsets;
+  o.chain_fractions = a.chain_fractions;
   o.mirror_symmetry = a.mirror_symmetry;
   o.profile = e.profile;
   o.view_bone_weight = e.view_bone_weight;

@@ -15,6 +15,7 @@
 #include "profile/spherical_profile.h"
 #include "skeleton/anatomical_sides.h"
 #include "skeleton/bone_offsets.h"
+#include "skeleton/chain_fractions.h"
 #include "skeleton/collapsed_tips.h"
 #include "skeleton/joint_containment.h"
 #include "skeleton/limb_centring.h"
@@ -171,6 +172,7 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
   if (options.mirror_symmetry && src.mesh && r.canonical.category == "body")
     if (const std::optional<MirrorPlane> plane = symmetry_plane(*src.mesh)) symmetrize_skeleton(r.canonical, *plane);
   if (options.bone_offsets) offset_along_bones(r.canonical, measured_bone_offsets(r.canonical.category));
+  if (options.chain_fractions) place_at_chain_fractions(r.canonical, measured_chain_fractions(r.canonical.category));
   name_sides_anatomically(r.canonical, surface);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);

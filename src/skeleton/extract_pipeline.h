@@ -10,7 +10,8 @@
 // meshes only), uncross its mirror chains (skeleton/view_combination.h),
 // centre limb joints in their cross-sections (skeleton/limb_centring.h; meshes only), lay chain
 // ends the maps collapsed along the surface (skeleton/collapsed_tips.h), move the joints the maps
-// place steadily off along their bones back (skeleton/bone_offsets.h), name left and right by
+// place steadily off along their bones back (skeleton/bone_offsets.h), move the joints the labels
+// fix between their neighbours toward their place there (skeleton/chain_fractions.h), name left and right by
 // the character's own sides (skeleton/anatomical_sides.h), map back.
 // Times each stage.
 #include <functional>
@@ -112,6 +113,13 @@ struct ExtractOptions {
   /// 83.30 and 1.26 / 84.21, the training mix 1.80 / 80.89 and 1.79 / 81.55; the five real
   /// animals 5.97 / 17.5 and 5.92 / 17.8.
   bool bone_offsets = true;
+  /// Then move the joints whose place between their parent and child the labels fix tightly
+  /// toward it (skeleton/chain_fractions.h): a body's wrists, collars and spine2, an animal's
+  /// ears' middle joints. On 120 validation-seed shapes (`supple eval`, CDJ / IoU % without /
+  /// with): bodies with hair and clothes 2.04 / 59.92 and 2.01 / 60.83, arms hanging 2.40 /
+  /// 53.53 and 2.39 / 55.10; animals 1.26 / 84.21 and 1.25 / 84.34; the five real humans 3.64 /
+  /// 34.98 and 3.64 / 38.89.
+  bool chain_fractions = true;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are
   /// splatted into standard images only).
   ProfileVariant profile = ProfileVariant::standard;
