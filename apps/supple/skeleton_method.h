@@ -59,7 +59,7 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
   cmd->add_flag("--mirror-symmetry,!--no-mirror-symmetry", a.mirror_symmetry,
                 "meshes of bodies: a mirror-symmetric skeleton when the surface is its own mirror image, as in a bind pose (default on)");
   cmd->add_flag("--bone-offsets,!--no-bone-offsets", a.bone_offsets,
-                "move the joints the shipped models place steadily off along their bones (an animal's ear bases and head) back by the offsets measured on training-seed shapes (default on)");
+                "move the joints the shipped models place steadily off (an animal's ear bases, ears' middle joints and head, a body's feet and wrists) back, along their bones or apart from their mirror partners, by the offsets measured on training-seed shapes (default on)");
   cmd->add_flag("--chain-fractions,!--no-chain-fractions", a.chain_fractions,
                 "move the joints whose place between their parent and child the labels fix tightly (a body's wrists, collars and spine2, an animal's ears' middle joints) most of the way there (default on)");
 }

@@ -171,7 +171,7 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
   if (options.stretch_tips && stretches_collapsed_tips(r.canonical.category)) stretch_collapsed_tips(r.canonical, surface);
   if (options.mirror_symmetry && src.mesh && r.canonical.category == "body")
     if (const std::optional<MirrorPlane> plane = symmetry_plane(*src.mesh)) symmetrize_skeleton(r.canonical, *plane);
-  if (options.bone_offsets) offset_along_bones(r.canonical, measured_bone_offsets(r.canonical.category));
+  if (options.bone_offsets) apply_bone_offsets(r.canonical, measured_bone_offsets(r.canonical.category));
   if (options.chain_fractions) place_at_chain_fractions(r.canonical, measured_chain_fractions(r.canonical.category));
   name_sides_anatomically(r.canonical, surface);
   r.skeleton = r.canonical;

@@ -10,7 +10,7 @@
 // meshes only), uncross its mirror chains (skeleton/view_combination.h),
 // centre limb joints in their cross-sections (skeleton/limb_centring.h; meshes only), lay chain
 // ends the maps collapsed along the surface (skeleton/collapsed_tips.h), move the joints the maps
-// place steadily off along their bones back (skeleton/bone_offsets.h), move the joints the labels
+// place steadily off back, along their bones or apart (skeleton/bone_offsets.h), move the joints the labels
 // fix between their neighbours toward their place there (skeleton/chain_fractions.h), name left and right by
 // the character's own sides (skeleton/anatomical_sides.h), map back.
 // Times each stage.
@@ -107,11 +107,12 @@ struct ExtractOptions {
   /// posed validation bodies (none symmetric) unchanged. Animals are left out: no generated
   /// set is symmetric to choose it on.
   bool mirror_symmetry = true;
-  /// Move the joints the joint maps place steadily off along their bones by the offsets
-  /// measured for the shipped models (skeleton/bone_offsets.h), last before the sides are named.
-  /// On 120 validation-seed animals (`supple eval`), CDJ / IoU % without / with: plain 1.27 /
-  /// 83.30 and 1.26 / 84.21, the training mix 1.80 / 80.89 and 1.79 / 81.55; the five real
-  /// animals 5.97 / 17.5 and 5.92 / 17.8.
+  /// Move the joints the joint maps place steadily off, along their bones or apart from their
+  /// mirror partners, by the offsets measured for the shipped models (skeleton/bone_offsets.h),
+  /// last before the sides are named. On 120 validation-seed shapes (`supple eval`), CDJ / IoU %
+  /// without / with the ear bases and head along: animals 1.27 / 83.30 and 1.26 / 84.21, the
+  /// training mix 1.80 / 80.89 and 1.79 / 81.55; the five real animals 5.97 / 17.5 and 5.92 /
+  /// 17.8. The parts apart (an animal's ears, a body's feet and wrists): skeleton/bone_offsets.h.
   bool bone_offsets = true;
   /// Then move the joints whose place between their parent and child the labels fix tightly
   /// toward it (skeleton/chain_fractions.h): a body's wrists, collars and spine2, an animal's
