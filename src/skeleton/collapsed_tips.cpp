@@ -136,6 +136,54 @@ bool reach_tail_end(Skeleton& s, const std::vector<Vec3>& surface, double cone) 
   return true;
 }
 
+std::vector<LeafReach> measured_leaf_reaches(const std::string& category) {
+  if (category == category_name(Category::body))
+    return {
+        {"left_foot", 0.7357},
+        {"right_foot", 0.7357},
+        {"left_hand", 0.5471},
+        {"right_hand", 0.5471},
+    };
+  return {};
+}
+
+int place_leaves_by_reach(Skeleton& s, const std::vector<Vec3>& surface, const std::vector<LeafReach>& reaches,
+                          const LeafReachOptions& options) {
+  const int n = int(s.joints.size());
+  const std::vector<std::vector<int>> children = s.children();
+  struct Leaf {
+    int joint;
+    double fraction;
+    Vec3 base, u;
+    double reach = 0;
+  };
+  std::vector<Leaf> leaves;
+  for (const LeafReach& r : reaches) {
+    const int j = s.find_joint(r.joint);
+    if (j < 0 || !children[j].empty() || s.joints[j].parent < 0 || s.joints[j].parent >= n) continue;
+    const Vec3 base = s.joints[s.joints[j].parent].pos, bone = s.joints[j].pos - base;
+    if (bone.norm() <= 0) continue;
+    leaves.push_back({j, r.fraction, base, bone.normalized()});
+  }
+  for (const Vec3& p : surface) {
+    int nearest = -2;  // found on the first leaf whose cone holds p
+    for (Leaf& l : leaves) {
+      const double along = (p - l.base).dot(l.u);
+      if (along <= l.reach || along < options.cone * (p - l.base).norm()) continue;
+      if (nearest == -2) nearest = nearest_bone(s, p);
+      if (nearest == l.joint) l.reach = along;
+    }
+  }
+  int moved = 0;
+  for (const Leaf& l : leaves) {
+    const Vec3 placed = l.base + l.fraction * l.reach * l.u;
+    if (l.reach <= 0 || (placed - s.joints[l.joint].pos).norm() > options.max_move) continue;
+    s.joints[l.joint].pos = placed;
+    ++moved;
+  }
+  return moved;
+}
+
 bool stretches_collapsed_tips(const std::string& category) { return category == category_name(Category::quadruped); }
 
 }  // namespace supple

@@ -3,7 +3,8 @@
 // heatmaps, so its joints parse onto one blob at its base (on 120 validation-seed animals the
 // ears' last bone comes out under 0.3 of its true length in 80-90 % of shapes, the hind paws on
 // their ankles in 45 %). The surface still shows how far the chain reaches: this lays such a
-// collapsed end along it. Canonical frame (1 = the bounding radius).
+// collapsed end along it, moves a tail's end out to the tail's tip, and places a body's feet and
+// hands where their labels lie in their bones' reach. Canonical frame (1 = the bounding radius).
 #include <string>
 #include <vector>
 
@@ -65,5 +66,42 @@ bool stretches_collapsed_tips(const std::string& category);
 /// validation-seed hands 2.38 / 79.43 without; all five fingers 2.71 / 78.49, the pinky alone
 /// 2.40 / 79.80) and are left alone.
 bool reach_tail_end(Skeleton& skeleton, const std::vector<Vec3>& surface, double cone = 0.5);
+
+/// Where a leaf's label lies in the reach of its bone: `fraction` of the way from its parent to
+/// the farthest reach of the surface beyond it, along its bone.
+struct LeafReach {
+  std::string joint;
+  double fraction = 0;
+};
+
+/// The leaves extraction places by their reach (skeleton/extract_pipeline.h): a body's feet 0.7357
+/// of the way from the ankle to the toes' tip, its hands 0.5471 from the wrist to the fingertips
+/// (medians over 120 training-seed bodies of the training mix, `python3 scripts/leaf_reach.py DIR
+/// foot hand`; the interquartile ranges on 120 validation-seed bodies 0.012 and 0.005, where the
+/// maps place the feet and hands along their bones to about 0.5 and 0.9 units, against IoU bounds
+/// of 0.76 and 0.99). None for other categories: an animal's paws, ear tips and tail end and a
+/// hand's fingertips came out no better in an offline check on 120 validation-seed shapes.
+std::vector<LeafReach> measured_leaf_reaches(const std::string& category);
+
+struct LeafReachOptions {
+  /// Only surface points within this cosine of the leaf's bone count (seen from its parent).
+  double cone = 0.5;
+  /// A leaf that would move further than this (canonical units) stays where it is: where the
+  /// bone points off the limb, its cone finds another part's surface. Chosen on the final joints
+  /// of five 120-shape validation-seed body sets (as for ChainFractionOptions::weight), from
+  /// `supple eval --joints-csv` with and without the move: the feet and hands within their
+  /// bounds 820 of 2400 as extracted, 1350 / 1361 / 1366 moved at most 0.025 / 0.03 / 0.04, 1362
+  /// moved however far (the hands up to 0.22).
+  double max_move = 0.04;
+};
+
+/// Each leaf of `skeleton` named in `reaches` (no children, a parent) moves along its bone (the
+/// unit u of parent p -> leaf) to p + fraction * r u, r the farthest (v - p).u over the points v
+/// of `surface` whose nearest bone of the skeleton is the leaf's and that lie in the cone (v -
+/// p).u >= cone |v - p|; all from the positions before any moved. A leaf with no such point, of
+/// zero length, or that would move further than options.max_move stays. `surface`: points on
+/// the shape (mesh vertices or a cloud), canonical frame. Returns how many moved.
+int place_leaves_by_reach(Skeleton& skeleton, const std::vector<Vec3>& surface, const std::vector<LeafReach>& reaches,
+                          const LeafReachOptions& options = {});
 
 }  // namespace supple

@@ -11,7 +11,8 @@
 // centre limb joints in their cross-sections (skeleton/limb_centring.h; meshes only), lay chain
 // ends the maps collapsed along the surface (skeleton/collapsed_tips.h), move the joints the maps
 // place steadily off back, along their bones or apart (skeleton/bone_offsets.h), move the joints the labels
-// fix between their neighbours toward their place there (skeleton/chain_fractions.h), name left and right by
+// fix between their neighbours toward their place there (skeleton/chain_fractions.h), place a body's
+// feet and hands by how far the surface reaches beyond them (skeleton/collapsed_tips.h), name left and right by
 // the character's own sides (skeleton/anatomical_sides.h), map back.
 // Times each stage.
 #include <functional>
@@ -121,6 +122,9 @@ struct ExtractOptions {
   /// 53.53 and 2.39 / 55.10; animals 1.26 / 84.21 and 1.25 / 84.34; the five real humans 3.64 /
   /// 34.98 and 3.64 / 38.89.
   bool chain_fractions = true;
+  /// Then place the leaves whose labels lie at a fixed fraction of their bone's reach on the
+  /// surface there (skeleton/collapsed_tips.h, place_leaves_by_reach): a body's feet and hands.
+  bool leaf_reach = true;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are
   /// splatted into standard images only).
   ProfileVariant profile = ProfileVariant::standard;

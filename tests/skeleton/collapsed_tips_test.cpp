@@ -174,5 +174,78 @@ TEST(TailEnd, OtherCategoriesAndTaillessSkeletonsAreLeftAlone) {
   EXPECT_FALSE(reach_tail_end(s, {}));
 }
 
+/// No bound on the move (the tail's moves below exceed the default's 0.04).
+LeafReachOptions anywhere() {
+  LeafReachOptions o;
+  o.max_move = 1;
+  return o;
+}
+
+TEST(LeafReach, ALeafMovesToItsFractionOfTheReachBeyondItsParent) {
+  // tail6's bone from tail5 (z = -0.2) along -z; the surface reaches z = -0.42: 0.22 beyond
+  Skeleton s = tail();
+  EXPECT_EQ(place_leaves_by_reach(s, tail_tube(-0.4), {{"tail6", 0.5}}, anywhere()), 1);
+  EXPECT_LT((s.joints[6].pos - Vec3(0, 0, -0.31)).norm(), 1e-12);
+  for (int k = 0; k <= 5; ++k) EXPECT_EQ(s.joints[k].pos, tail().joints[k].pos);
+  s = tail();
+  place_leaves_by_reach(s, tail_tube(-0.4), {{"tail6", 0.1}});  // back toward its parent
+  EXPECT_LT((s.joints[6].pos - Vec3(0, 0, -0.222)).norm(), 1e-12);
+}
+
+TEST(LeafReach, SurfaceOfAnotherBoneDoesNotCount) {
+  Skeleton s = tail();
+  s.joints.push_back({"hind_left_upper", 0, Vec3(0.2, 0, -0.2), true, 1});
+  s.joints.push_back({"hind_left_lower", 7, Vec3(0.2, 0, -1.0), true, 1});
+  std::vector<Vec3> pts = tail_tube(-0.4);
+  for (int i = 0; i <= 40; ++i) pts.emplace_back(0.2, 0, -0.2 - 0.02 * i);  // a leg beside the tail, in the cone
+  place_leaves_by_reach(s, pts, {{"tail6", 0.5}}, anywhere());
+  EXPECT_LT((s.joints[6].pos - Vec3(0, 0, -0.31)).norm(), 1e-12);
+}
+
+TEST(LeafReach, SurfaceOutsideTheConeDoesNotCount) {
+  Skeleton s = tail();
+  std::vector<Vec3> pts = tail_tube(-0.4);
+  // nearest tail6's bone and 0.3 beyond its parent along it, but 0.7 and more across
+  for (int i = 0; i < 10; ++i) pts.emplace_back(0.7 + 0.1 * i, 0, -0.5);
+  place_leaves_by_reach(s, pts, {{"tail6", 0.5}}, anywhere());
+  EXPECT_LT((s.joints[6].pos - Vec3(0, 0, -0.31)).norm(), 1e-12);
+  LeafReachOptions no_cone = anywhere();
+  no_cone.cone = -1;
+  place_leaves_by_reach(s = tail(), pts, {{"tail6", 0.5}}, no_cone);  // they count
+  EXPECT_LT((s.joints[6].pos - Vec3(0, 0, -0.35)).norm(), 1e-12);
+}
+
+TEST(LeafReach, ALeafThatWouldMoveTooFarStays) {
+  Skeleton s = tail();
+  LeafReachOptions near;
+  near.max_move = 0.06;  // the move to z = -0.31 is 0.07
+  EXPECT_EQ(place_leaves_by_reach(s, tail_tube(-0.4), {{"tail6", 0.5}}, near), 0);
+  EXPECT_EQ(s.joints[6].pos, tail().joints[6].pos);
+}
+
+TEST(LeafReach, InnerJointsUnknownNamesAndNoSurfaceAreLeftAlone) {
+  Skeleton s = tail();
+  EXPECT_EQ(place_leaves_by_reach(s, tail_tube(-0.4), {{"tail5", 0.5}, {"pelvis", 0.5}, {"nowhere", 0.5}}), 0);
+  EXPECT_EQ(place_leaves_by_reach(s, {}, {{"tail6", 0.5}}), 0);
+  for (std::size_t j = 0; j < s.joints.size(); ++j) EXPECT_EQ(s.joints[j].pos, tail().joints[j].pos);
+}
+
+TEST(LeafReach, TheMeasuredReachesNameLeavesOfTheirLayout) {
+  for (Category c : {Category::body, Category::hand, Category::quadruped}) {
+    const CategoryLayout layout = category_layout(c);
+    for (const LeafReach& r : measured_leaf_reaches(category_name(c))) {
+      const int j = layout.find_joint(r.joint);
+      ASSERT_GE(j, 0) << r.joint;
+      EXPECT_GE(layout.parents[j], 0) << r.joint;
+      for (int k = 0; k < layout.num_joints(); ++k) EXPECT_NE(layout.parents[k], j) << r.joint;
+      EXPECT_GT(r.fraction, 0) << r.joint;
+      EXPECT_LT(r.fraction, 1) << r.joint;
+    }
+  }
+  EXPECT_FALSE(measured_leaf_reaches("body").empty());
+  EXPECT_TRUE(measured_leaf_reaches("quadruped").empty());
+  EXPECT_TRUE(measured_leaf_reaches("robot").empty());
+}
+
 }  // namespace
 }  // namespace supple
