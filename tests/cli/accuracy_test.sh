@@ -12,11 +12,13 @@ source "$(dirname "$0")/check.sh"
 # category, shapes, CDJ bound, bound on the percent of left/right joints named on their true side
 # (the networks alone name about half of them right, the skeleton's own up and forward
 # (skeleton/anatomical_sides.h) the rest: body 96.5 and quadruped 99.4 here; for the hand the
-# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 18-24 %
-# above what the shipped models measured on these sets with the default extraction: body 2.03
-# (58000 steps; 2.02 at 52000, 1.97 at 41500), hand 2.90 (25 joints, 18000 steps, fingers kept
-# apart in the view combination; 2.96 without), quadruped 1.29 (38 joints, 18000 steps, the tail
-# ends and the bone offsets; 1.31 without the offsets, 1.32 without either),
+# percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 20-25 %
+# above what the shipped models measured on these sets with the default extraction: body 1.92
+# (58000 steps, the chain fractions, offsets apart and leaf reach; 2.03 without them, 2.02 at
+# 52000, 1.97 at 41500), hand 2.90 (25 joints, 18000 steps, fingers kept apart in the view
+# combination; 2.96 without), quadruped 1.28 (38 joints, 18000 steps, the tail ends, the bone
+# offsets and the ears' chain fractions; 1.29 without the last and the offsets apart, 1.31
+# without the offsets, 1.32 without them and the tail ends),
 # with the bend leads of limb centring (skeleton/limb_centring.h; body 2.01 without them) and the
 # views turned about the long axis (ExtractOptions::long_axis_turns; 2.27, 3.10 and 1.41 without
 # them; before the chain choice's bend prior, partner bones and six candidates: 2.27,
@@ -37,7 +39,7 @@ while read -r category count bound sides; do
   [ "$sides" = - ] || check "$category sides named right >= $sides %" python3 -c \
     'import json,sys; s=json.loads(sys.argv[1]); sys.exit(not (s["sides_meshes"] == s["meshes"] and s["sides_mean"] >= float(sys.argv[2])))' "$summary" "$sides"
 done <<'EOF'
-body 16 2.4 85
+body 16 2.3 85
 hand 16 3.5 85
 quadruped 16 1.6 90
 EOF
