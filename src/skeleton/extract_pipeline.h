@@ -7,13 +7,13 @@
 // skeleton/view_combination.h; the views of each round on threads of their own), lay a hand's
 // metacarpal bases in the row its wrist and knuckles give (skeleton/metacarpal_row.h), keep its
 // joints under the outer surface where they lie outside it (skeleton/joint_containment.h;
-// meshes only), uncross its mirror chains (skeleton/view_combination.h),
-// centre limb joints in their cross-sections (skeleton/limb_centring.h; meshes only), lay chain
-// ends the maps collapsed along the surface (skeleton/collapsed_tips.h), move the joints the maps
-// place steadily off back, along their bones or apart (skeleton/bone_offsets.h), move the joints the labels
-// fix between their neighbours toward their place there (skeleton/chain_fractions.h), place a body's
-// feet and hands by how far the surface reaches beyond them (skeleton/collapsed_tips.h), name left and right by
-// the character's own sides (skeleton/anatomical_sides.h), map back.
+// meshes only), uncross its mirror chains (skeleton/view_combination.h), centre limb joints in
+// their cross-sections (skeleton/limb_centring.h; meshes only), lay chain ends the maps collapsed
+// along the surface (skeleton/collapsed_tips.h), move the joints the maps place steadily off
+// back, along their bones or apart (skeleton/bone_offsets.h), move the joints the labels fix
+// between their neighbours toward their place there (skeleton/chain_fractions.h), place a body's
+// feet and hands by how far the surface reaches beyond them (skeleton/collapsed_tips.h), name
+// left and right by the character's own sides (skeleton/anatomical_sides.h), map back.
 // Times each stage.
 #include <functional>
 #include <string>
