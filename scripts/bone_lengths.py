@@ -11,6 +11,9 @@ fractions of measured_chain_fractions (src/skeleton/chain_fractions.cpp).
 Usage: python3 scripts/bone_lengths.py DIR"""
 import json, math, os, statistics, struct, sys
 
+sys.path.insert(0, os.path.dirname(__file__))
+from vectors import dot, sub  # noqa: E402
+
 
 def vertices(ply):
     data = open(ply, "rb").read()
@@ -27,6 +30,12 @@ def mirrored(name):
         if a in name:
             return name.replace(a, b, 1)
     return name
+
+
+def both_sides(samples, names, k):
+    """The samples of joint k pooled with those of its mirror image (its own when it has none)."""
+    m = mirrored(names[k])
+    return samples.get(k, []) + (samples.get(names.index(m), []) if m != names[k] else [])
 
 
 def main(folder):
@@ -54,11 +63,9 @@ def main(folder):
             children = [c for c in joints if c["parent"] == k]
             if j["parent"] >= 0 and len(children) == 1:
                 q = joints[j["parent"]]["pos"]
-                a = [x - y for x, y in zip(children[0]["pos"], q)]
-                b = [x - y for x, y in zip(j["pos"], q)]
-                length2 = sum(x * x for x in a)
-                if length2 > 0:
-                    fractions.setdefault(k, []).append(sum(x * y for x, y in zip(a, b)) / length2)
+                line = sub(children[0]["pos"], q)
+                if dot(line, line) > 0:
+                    fractions.setdefault(k, []).append(dot(sub(j["pos"], q), line) / dot(line, line))
         for k, j in enumerate(joints):
             m = names.index(mirrored(j["name"])) if mirrored(j["name"]) in names else k
             if m != k and j["parent"] >= 0 and joints[m]["parent"] == j["parent"]:
@@ -67,7 +74,7 @@ def main(folder):
     rows = []
     for k, name in enumerate(names):
         if k in lengths:
-            pooled = lengths[k] + (lengths[names.index(mirrored(name))] if mirrored(name) != name else [])
+            pooled = both_sides(lengths, names, k)
             rows.append(f"{{{statistics.median(pooled):.4f}, {statistics.pstdev(pooled):.4f}}},  // {name}")
         else:
             rows.append(f"{{0, 0}},  // {name} (root)")
@@ -80,13 +87,13 @@ def main(folder):
     print("// bend_limits")
     rows = []
     for k, name in enumerate(names):
-        pooled = bends.get(k, []) + (bends.get(names.index(mirrored(name)), []) if mirrored(name) != name else [])
+        pooled = both_sides(bends, names, k)
         rows.append(f"{min(pooled):.4f},  // {name}" if pooled else f"-1,  // {name} (no parent bone)")
     print("\n".join(rows))
     print("// chain fractions (joints with one child): median, standard deviation")
     for k, name in enumerate(names):
         if k in fractions:
-            pooled = fractions[k] + (fractions.get(names.index(mirrored(name)), []) if mirrored(name) != name else [])
+            pooled = both_sides(fractions, names, k)
             print(f'{{"{name}", {statistics.median(pooled):.4f}}},  // spread {statistics.pstdev(pooled):.4f}')
 
 

@@ -24,17 +24,14 @@ std::vector<ChainFraction> measured_chain_fractions(const std::string& category)
 int place_at_chain_fractions(Skeleton& s, const std::vector<ChainFraction>& fractions,
                              const ChainFractionOptions& options) {
   const std::vector<Joint> before = s.joints;
+  const std::vector<std::vector<int>> children = s.children();
   const int n = int(before.size());
   int moved = 0;
   for (const ChainFraction& f : fractions) {
     const int j = s.find_joint(f.joint);
-    if (j < 0 || before[j].parent < 0 || before[j].parent >= n) continue;
-    int child = -1, children = 0;
-    for (int k = 0; k < n; ++k)
-      if (before[k].parent == j) child = k, ++children;
-    if (children != 1) continue;
+    if (j < 0 || before[j].parent < 0 || before[j].parent >= n || children[j].size() != 1) continue;
     const Vec3 p = before[before[j].parent].pos;
-    const Vec3 line = before[child].pos - p;
+    const Vec3 line = before[children[j][0]].pos - p;
     const double length2 = line.squaredNorm();
     if (length2 <= 0) continue;
     const double at = (before[j].pos - p).dot(line) / length2;

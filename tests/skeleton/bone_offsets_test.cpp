@@ -16,6 +16,15 @@ Skeleton chain() {
   return s;
 }
 
+/// A category's layout with its joints up the y axis, 0.1 apart in layout order.
+Skeleton layout_skeleton(Category category) {
+  const CategoryLayout layout = category_layout(category);
+  Skeleton s;
+  s.category = category_name(category);
+  for (int j = 0; j < layout.num_joints(); ++j) s.joints.push_back({layout.joint_names[j], layout.parents[j], Vec3(0, 0.1 * j, 0), true, 1});
+  return s;
+}
+
 TEST(BoneOffsets, MovesAJointByItsFractionOfItsBone) {
   Skeleton s = chain();
   EXPECT_EQ(apply_bone_offsets(s, {{"a", -0.25}}), 1);
@@ -89,10 +98,7 @@ TEST(BoneOffsets, TheMeasuredOffsetsNameJointsWithParentsOfTheirLayout) {
 }
 
 TEST(BoneOffsets, AQuadrupedsEarBasesMoveTowardTheHead) {
-  const CategoryLayout layout = category_layout(Category::quadruped);
-  Skeleton s;
-  s.category = "quadruped";
-  for (int j = 0; j < layout.num_joints(); ++j) s.joints.push_back({layout.joint_names[j], layout.parents[j], Vec3(0, 0.1 * j, 0), true, 1});
+  Skeleton s = layout_skeleton(Category::quadruped);
   const int head = s.find_joint("head"), ear = s.find_joint("left_ear1");
   ASSERT_EQ(s.joints[ear].parent, head);
   const double before = (s.joints[ear].pos - s.joints[head].pos).norm();
@@ -101,10 +107,7 @@ TEST(BoneOffsets, AQuadrupedsEarBasesMoveTowardTheHead) {
 }
 
 TEST(BoneOffsets, ABodysFeetMoveApart) {
-  const CategoryLayout layout = category_layout(Category::body);
-  Skeleton s;
-  s.category = "body";
-  for (int j = 0; j < layout.num_joints(); ++j) s.joints.push_back({layout.joint_names[j], layout.parents[j], Vec3(0, 0.1 * j, 0), true, 1});
+  Skeleton s = layout_skeleton(Category::body);
   const int left = s.find_joint("left_foot"), right = s.find_joint("right_foot");
   ASSERT_GE(left, 0);
   ASSERT_GE(right, 0);
