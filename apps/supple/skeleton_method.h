@@ -25,7 +25,7 @@ struct MethodArgs {
   std::vector<double> long_axis_turns = ExtractOptions{}.long_axis_turns;  ///< degrees (ExtractOptions::long_axis_turns)
   bool turn_test = true;     ///< also estimate from the half-turned shape (ExtractOptions::turn_test)
   bool stretch_tips = true;  ///< lay collapsed chain ends along the surface (ExtractOptions::stretch_tips)
-  bool tail_ends = true;     ///< a tail's last joint one tip radius inside its end (ExtractOptions::tail_ends)
+  bool tail_ends = true;     ///< a tail's last joint at the centre of its round end (ExtractOptions::tail_ends)
   bool centre_limbs = true;  ///< centre limb joints in their cross-sections (ExtractOptions::centre_limbs)
   bool metacarpal_row = true;  ///< a hand's metacarpal bases from its knuckles (ExtractOptions::metacarpal_row)
   bool mirror_symmetry = true;  ///< a symmetric skeleton for a symmetric mesh (ExtractOptions::mirror_symmetry)
@@ -52,7 +52,7 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
   cmd->add_flag("--stretch-tips,!--no-stretch-tips", a.stretch_tips,
                 "quadrupeds: lay ears, tail tips and paws the maps collapsed onto their base along the surface (default on)");
   cmd->add_flag("--tail-ends,!--no-tail-ends", a.tail_ends,
-                "quadrupeds: move a tail's last joint out to one tip radius inside the tail's end on the surface (default on)");
+                "quadrupeds: move a tail's last joint out to the centre of the tail's round end on the surface (default on)");
   cmd->add_flag("--centre-limbs,!--no-centre-limbs", a.centre_limbs,
                 "meshes: move limb joints (knees, elbows, wrists, fingers, legs, tails) to the centres of their cross-sections, bent ones on toward the outside of the bend as rigs place them (default on)");
   cmd->add_flag("--metacarpal-row,!--no-metacarpal-row", a.metacarpal_row,

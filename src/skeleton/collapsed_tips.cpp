@@ -27,6 +27,36 @@ int nearest_bone(const Skeleton& s, const Vec3& p) {
   return nearest;
 }
 
+/// The centre of a round end cap on `axis` (unit) from `base`: the distance c along the axis of
+/// the sphere that fits, in least squares, the points of `cap` within `options.cap_window` radii
+/// of `tip` (the farthest distance along the axis), with the radius refitted each round from
+/// `radius`. None when fewer than `options.min_cap_points` points lie in the window, they span no
+/// length along the axis, or the fit finds no sphere short of the tip.
+std::optional<double> cap_centre(const std::vector<Vec3>& cap, const Vec3& base, const Vec3& axis, double tip,
+                                 double radius, const TailEndOptions& options) {
+  std::optional<double> centre;
+  for (int round = 0; round < options.cap_rounds; ++round) {
+    // perp^2 + t^2 = 2 t c + k over the points within the window, least squares in (c, k)
+    double st = 0, stt = 0, sb = 0, stb = 0;
+    int count = 0;
+    for (const Vec3& p : cap) {
+      const Vec3 d = p - base;
+      const double t = d.dot(axis);
+      if (t <= tip - options.cap_window * radius) continue;
+      const double b = d.squaredNorm();
+      st += t, stt += t * t, sb += b, stb += t * b, ++count;
+    }
+    const double spread = count * stt - st * st;  // count^2 times the variance of t
+    if (count < options.min_cap_points || spread <= 1e-12 * count * count * radius * radius) break;
+    const double det = 4 * spread;
+    const double c = 2 * (count * stb - st * sb) / det, k = (stt * sb - st * stb) * 4 / det;
+    const double r2 = k + c * c;
+    if (r2 <= 0 || c >= tip) break;
+    centre = c, radius = std::sqrt(r2);
+  }
+  return centre;
+}
+
 }  // namespace
 
 int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const CollapsedTipOptions& options) {
@@ -85,7 +115,7 @@ int stretch_collapsed_tips(Skeleton& s, const std::vector<Vec3>& surface, const 
   return moved;
 }
 
-bool reach_tail_end(Skeleton& s, const std::vector<Vec3>& surface, double cone) {
+bool reach_tail_end(Skeleton& s, const std::vector<Vec3>& surface, const TailEndOptions& options) {
   if (s.category != category_name(Category::quadruped) || surface.empty()) return false;
   const CategoryLayout layout = category_layout(Category::quadruped);
   const auto tail = std::find_if(layout.branches.begin(), layout.branches.end(), [](const Branch& b) { return b.name == "tail"; });
@@ -103,18 +133,23 @@ bool reach_tail_end(Skeleton& s, const std::vector<Vec3>& surface, double cone) 
   const Vec3 bone = end - base;
   if (bone.norm() <= 0) return false;
   const Vec3 onward = bone.normalized();
-  double far2 = bone.squaredNorm(), radius2 = std::numeric_limits<double>::infinity();
-  std::optional<Vec3> tip;
+  // the leaf's own surface: points in the cone of its bone whose nearest bone is its own
+  std::vector<Vec3> own;
+  double radius2 = std::numeric_limits<double>::infinity();
   for (const Vec3& p : surface) {
     radius2 = std::min(radius2, (p - end).squaredNorm());
-    const double d2 = (p - base).squaredNorm();
-    if (d2 <= far2 || (p - base).dot(onward) < cone * std::sqrt(d2) || nearest_bone(s, p) != leaf) continue;
-    far2 = d2, tip = p;
+    if ((p - base).dot(onward) >= options.cone * (p - base).norm() && nearest_bone(s, p) == leaf) own.push_back(p);
   }
+  double far2 = bone.squaredNorm();
+  std::optional<Vec3> tip;
+  for (const Vec3& p : own)
+    if ((p - base).squaredNorm() > far2) far2 = (p - base).squaredNorm(), tip = p;
   if (!tip) return false;
-  const double reach = std::sqrt(far2) - std::sqrt(radius2);
+  const Vec3 axis = (*tip - base).normalized();
+  const double far = std::sqrt(far2), radius = std::sqrt(radius2);
+  const double reach = cap_centre(own, base, axis, far, radius, options).value_or(far - radius);
   if (reach <= bone.norm()) return false;
-  s.joints[leaf].pos = base + (*tip - base).normalized() * reach;
+  s.joints[leaf].pos = base + axis * reach;
   // the joints between: equal bones along the chain as it now runs
   std::vector<int> chain = {leaf};  // the tail's joints up to the leaf, first to last
   for (int p = s.joints[leaf].parent; p >= 0 && p < n && in_tail(p); p = s.joints[p].parent) chain.push_back(p);

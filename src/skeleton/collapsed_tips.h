@@ -46,26 +46,46 @@ int stretch_collapsed_tips(Skeleton& skeleton, const std::vector<Vec3>& surface,
 /// 0.2 or reach 0.4), hands 3.74 -> 3.74.
 bool stretches_collapsed_tips(const std::string& category);
 
+/// How reach_tail_end finds the tail's tip and the centre of its round end.
+struct TailEndOptions {
+  /// Only surface points within this cosine of the last bone's direction, seen from its parent,
+  /// count toward the tip.
+  double cone = 0.5;
+  /// The end cap: the points within this many radii of the tip along the axis (1: a hemisphere).
+  double cap_window = 1.0;
+  /// Rounds of the cap fit, each with the window of the radius the last one found.
+  int cap_rounds = 3;
+  /// Fewer points in the window than this: no fit, the leaf goes one radius short of the tip.
+  int min_cap_points = 5;
+};
+
 /// A tail's last joint that stops short of the tail's end (on 120 validation-seed animals, 1.97
 /// of the 9.2 of its bone short in the median, within the IoU's bound in 14 % of shapes): the
 /// training rigs put it one tip radius inside the surface's extremity, and their tails have equal
 /// bones. For a "quadruped" skeleton with a leaf in its layout's "tail" branch: the farthest point
 /// of `surface` from the leaf's parent among those whose nearest bone of the skeleton is the
-/// leaf's, within the cone of that bone's direction (cosine `cone`), is the tip; the leaf moves
-/// onto the ray from its parent to the tip, one radius short of the tip (the radius: the leaf's
-/// distance to `surface` before the move), and the tail's joints between its first and the leaf
-/// are spread to equal bones along the chain as it then runs. Nothing moves when the tip is no
-/// farther from the parent than the leaf already is. `surface`: points on the shape (mesh
-/// vertices or a cloud), canonical frame. Returns whether the tail moved.
+/// leaf's, within the cone of that bone's direction (`options.cone`), is the tip; the leaf moves
+/// onto the ray from its parent to the tip, to the centre of the sphere fitted to those points
+/// near the tip (the generator's tails end in a round cap about the last joint), or one radius
+/// short of the tip where no sphere fits (the radius: the leaf's distance to `surface` before the
+/// move), and the tail's joints between its first and the leaf are spread to equal bones along
+/// the chain as it then runs. Nothing moves when the tip is no farther from the parent than the
+/// leaf already is. `surface`: points on the shape (mesh vertices or a cloud), canonical frame.
+/// Returns whether the tail moved.
 /// On 120 validation-seed animals (`supple eval`, CDJ / IoU %; extraction runs it before the limb
 /// centring): plain 1.30 / 80.92 without, 1.27 / 83.30 with; the training mix (bushy tails 0.3,
 /// stocky 0.3, varied 0.4, carried tails 0.3) 1.84 / 79.09 and 1.80 / 80.94. After the
 /// centring instead: 1.28 / 82.66 and 1.81 / 80.49; the leaf moved without the spread, after
 /// the centring: 1.27 / 81.98 and 1.83 / 79.58.
+/// The cap's centre for the radius (later models and steps; `supple eval` on the same seed, the
+/// plain animals and the training mix): one radius short 1.245 / 84.58 and 1.782 / 82.25; the
+/// cap fitted in a window of 0.7 / 1 / 1.5 radii 1.241 / 84.55 and 1.774 / 82.26, 1.238 / 84.91
+/// and 1.765 / 82.56, 1.240 / 84.94 and 1.783 / 82.14; one round of the fit (window 1) 1.247 /
+/// 84.39 and 1.777 / 82.29. The last tail joint within its bound: 54 and 64 of 120 -> 62 and 75.
 /// A hand's fingertips, whose training labels lie one radius inside too, came out worse (120
 /// validation-seed hands 2.38 / 79.43 without; all five fingers 2.71 / 78.49, the pinky alone
 /// 2.40 / 79.80) and are left alone.
-bool reach_tail_end(Skeleton& skeleton, const std::vector<Vec3>& surface, double cone = 0.5);
+bool reach_tail_end(Skeleton& skeleton, const std::vector<Vec3>& surface, const TailEndOptions& options = {});
 
 /// Where a leaf's label lies in the reach of its bone: `fraction` of the way from its parent to
 /// the farthest reach of the surface beyond it, along its bone.

@@ -85,8 +85,8 @@ struct ExtractOptions {
   /// Lay collapsed chain ends along the surface (skeleton/collapsed_tips.h), for the categories
   /// stretches_collapsed_tips names.
   bool stretch_tips = true;
-  /// Move a quadruped's last tail joint out to one tip radius inside the tail's end
-  /// (skeleton/collapsed_tips.h, reach_tail_end), before the limb centring.
+  /// Move a quadruped's last tail joint out to the centre of the tail's round end, one tip
+  /// radius inside it (skeleton/collapsed_tips.h, reach_tail_end), before the limb centring.
   bool tail_ends = true;
   /// Move the joints of limbs (skeleton/limb_centring.h, axial_joints) to the centres of their
   /// cross-sections; meshes only (a splatted cloud has no surface to cut). On 120 validation-seed

@@ -101,15 +101,18 @@ Skeleton tail() {
   return s;
 }
 
-/// A tube of radius 0.02 along -z from z = 0 to `end` (rings every 0.02), closed by one cap point
-/// on the axis 0.02 beyond it.
+/// A tube of radius 0.02 along -z from z = 0 to `end` (rings every 0.02), closed by a round cap
+/// about (0, 0, end): rings every 15 degrees and its pole on the axis 0.02 beyond.
 std::vector<Vec3> tail_tube(double end) {
-  std::vector<Vec3> pts;
-  for (int i = 0; i * 0.02 <= -end + 1e-12; ++i)
+  const auto ring = [](std::vector<Vec3>& pts, double radius, double z) {
     for (int k = 0; k < 16; ++k) {
       const double a = 2 * M_PI * k / 16;
-      pts.emplace_back(0.02 * std::cos(a), 0.02 * std::sin(a), -0.02 * i);
+      pts.emplace_back(radius * std::cos(a), radius * std::sin(a), z);
     }
+  };
+  std::vector<Vec3> pts;
+  for (int i = 0; i * 0.02 <= -end + 1e-12; ++i) ring(pts, 0.02, -0.02 * i);
+  for (int deg = 15; deg < 90; deg += 15) ring(pts, 0.02 * std::cos(deg * M_PI / 180), end - 0.02 * std::sin(deg * M_PI / 180));
   pts.emplace_back(0, 0, end - 0.02);
   return pts;
 }
@@ -124,6 +127,21 @@ TEST(TailEnd, TheLastJointMovesToOneRadiusInsideTheTip) {
   for (int k = 2; k <= 5; ++k) EXPECT_LT((s.joints[k].pos - Vec3(0, 0, -0.04 - 0.072 * (k - 1))).norm(), 1e-12) << k;
 }
 
+TEST(TailEnd, TheCapsCentreGivesTheRadiusNotTheLeafsDistanceToTheSurface) {
+  Skeleton s = tail();
+  s.joints[6].pos = Vec3(0.015, 0, -0.24);  // off the axis: 0.005 from the tube's wall
+  ASSERT_TRUE(reach_tail_end(s, tail_tube(-0.4)));
+  // the cap's centre, on the ray from tail5 to the tip at z = -0.42
+  EXPECT_LT((s.joints[6].pos - Vec3(0, 0, -0.4)).norm(), 1e-9);
+  // with no fit (a window that holds only the pole) the leaf goes its distance short of the tip
+  s = tail();
+  s.joints[6].pos = Vec3(0.015, 0, -0.24);
+  TailEndOptions pole_only;
+  pole_only.cap_window = 0.01;
+  ASSERT_TRUE(reach_tail_end(s, tail_tube(-0.4), pole_only));
+  EXPECT_LT((s.joints[6].pos - Vec3(0, 0, -0.415)).norm(), 1e-9);
+}
+
 TEST(TailEnd, ATailAtOrPastItsEndStays) {
   Skeleton s = tail();
   EXPECT_FALSE(reach_tail_end(s, tail_tube(-0.2)));  // the tip at z = -0.22, tail6 at -0.24
@@ -135,7 +153,8 @@ TEST(TailEnd, TheSpreadFollowsABentTail) {
   // tail1-4 bunched along -z, then 0.1 down to tail5 and 0.04 across (+x) to tail6
   for (int k = 1; k <= 4; ++k) s.joints[k].pos = Vec3(0, 0, -0.04 - 0.02 * (k - 1));
   s.joints[5].pos = Vec3(0, 0, -0.2), s.joints[6].pos = Vec3(0.04, 0, -0.2);
-  // the tail's surface: a ring of radius 0.02 about tail6 and its end 0.16 across
+  // the tail's surface: a ring of radius 0.02 about tail6 and its end 0.16 across (one point
+  // near the tip: no cap to fit, the leaf goes one radius short of it)
   const std::vector<Vec3> pts = {{0.04, 0.02, -0.2}, {0.04, -0.02, -0.2}, {0.04, 0, -0.18}, {0.04, 0, -0.22}, {0.16, 0, -0.2}};
   ASSERT_TRUE(reach_tail_end(s, pts));
   EXPECT_LT((s.joints[6].pos - Vec3(0.14, 0, -0.2)).norm(), 1e-12);
