@@ -7,9 +7,14 @@ leaf's and that lie within the cone (v - p).u >= CONE |v - p| (0.5 unless given)
 `place_leaves_by_reach` (src/skeleton/collapsed_tips.h) takes it. A left joint is pooled with its
 right image.
 
-Prints, per leaf, the median fraction, its standard deviation and how many shapes gave one; then
-the C++ table of `measured_leaf_reaches`.
-Usage: python3 scripts/leaf_reach.py DIR JOINT... [--cone C]"""
+JOINT@BASE names a chain end by its tip reach instead, as `place_at_tip_reach` takes it: with b
+the joint BASE above it and u the unit b -> t, the tip v is the vertex of farthest (v - b).u
+among those in the cone whose nearest bone is one of the chain's (below b down to t), and the
+fraction is (t - b).w / |v - b|, w the unit b -> v.
+
+Prints, per joint named, the median fraction, its standard deviation and how many shapes gave
+one; then the C++ tables of `measured_leaf_reaches` and `measured_tip_reaches`.
+Usage: python3 scripts/leaf_reach.py DIR JOINT[@BASE]... [--cone C]"""
 import json, os, statistics, sys
 
 sys.path.insert(0, os.path.dirname(__file__))
@@ -25,38 +30,69 @@ def segment_distance2(v, a, b):
     return dot(d, d)
 
 
+def chain_below(joints, k, base):
+    """The joints from k up to, not including, the one named `base`; None when it is no ancestor."""
+    chain = []
+    while k >= 0 and joints[k]["name"] != base:
+        chain.append(k)
+        k = joints[k]["parent"]
+    return chain if k >= 0 and chain else None
+
+
+def fraction(joints, verts, k, base, cone):
+    """The fraction of joint k's reach (from its parent) or tip reach (from `base`); None without one."""
+    chain = [k] if base is None else chain_below(joints, k, base)
+    if chain is None:
+        return None
+    b = joints[joints[chain[-1]]["parent"]]["pos"]
+    t = joints[k]["pos"]
+    u = unit(sub(t, b))
+    if u is None:
+        return None
+    bones = [(i, joints[j["parent"]]["pos"], j["pos"]) for i, j in enumerate(joints) if j["parent"] >= 0]
+    reach, tip = None, None
+    for v in verts:
+        d = sub(v, b)
+        along = dot(d, u)
+        if along < cone * dot(d, d) ** 0.5 or (reach is not None and along <= reach):
+            continue
+        if min(bones, key=lambda e: segment_distance2(v, e[1], e[2]))[0] in chain:
+            reach, tip = along, v
+    if not reach:
+        return None
+    if base is None:
+        return dot(sub(t, b), u) / reach
+    w = sub(tip, b)
+    return dot(sub(t, b), w) / dot(w, w)
+
+
 def main(folder, named, cone):
     fractions, names = {}, {}
+    specs = [spec.partition("@") for spec in named]
     for f in sorted(x for x in os.listdir(folder) if x.endswith(".json")):
         joints = json.load(open(os.path.join(folder, f)))["joints"]
         verts = vertices(os.path.join(folder, f[:-5] + ".ply"))
-        bones = [(k, joints[j["parent"]]["pos"], j["pos"]) for k, j in enumerate(joints) if j["parent"] >= 0]
         for k, j in enumerate(joints):
-            if pooled(j["name"]) not in named or j["parent"] < 0:
-                continue
-            p = joints[j["parent"]]["pos"]
-            u = unit(sub(j["pos"], p))
-            if u is None:
-                continue
-            reach = None
-            for v in verts:
-                d = sub(v, p)
-                along = dot(d, u)
-                if along < cone * dot(d, d) ** 0.5 or (reach is not None and along <= reach):
+            for name, at, base in specs:
+                if pooled(j["name"]) != name or j["parent"] < 0:
                     continue
-                if min(bones, key=lambda b: segment_distance2(v, b[1], b[2]))[0] == k:
-                    reach = along
-            if reach:
-                fractions.setdefault(pooled(j["name"]), []).append(dot(sub(j["pos"], p), u) / reach)
-                names.setdefault(pooled(j["name"]), set()).add(j["name"])
-    for name in named:
-        values = fractions.get(name, [])
+                side_base = (j["name"].replace(name, base) if at else None)
+                value = fraction(joints, verts, k, side_base, cone)
+                if value is not None:
+                    spec = name + at + base
+                    fractions.setdefault(spec, []).append(value)
+                    names.setdefault(spec, set()).add((j["name"], side_base))
+    for name, at, base in specs:
+        values = fractions.get(name + at + base, [])
         if values:
-            print(f"{name:14s} median {statistics.median(values):.4f}  spread {statistics.pstdev(values):.4f}  shapes {len(values)}")
-    print("table:")
-    for name in named:
-        for joint in sorted(names.get(name, ())):
-            print(f'      {{"{joint}", {statistics.median(fractions[name]):.4f}}},')
+            print(f"{name + at + base:14s} median {statistics.median(values):.4f}  spread {statistics.pstdev(values):.4f}  shapes {len(values)}")
+    for table, tip in (("measured_leaf_reaches", False), ("measured_tip_reaches", True)):
+        rows = [(spec, joint, base) for spec in fractions if ("@" in spec) == tip for joint, base in sorted(names[spec])]
+        if rows:
+            print(f"{table}:")
+        for spec, joint, base in rows:
+            median = statistics.median(fractions[spec])
+            print(f'      {{"{joint}", "{base}", {median:.4f}}},' if tip else f'      {{"{joint}", {median:.4f}}},')
 
 
 if __name__ == "__main__":

@@ -32,6 +32,7 @@ struct MethodArgs {
   bool bone_offsets = true;  ///< the measured along-bone offsets of the joint maps (ExtractOptions::bone_offsets)
   bool chain_fractions = true;  ///< joints toward their labels' place between their neighbours (ExtractOptions::chain_fractions)
   bool leaf_reach = true;  ///< a body's feet and hands where their labels lie in their bones' reach (ExtractOptions::leaf_reach)
+  bool tip_reach = true;  ///< an animal's ear tips toward the ear's tip on the surface (ExtractOptions::tip_reach)
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
@@ -65,6 +66,8 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
                 "move the joints whose place between their parent and child the labels fix tightly (a body's wrists, collars and spine2, an animal's ears' middle joints) most of the way there (default on)");
   cmd->add_flag("--leaf-reach,!--no-leaf-reach", a.leaf_reach,
                 "bodies: place the feet and hands along their bones at the measured fraction of the way to the toes' and fingers' tips on the surface (default on)");
+  cmd->add_flag("--tip-reach,!--no-tip-reach", a.tip_reach,
+                "quadrupeds: place the ear tips on the ray from the ear's base to its tip on the surface, at the measured fraction of the way (default on)");
 }
 
 /// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).
@@ -102,6 +105,7 @@ inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a,
   o.bone_offsets = a.bone_offsets;
   o.chain_fractions = a.chain_fractions;
   o.leaf_reach = a.leaf_reach;
+  o.tip_reach = a.tip_reach;
   o.mirror_symmetry = a.mirror_symmetry;
   o.profile = e.profile;
   o.view_bone_weight = e.view_bone_weight;

@@ -221,4 +221,48 @@ int place_leaves_by_reach(Skeleton& s, const std::vector<Vec3>& surface, const s
 
 bool stretches_collapsed_tips(const std::string& category) { return category == category_name(Category::quadruped); }
 
+std::vector<TipReach> measured_tip_reaches(const std::string& category) {
+  if (category == category_name(Category::quadruped))
+    return {
+        {"left_ear3", "left_ear1", 0.6972},
+        {"right_ear3", "right_ear1", 0.6972},
+    };
+  return {};
+}
+
+int place_at_tip_reach(Skeleton& s, const std::vector<Vec3>& surface, const std::vector<TipReach>& reaches,
+                       const TipReachOptions& options) {
+  const int n = int(s.joints.size());
+  struct Move {
+    int joint;
+    Vec3 pos;
+  };
+  std::vector<Move> moves;
+  int moved = 0;
+  for (const TipReach& r : reaches) {
+    const int j = s.find_joint(r.joint), b = s.find_joint(r.base);
+    if (j < 0 || b < 0) continue;
+    std::vector<int> chain;  // the joints below the base down to j, last first
+    for (int k = j; k >= 0 && k < n && k != b && int(chain.size()) < n; k = s.joints[k].parent) chain.push_back(k);
+    if (chain.empty() || s.joints[chain.back()].parent != b) continue;
+    const Vec3 base = s.joints[b].pos, line = s.joints[j].pos - base;
+    if (line.norm() <= 0) continue;
+    const Vec3 u = line.normalized();
+    double far = 0;
+    std::optional<Vec3> tip;
+    for (const Vec3& p : surface) {
+      const double along = (p - base).dot(u);
+      if (along <= far || along < options.cone * (p - base).norm()) continue;
+      if (std::find(chain.begin(), chain.end(), nearest_bone(s, p)) != chain.end()) far = along, tip = p;
+    }
+    if (!tip) continue;
+    const Vec3 end = base + r.fraction * (*tip - base);
+    if ((end - s.joints[j].pos).norm() > options.max_move) continue;
+    for (int k : chain) moves.push_back({k, base + (s.joints[k].pos - base).dot(line) / line.squaredNorm() * (end - base)});
+    ++moved;
+  }
+  for (const Move& m : moves) s.joints[m.joint].pos = m.pos;
+  return moved;
+}
+
 }  // namespace supple

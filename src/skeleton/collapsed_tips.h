@@ -3,8 +3,9 @@
 // heatmaps, so its joints parse onto one blob at its base (on 120 validation-seed animals the
 // ears' last bone comes out under 0.3 of its true length in 80-90 % of shapes, the hind paws on
 // their ankles in 45 %). The surface still shows how far the chain reaches: this lays such a
-// collapsed end along it, moves a tail's end out to the tail's tip, and places a body's feet and
-// hands where their labels lie in their bones' reach. Canonical frame (1 = the bounding radius).
+// collapsed end along it, moves a tail's end out to the tail's tip, places a body's feet and
+// hands where their labels lie in their bones' reach, and an animal's ear tips where theirs lie
+// on the way to the ear's tip. Canonical frame (1 = the bounding radius).
 #include <string>
 #include <vector>
 
@@ -100,7 +101,8 @@ struct LeafReach {
 /// foot hand`; the interquartile ranges on 120 validation-seed bodies 0.012 and 0.005, where the
 /// maps place the feet and hands along their bones to about 0.5 and 0.9 units, against IoU bounds
 /// of 0.76 and 0.99). None for other categories: an animal's paws, ear tips and tail end and a
-/// hand's fingertips came out no better in an offline check on 120 validation-seed shapes.
+/// hand's fingertips came out no better in an offline check on 120 validation-seed shapes (the
+/// ear tips go by their tip reach instead, measured_tip_reaches).
 std::vector<LeafReach> measured_leaf_reaches(const std::string& category);
 
 struct LeafReachOptions {
@@ -123,5 +125,50 @@ struct LeafReachOptions {
 /// the shape (mesh vertices or a cloud), canonical frame. Returns how many moved.
 int place_leaves_by_reach(Skeleton& skeleton, const std::vector<Vec3>& surface, const std::vector<LeafReach>& reaches,
                           const LeafReachOptions& options = {});
+
+/// Where a chain's last joint lies toward the point its surface tapers to on its axis (an
+/// animal's ear): `fraction` of the way from the chain's `base` (an ancestor of `joint`) to the
+/// farthest point of the chain's surface.
+struct TipReach {
+  std::string joint;
+  std::string base;
+  double fraction = 0;
+};
+
+/// The chain ends extraction places by their tip reach (skeleton/extract_pipeline.h): an
+/// animal's ear tips (ear3), 0.6972 of the way from the ear's base (ear1) to the ear's tip (the
+/// median over 120 training-seed animals of the training mix, `python3 scripts/leaf_reach.py DIR
+/// ear3@ear1`; the generator puts ear3 at 0.75 of the ear's axis, and the axis ends one cap
+/// radius inside the tip). None for other categories: a body's feet and hands on the ray to their
+/// farthest point came out far worse than by their reach along the bone (LeafReach; the toes'
+/// and fingers' farthest point lies off the limb's axis).
+std::vector<TipReach> measured_tip_reaches(const std::string& category);
+
+struct TipReachOptions {
+  /// Only surface points within this cosine of the chain's line (base -> end) count.
+  double cone = 0.5;
+  /// A chain end that would move further than this (canonical units) stays, and its chain with
+  /// it: the cone found another part's surface. On 120 validation-seed animals and 120 of the
+  /// training mix (`supple eval`, CDJ / IoU %), with the ear tips by their tip reach: no bound
+  /// 1.229 / 86.06 and 1.781 / 82.99, bounds of 0.05 / 0.1 / 0.2: 1.229 / 86.06 and 1.759 /
+  /// 83.60, 1.229 / 86.06 and 1.740 / 83.59, as with none.
+  double max_move = 0.1;
+};
+
+/// Each joint of `skeleton` named in `reaches` whose `base` is an ancestor moves onto the ray
+/// from the base b to the tip: the farthest point of `surface` along the unit u of b -> joint
+/// among those whose nearest bone of the skeleton is one of the chain's (the bones below b down
+/// to the joint) and that lie in the cone (v - b).u >= cone |v - b|; it goes `fraction` of the
+/// way to the tip, and the chain's joints between keep their fraction of the way from b to it
+/// (their projection on the line before). All from the positions before any moved; a chain with
+/// no such point, of zero length, or whose end would move further than options.max_move stays.
+/// `surface`: points on the shape (mesh vertices or a cloud), canonical frame. Returns how many
+/// chain ends moved.
+/// The ear tips by their tip reach, last in extraction (`supple eval`, CDJ / IoU % without ->
+/// with): 120 validation-seed animals 1.238 / 84.91 -> 1.229 / 86.06, 120 of the training mix
+/// 1.765 / 82.56 -> 1.740 / 83.59; the ears' two outer joints within their bounds 339 and 319 of
+/// 480 -> 372 and 352 (the tips alone 149 and 144 of 240 -> 169 and 165).
+int place_at_tip_reach(Skeleton& skeleton, const std::vector<Vec3>& surface, const std::vector<TipReach>& reaches,
+                       const TipReachOptions& options = {});
 
 }  // namespace supple

@@ -12,9 +12,9 @@
 // along the surface (skeleton/collapsed_tips.h), move the joints the maps place steadily off
 // back, along their bones or apart (skeleton/bone_offsets.h), move the joints the labels fix
 // between their neighbours toward their place there (skeleton/chain_fractions.h), place a body's
-// feet and hands by how far the surface reaches beyond them (skeleton/collapsed_tips.h), name
-// left and right by the character's own sides (skeleton/anatomical_sides.h), map back.
-// Times each stage.
+// feet and hands by how far the surface reaches beyond them and an animal's ear tips on the ray
+// to the ear's tip (skeleton/collapsed_tips.h), name left and right by the character's own sides
+// (skeleton/anatomical_sides.h), map back. Times each stage.
 #include <functional>
 #include <string>
 #include <vector>
@@ -125,6 +125,11 @@ struct ExtractOptions {
   /// Then place the leaves whose labels lie at a fixed fraction of their bone's reach on the
   /// surface there (skeleton/collapsed_tips.h, place_leaves_by_reach): a body's feet and hands.
   bool leaf_reach = true;
+  /// Then place the chain ends whose labels lie at a fixed fraction of the way from their
+  /// chain's base to the tip the surface tapers to (skeleton/collapsed_tips.h,
+  /// place_at_tip_reach): an animal's ear tips, with the ears' middle joints kept at their place
+  /// between.
+  bool tip_reach = true;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are
   /// splatted into standard images only).
   ProfileVariant profile = ProfileVariant::standard;

@@ -266,5 +266,83 @@ TEST(LeafReach, TheMeasuredReachesNameLeavesOfTheirLayout) {
   EXPECT_TRUE(measured_leaf_reaches("robot").empty());
 }
 
+/// An ear's tip reach as the table gives it, with no bound on the move.
+std::vector<TipReach> ear_tip(double fraction) { return {{"left_ear3", "left_ear1", fraction}}; }
+
+TipReachOptions unbounded() {
+  TipReachOptions o;
+  o.max_move = 1;
+  return o;
+}
+
+TEST(TipReach, AChainEndMovesToItsFractionOfTheWayToTheTipAndTheJointsBetweenFollow) {
+  // the ear from y = 0.1 (ear1) to its tip at y = 0.305; ear2 halfway between ear1 and ear3
+  Skeleton s = ear(0.05);
+  EXPECT_EQ(place_at_tip_reach(s, head_and_ear(0.3), ear_tip(0.6), unbounded()), 1);
+  EXPECT_LT((s.joints[3].pos - Vec3(0, 0.1 + 0.6 * 0.205, 0)).norm(), 1e-12);
+  EXPECT_LT((s.joints[2].pos - Vec3(0, 0.1 + 0.3 * 0.205, 0)).norm(), 1e-12);
+  for (int k = 0; k <= 1; ++k) EXPECT_EQ(s.joints[k].pos, ear(0.05).joints[k].pos);
+}
+
+TEST(TipReach, AnEndOffTheAxisComesOntoTheRayToTheTip) {
+  Skeleton s = ear(0.05);
+  s.joints[3].pos = Vec3(0.03, 0.2, 0);  // 17 degrees off the ear's axis
+  const Vec3 line = s.joints[3].pos - s.joints[1].pos;
+  const double f2 = (s.joints[2].pos - s.joints[1].pos).dot(line) / line.squaredNorm();
+  ASSERT_EQ(place_at_tip_reach(s, head_and_ear(0.3), ear_tip(0.6), unbounded()), 1);
+  const Vec3 end(0, 0.1 + 0.6 * 0.205, 0);
+  EXPECT_LT((s.joints[3].pos - end).norm(), 1e-12);
+  EXPECT_LT((s.joints[2].pos - (Vec3(0, 0.1, 0) + f2 * (end - Vec3(0, 0.1, 0)))).norm(), 1e-12);
+}
+
+TEST(TipReach, SurfaceOfAnotherBoneOrOutsideTheConeDoesNotCount) {
+  Skeleton s = ear(0.05);
+  s.joints.push_back({"right_ear1", 0, Vec3(0.3, 0.1, 0), true, 1});
+  s.joints.push_back({"right_ear2", 4, Vec3(0.3, 0.5, 0), true, 1});
+  std::vector<Vec3> pts = head_and_ear(0.3);
+  for (int i = 0; i <= 20; ++i) pts.emplace_back(0.3, 0.1 + 0.02 * i, 0);  // the other ear, in the cone above y = 0.28
+  for (int i = 0; i < 6; ++i) pts.emplace_back(-0.4 - 0.1 * i, 0.32, 0);  // nearest ear3's bone, past the tip, but sideways
+  ASSERT_EQ(place_at_tip_reach(s, pts, ear_tip(0.6), unbounded()), 1);
+  EXPECT_LT((s.joints[3].pos - Vec3(0, 0.1 + 0.6 * 0.205, 0)).norm(), 1e-12);
+}
+
+TEST(TipReach, AChainWhoseEndWouldMoveTooFarStays) {
+  Skeleton s = ear(0.05);
+  TipReachOptions near;
+  near.max_move = 0.02;  // the move to y = 0.223 is 0.023
+  EXPECT_EQ(place_at_tip_reach(s, head_and_ear(0.3), ear_tip(0.6), near), 0);
+  for (std::size_t j = 0; j < s.joints.size(); ++j) EXPECT_EQ(s.joints[j].pos, ear(0.05).joints[j].pos);
+}
+
+TEST(TipReach, UnknownNamesABaseNotAboveAndNoSurfaceAreLeftAlone) {
+  Skeleton s = ear(0.05);
+  EXPECT_EQ(place_at_tip_reach(s, head_and_ear(0.3),
+                               {{"left_ear3", "right_ear1", 0.6}, {"left_ear1", "left_ear3", 0.6}, {"left_ear3", "left_ear3", 0.6},
+                                {"nowhere", "left_ear1", 0.6}},
+                               unbounded()),
+            0);
+  EXPECT_EQ(place_at_tip_reach(s, {}, ear_tip(0.6), unbounded()), 0);
+  for (std::size_t j = 0; j < s.joints.size(); ++j) EXPECT_EQ(s.joints[j].pos, ear(0.05).joints[j].pos);
+}
+
+TEST(TipReach, TheMeasuredReachesNameChainsOfTheirLayout) {
+  for (Category c : {Category::body, Category::hand, Category::quadruped}) {
+    const CategoryLayout layout = category_layout(c);
+    for (const TipReach& r : measured_tip_reaches(category_name(c))) {
+      const int j = layout.find_joint(r.joint), b = layout.find_joint(r.base);
+      ASSERT_GE(j, 0) << r.joint;
+      ASSERT_GE(b, 0) << r.base;
+      int k = layout.parents[j];
+      while (k >= 0 && k != b) k = layout.parents[k];
+      EXPECT_EQ(k, b) << r.base << " above " << r.joint;
+      EXPECT_GT(r.fraction, 0) << r.joint;
+      EXPECT_LT(r.fraction, 1) << r.joint;
+    }
+  }
+  EXPECT_EQ(measured_tip_reaches("quadruped").size(), 2u);
+  EXPECT_TRUE(measured_tip_reaches("body").empty());
+  EXPECT_TRUE(measured_tip_reaches("robot").empty());
+}
+
 }  // namespace
 }  // namespace supple
