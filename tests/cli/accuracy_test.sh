@@ -16,9 +16,10 @@ source "$(dirname "$0")/check.sh"
 # above what the shipped models measured on these sets with the default extraction: body 1.92
 # (58000 steps, the chain fractions, offsets apart and leaf reach; 2.03 without them, 2.02 at
 # 52000, 1.97 at 41500), hand 2.90 (25 joints, 18000 steps, fingers kept apart in the view
-# combination; 2.96 without), quadruped 1.28 (38 joints, 18000 steps, the tail ends, the bone
-# offsets and the ears' chain fractions; 1.29 without the last and the offsets apart, 1.31
-# without the offsets, 1.32 without them and the tail ends),
+# combination; 2.96 without), quadruped 1.25 (38 joints, 18000 steps, the tail ends at their
+# cap's centre, the bone offsets, the ears' chain fractions and the ear tips' tip reach; 1.28
+# with the tail ends one leaf distance short and no tip reach, 1.29 without the chain fractions
+# and the offsets apart, 1.31 without the offsets, 1.32 without them and the tail ends),
 # with the bend leads of limb centring (skeleton/limb_centring.h; body 2.01 without them) and the
 # views turned about the long axis (ExtractOptions::long_axis_turns; 2.27, 3.10 and 1.41 without
 # them; before the chain choice's bend prior, partner bones and six candidates: 2.27,
@@ -41,7 +42,7 @@ while read -r category count bound sides; do
 done <<'EOF'
 body 16 2.3 85
 hand 16 3.5 85
-quadruped 16 1.6 90
+quadruped 16 1.5 90
 EOF
 
 # every bundled example (examples/README.md) runs out of the box with its category's shipped
