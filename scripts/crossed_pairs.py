@@ -6,9 +6,8 @@ which (file, joint).
 Usage: python3 scripts/crossed_pairs.py DIR"""
 import json, math, os, sys
 
-
-def mirrored(name):
-    return name.replace("left", "\0").replace("right", "left").replace("\0", "right")
+sys.path.insert(0, os.path.dirname(__file__))
+from bone_lengths import mirrored  # noqa: E402
 
 
 def crossed(a, b, x, y):
