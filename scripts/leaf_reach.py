@@ -39,8 +39,9 @@ def chain_below(joints, k, base):
     return chain if k >= 0 and chain else None
 
 
-def fraction(joints, verts, k, base, cone):
-    """The fraction of joint k's reach (from its parent) or tip reach (from `base`); None without one."""
+def fraction(joints, bones, verts, k, base, cone):
+    """The fraction of joint k's reach (from its parent) or tip reach (from `base`); None without one.
+    `bones`: (joint index, parent position, position) of every joint with a parent."""
     chain = [k] if base is None else chain_below(joints, k, base)
     if chain is None:
         return None
@@ -49,7 +50,6 @@ def fraction(joints, verts, k, base, cone):
     u = unit(sub(t, b))
     if u is None:
         return None
-    bones = [(i, joints[j["parent"]]["pos"], j["pos"]) for i, j in enumerate(joints) if j["parent"] >= 0]
     reach, tip = None, None
     for v in verts:
         d = sub(v, b)
@@ -72,12 +72,13 @@ def main(folder, named, cone):
     for f in sorted(x for x in os.listdir(folder) if x.endswith(".json")):
         joints = json.load(open(os.path.join(folder, f)))["joints"]
         verts = vertices(os.path.join(folder, f[:-5] + ".ply"))
+        bones = [(i, joints[j["parent"]]["pos"], j["pos"]) for i, j in enumerate(joints) if j["parent"] >= 0]
         for k, j in enumerate(joints):
             for name, at, base in specs:
                 if pooled(j["name"]) != name or j["parent"] < 0:
                     continue
                 side_base = (j["name"].replace(name, base) if at else None)
-                value = fraction(joints, verts, k, side_base, cone)
+                value = fraction(joints, bones, verts, k, side_base, cone)
                 if value is not None:
                     spec = name + at + base
                     fractions.setdefault(spec, []).append(value)
