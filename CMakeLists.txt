@@ -75,7 +75,8 @@ add_library(supple_profile
   src/profile/coverage.cpp
   src/profile/profile_noise.cpp
   src/profile/image_pooling.cpp
-  src/profile/point_splat.cpp)
+  src/profile/point_splat.cpp
+  src/profile/zoom_view.cpp)
 target_link_libraries(supple_profile PUBLIC supple_geometry PRIVATE TBB::tbb)
 
 add_library(supple_heatmap src/heatmap/joint_heatmap.cpp)
@@ -85,7 +86,7 @@ add_library(supple_metrics src/metrics/skeleton_metrics.cpp)
 target_link_libraries(supple_metrics PUBLIC supple_core)
 
 add_library(supple_skeleton src/skeleton/skeleton_assembly.cpp src/skeleton/joint_map_skeleton.cpp src/skeleton/view_combination.cpp src/skeleton/anatomical_sides.cpp src/skeleton/joint_containment.cpp src/skeleton/collapsed_tips.cpp src/skeleton/limb_centring.cpp src/skeleton/metacarpal_row.cpp src/skeleton/bone_offsets.cpp src/skeleton/chain_fractions.cpp
-  src/skeleton/mirror_symmetry.cpp src/skeleton/limb_pairs.cpp src/skeleton/extract_pipeline.cpp)
+  src/skeleton/mirror_symmetry.cpp src/skeleton/limb_pairs.cpp src/skeleton/zoom_refinement.cpp src/skeleton/extract_pipeline.cpp)
 target_link_libraries(supple_skeleton PUBLIC supple_heatmap supple_category supple_profile PRIVATE supple_point_surface)
 
 add_library(supple_category src/category/category_layout.cpp src/category/bone_lengths.cpp)

@@ -41,6 +41,8 @@ add_executable(supple_tests
   skeleton/mirror_symmetry_test.cpp
   skeleton/limb_pairs_test.cpp
   skeleton/extract_pipeline_test.cpp
+  skeleton/zoom_refinement_test.cpp
+  profile/zoom_view_test.cpp
   train/learning_rate_schedule_test.cpp
   train/training_sample_test.cpp
   train/training_log_test.cpp

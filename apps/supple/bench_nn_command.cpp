@@ -1,6 +1,7 @@
 // supple bench nn: forward time of each module (random weights and inputs, same architecture as
 // the trained ones) at batch 1 and at batch B, and the estimated embed time of a whole skeleton
-// for each method (joints: one pass; branches: the recurrent assembly).
+// for each method (joints: one pass; branches: the recurrent assembly). For bodies also the zoom
+// module at its views' size (profile/zoom_view.h), batch B being the two views extract makes.
 #include <torch/torch.h>
 
 #include <chrono>
@@ -10,13 +11,14 @@
 #include "category/category_layout.h"
 #include "commands.h"
 #include "nn/backbone.h"
+#include "profile/zoom_view.h"
 
 namespace supple::cli {
 
 namespace {
-double forward_ms(nn::Backbone& m, int batch, int in, int repeat) {
+double forward_ms(nn::Backbone& m, int batch, int in, int repeat, int size = 128) {
   torch::NoGradGuard g;
-  const torch::Tensor x = torch::rand({batch, in, 128, 128}).contiguous(torch::MemoryFormat::ChannelsLast);
+  const torch::Tensor x = torch::rand({batch, in, size, size}).contiguous(torch::MemoryFormat::ChannelsLast);
   m->forward(x);  // warm-up
   const auto t0 = std::chrono::steady_clock::now();
   for (int r = 0; r < repeat; ++r) m->forward(x);
@@ -63,6 +65,16 @@ void add_bench_nn_command(CLI::App& app) {
       std::cout << std::left << std::setw(11) << category_name(c) << "embed estimate: joints " << std::fixed
                 << std::setprecision(0) << t[4][0] << " ms; branches (T = " << T << ", B = " << B << ") batched " << batched
                 << " ms, one at a time " << single << " ms\n";
+      if (zoom_groups(c).empty()) continue;
+      nn::BackboneOptions o;
+      o.out_channels = 6;
+      nn::Backbone zoom(o);
+      zoom->eval();
+      nn::to_channels_last(*zoom);
+      const int size = ZoomOptions{}.heatmap_size;
+      std::cout << std::left << std::setw(11) << category_name(c) << std::setw(9) << ("zoom" + std::to_string(size)) << std::right
+                << std::fixed << std::setprecision(1) << std::setw(12) << forward_ms(zoom, 1, 3, 5, size) << std::setw(12)
+                << forward_ms(zoom, 2, 3, 3, size) << "\n";
     }
   });
 }

@@ -33,6 +33,7 @@ struct MethodArgs {
   bool chain_fractions = true;  ///< joints toward their labels' place between their neighbours (ExtractOptions::chain_fractions)
   bool leaf_reach = true;  ///< a body's feet and hands where their labels lie in their bones' reach (ExtractOptions::leaf_reach)
   bool tip_reach = true;  ///< an animal's ear tips toward the ear's tip on the surface (ExtractOptions::tip_reach)
+  bool zoom = true;  ///< a body's wrists and ankles again from closer views, with the model's zoom module (ExtractOptions::zoom)
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
@@ -68,6 +69,8 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
                 "bodies: place the feet and hands along their bones at the measured fraction of the way to the toes' and fingers' tips on the surface (default on)");
   cmd->add_flag("--tip-reach,!--no-tip-reach", a.tip_reach,
                 "quadrupeds: place the ear tips on the ray from the ear's base to its tip on the surface, at the measured fraction of the way (default on)");
+  cmd->add_flag("--zoom,!--no-zoom", a.zoom,
+                "meshes of bodies: place the wrists and ankles, with the hands and feet, again from closer views of the surface about them, where the model directory has a zoom module (default on)");
 }
 
 /// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).
@@ -90,6 +93,7 @@ struct Estimator {
   SkeletonEstimator estimate;
   ProfileVariant profile = ProfileVariant::standard;
   double view_bone_weight = kViewBoneWeight;  ///< ExtractOptions::view_bone_weight for this method
+  ZoomModel zoom;  ///< ExtractOptions::zoom: the category's zoom module, when used and present
 };
 
 /// The skeleton of either kind of input; point clouds by the method of --points.
@@ -109,6 +113,7 @@ inline ExtractResult extract_skeleton(const ShapeInput& in, const MethodArgs& a,
   o.mirror_symmetry = a.mirror_symmetry;
   o.profile = e.profile;
   o.view_bone_weight = e.view_bone_weight;
+  o.zoom = e.zoom;
   return in.points ? extract_skeleton(in.cloud, parse_point_method(a.points), e.estimate, o)
                    : extract_skeleton(in.mesh, e.estimate, o);
 }
@@ -119,10 +124,15 @@ inline Estimator load_estimator(const MethodArgs& a, const CategoryLayout& layou
   if (a.method == "joints") {
     auto net = std::make_shared<nn::TorchJointNetwork>(dir, layout);
     const HeatmapFrame frame = heatmap_frame(net->profile_variant());
-    return {[net, layout, frame](const ImageStack& profile, const SurfaceWinding* shape, AssemblyTrace* trace) {
-              return skeleton_from_joint_maps(net->joint_maps(profile), layout, trace, {frame, shape});
-            },
-            net->profile_variant()};
+    Estimator e{[net, layout, frame](const ImageStack& profile, const SurfaceWinding* shape, AssemblyTrace* trace) {
+                  return skeleton_from_joint_maps(net->joint_maps(profile), layout, trace, {frame, shape});
+                },
+                net->profile_variant()};
+    if (a.zoom && !zoom_groups(layout.category).empty() && std::filesystem::exists(dir / "zoom.safetensors")) {
+      auto zoom = std::make_shared<nn::TorchZoomNetwork>(dir);
+      e.zoom = {zoom->view(), [zoom](const std::vector<ImageStack>& images) { return zoom->maps(images); }};
+    }
+    return e;
   }
   if (a.method != "branches") throw InvalidArgument("unknown method '" + a.method + "' (expected joints or branches)");
   AssemblyOptions options;

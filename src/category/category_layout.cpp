@@ -195,4 +195,9 @@ std::vector<int> parents_first(const std::vector<int>& parents) {
 
 std::vector<int> parents_first(const CategoryLayout& layout) { return parents_first(layout.parents); }
 
+std::vector<ZoomGroup> zoom_groups(Category c) {
+  if (c != Category::body) return {};
+  return {{"left_wrist", "left_hand"}, {"right_wrist", "right_hand"}, {"left_ankle", "left_foot"}, {"right_ankle", "right_foot"}};
+}
+
 }  // namespace supple

@@ -64,6 +64,14 @@ std::vector<int> parents_first(const CategoryLayout& layout);
 /// in index order. Joints with no root above them (a parent out of range, a cycle) are left out.
 std::vector<int> parents_first(const std::vector<int>& parents);
 
+/// A joint whose place a closer view of the surface about it refines (profile/zoom_view.h, the
+/// zoom module of train/training_sample.h), with the child that view also sees.
+struct ZoomGroup {
+  std::string joint, child;
+};
+/// body: each wrist with its hand, each ankle with its foot; none for hands and quadrupeds.
+std::vector<ZoomGroup> zoom_groups(Category category);
+
 /// The layout of a category (built once per call; cheap).
 CategoryLayout category_layout(Category category);
 

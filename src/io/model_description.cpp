@@ -64,6 +64,11 @@ ModelDescription parse_model_description(const std::string& text, const std::str
   };
   number("wall_seconds", d.wall_seconds, false);
   number("sigma", d.sigma, true);
+  number("zoom_radius", d.zoom_radius, true);
+  d.heatmap_size = bounded_int(j, "heatmap_size", 0, 1, kMaxModelImageSize, name);
+  d.profile_size = bounded_int(j, "profile_size", 0, 1, kMaxModelImageSize, name);
+  if (d.heatmap_size > 0 && d.profile_size > 0 && d.profile_size % d.heatmap_size != 0)
+    throw InputError(name, "\"profile_size\" must be a multiple of \"heatmap_size\"");
   return d;
 }
 

@@ -154,3 +154,36 @@ ImageStack TorchJointNetwork::joint_maps(const ImageStack& profile) { return imp
 ProfileVariant TorchJointNetwork::profile_variant() const { return impl_->profile; }
 
 }  // namespace supple::nn
+
+namespace supple::nn {
+
+struct TorchZoomNetwork::Impl : ModuleRunner {
+  Backbone zoom{nullptr};
+  ZoomOptions view;
+};
+
+TorchZoomNetwork::TorchZoomNetwork(const std::filesystem::path& dir) : impl_(std::make_unique<Impl>()) {
+  ProfileVariant profile = ProfileVariant::standard;
+  impl_->zoom = load_module(dir, "zoom", 3, 6, profile, {"joint", "child"});
+  const auto arch = dir / "zoom.json";
+  const ModelDescription d = read_model_description(arch);
+  if (profile != ProfileVariant::standard) throw InputError(arch.string(), "a zoom model must take the standard images");
+  if (d.zoom_radius <= 0 || d.heatmap_size <= 0 || d.profile_size <= 0)
+    throw InputError(arch.string(), "a zoom model's record must give \"zoom_radius\", \"heatmap_size\" and \"profile_size\"");
+  impl_->view.radius = d.zoom_radius;
+  impl_->view.heatmap_size = d.heatmap_size;
+  impl_->view.profile_size = d.profile_size;
+  impl_->zoom->to(impl_->device);
+}
+
+TorchZoomNetwork::~TorchZoomNetwork() = default;
+
+std::vector<ImageStack> TorchZoomNetwork::maps(const std::vector<ImageStack>& images) {
+  std::vector<std::vector<const ImageStack*>> rows;
+  for (const ImageStack& i : images) rows.push_back({&i});
+  return impl_->run(impl_->zoom, rows);
+}
+
+const ZoomOptions& TorchZoomNetwork::view() const { return impl_->view; }
+
+}  // namespace supple::nn

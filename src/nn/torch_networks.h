@@ -8,6 +8,7 @@
 #include "category/category_layout.h"
 #include "profile/spherical_profile.h"
 #include "skeleton/skeleton_assembly.h"
+#include "skeleton/zoom_refinement.h"
 
 namespace supple::nn {
 
@@ -42,6 +43,22 @@ class TorchJointNetwork {
   ImageStack joint_maps(const ImageStack& profile);
   /// The input images the module was trained on: its inputs must be converted the same way.
   ProfileVariant profile_variant() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The zoom module: a view's images [3, h, h] -> the maps of its joint and child [6, h, h]
+/// (skeleton/zoom_refinement.h), with the view size and radius its record names.
+class TorchZoomNetwork {
+ public:
+  /// category_dir holds zoom.safetensors and zoom.json. Throws InputError naming a missing or
+  /// unfit file (one without the views' radius and sizes, or trained on other images).
+  explicit TorchZoomNetwork(const std::filesystem::path& category_dir);
+  ~TorchZoomNetwork();
+  std::vector<ImageStack> maps(const std::vector<ImageStack>& images);
+  const ZoomOptions& view() const;
 
  private:
   struct Impl;

@@ -175,6 +175,7 @@ void estimate_skeleton(ExtractResult& r, const ViewSource& src, const ImageStack
   if (options.chain_fractions) place_at_chain_fractions(r.canonical, measured_chain_fractions(r.canonical.category));
   if (options.leaf_reach) place_leaves_by_reach(r.canonical, surface, measured_leaf_reaches(r.canonical.category));
   if (options.tip_reach) place_at_tip_reach(r.canonical, surface, measured_tip_reaches(r.canonical.category));
+  if (src.mesh) refine_in_zoom_views(r.canonical, *src.mesh, options.zoom, options.zoom_refine);
   name_sides_anatomically(r.canonical, surface);
   r.skeleton = r.canonical;
   for (Joint& j : r.skeleton.joints) j.pos = r.frame.to_input(j.pos);

@@ -28,6 +28,7 @@
 #include "profile/spherical_profile.h"
 #include "skeleton/view_combination.h"
 #include "skeleton/skeleton_assembly.h"
+#include "skeleton/zoom_refinement.h"
 
 namespace supple {
 
@@ -130,6 +131,11 @@ struct ExtractOptions {
   /// place_at_tip_reach): an animal's ear tips, with the ears' middle joints kept at their place
   /// between.
   bool tip_reach = true;
+  /// Then place a body's wrists and ankles, with their hands and feet, again from closer views
+  /// of the surface about them (skeleton/zoom_refinement.h); meshes only, and only with a model
+  /// (an empty `zoom.maps`: none).
+  ZoomModel zoom;
+  ZoomRefineOptions zoom_refine;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are
   /// splatted into standard images only).
   ProfileVariant profile = ProfileVariant::standard;

@@ -1,5 +1,7 @@
 #include "train/trainer.h"
 
+#include "profile/zoom_view.h"
+
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include "io/model_description.h"
 #include "nn/backbone.h"
 #include "nn/module_weights.h"
+#include "profile/zoom_view.h"
 #include "train/learning_rate_schedule.h"
 #include "train/training_log.h"
 #include "train/training_sample.h"
@@ -145,12 +148,13 @@ struct Validation {
   double loss = 0, joint_error = 0, count_accuracy = 0;
 };
 
-/// Validation loss; the error (canonical units x 100) of the joint the output encodes (locnet:
-/// the root, parsed from the summed branch maps; filter, mounter: the single joint; joints: the
-/// mean over all joints, under its labelling or the mirrored one); and, for locnet, the share of branches whose peak count minus one
+/// Validation loss; the error (canonical units x 100; `unit`: canonical units per unit of the
+/// maps' frame) of the joint the output encodes (locnet: the root, parsed from the summed branch
+/// maps; filter, mounter: the single joint; joints: the mean over all joints, under its
+/// labelling or the mirrored one; zoom: the mean of its two, `mirror` the identity); and, for locnet, the share of branches whose peak count minus one
 /// gives their joint count.
 Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& device, const std::vector<int>& mirror,
-                    HeatmapFrame frame) {
+                    HeatmapFrame frame, double unit) {
   torch::NoGradGuard guard;
   model->eval();
   Validation v;
@@ -172,7 +176,7 @@ Validation validate(nn::Backbone& model, const Batch& val, const torch::Device& 
           e += (p - to_cartesian(s.joints[g])).norm();
           em += (p - to_cartesian(s.joints[mirror[g]])).norm();
         }
-        v.joint_error += 100 * std::min(e, em) / groups;
+        v.joint_error += 100 * unit * std::min(e, em) / groups;
         ++located;
         continue;
       }
@@ -263,6 +267,9 @@ TrainSummary train(const TrainOptions& o) {
   torch::set_num_threads(std::max(1, o.net_threads));  // the data thread takes another core
   const torch::Device device = torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
   const CategoryLayout layout = category_layout(o.category);
+  if (module == Module::zoom && zoom_groups(o.category).empty())
+    throw InvalidArgument(std::string("train: the zoom module has no joints to look at closer for ") + category_name(o.category) +
+                          " (bodies only)");
   const std::vector<int> mirror = mirror_groups(module, layout);
   // the eraser is universal: random points in the unit ball, no shapes
   std::unique_ptr<ShapeSource> source;
@@ -271,6 +278,14 @@ TrainSummary train(const TrainOptions& o) {
   so.sigma = o.sigma;
   so.profile = o.profile;
   so.partial_scan_share = o.partial_scan_share;
+  if (module == Module::zoom) {
+    const ZoomOptions zoom;
+    so.profile_size = zoom.profile_size;
+    so.heatmap_size = zoom.heatmap_size;
+    so.zoom_radius = zoom.radius;
+  }
+  const std::vector<int> validation_mirror = module == Module::zoom ? std::vector<int>{0, 1} : mirror_joints(layout);
+  const double validation_unit = module == Module::zoom ? so.zoom_radius : 1.0;
 
   nn::BackboneOptions bo;
   bo.in_channels = module_input_channels(module, layout);
@@ -348,6 +363,7 @@ TrainSummary train(const TrainOptions& o) {
     ShapeSourceOptions shapes = o.shapes;
     for (const ShapeShare& s : shape_shares(shapes)) st[s.name] = *s.value;
     if (!outputs.empty()) st["outputs"] = outputs;
+    if (module == Module::zoom) st["zoom_radius"] = so.zoom_radius;
     if (!init_from.empty()) st["init"] = init_from;
     std::ofstream(state_path.string() + ".tmp") << st.dump(2) << "\n";
     std::filesystem::rename(state_path.string() + ".tmp", state_path);
@@ -403,7 +419,7 @@ TrainSummary train(const TrainOptions& o) {
     const bool do_val = step % o.validate_every == 0 || step == o.steps;
     Validation v;
     if (do_val) {
-      v = validate(shipped, val, device, mirror_joints(layout), sample_heatmaps(so).frame);
+      v = validate(shipped, val, device, validation_mirror, sample_heatmaps(so).frame, validation_unit);
       summary.val_loss = v.loss, summary.val_joint_error = v.joint_error, summary.val_count_accuracy = v.count_accuracy;
       if (o.progress)
         std::fprintf(stderr, "\n  step %lld: val loss %.3e, joint error %.2f, joint counts %.1f%% right\n", (long long)step,

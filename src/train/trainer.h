@@ -20,7 +20,7 @@ namespace supple {
 
 struct TrainOptions {
   Category category = Category::body;
-  std::string module = "locnet";     ///< locnet | eraser | filter | mounter | joints
+  std::string module = "locnet";     ///< locnet | eraser | filter | mounter | joints | zoom
   std::int64_t steps = 1000;           ///< total steps (a resumed run continues up to this)
   int batch = 8;
   double learning_rate = 5e-4;         ///< Adam's rate (up to lr_decay_start when decaying)

@@ -9,18 +9,19 @@
 #include "profile/image_pooling.h"
 #include "profile/profile_noise.h"
 #include "profile/spherical_profile.h"
+#include "profile/zoom_view.h"
 #include "synth/mesh_augment.h"
 
 namespace supple {
 
 namespace {
 
-struct CanonicalShape {
-  ImageStack profile;              // pooled to the heatmap size
-  std::vector<Spherical> joints;   // layout order, canonical
+struct CanonicalSurface {
+  Mesh mesh;                 // canonical, under the frame's random perturbation
+  std::vector<Vec3> joints;  // layout order, canonical
 };
 
-CanonicalShape canonical_shape(const ShapeSource& source, std::uint64_t seed, const SampleOptions& o, Random& rng) {
+CanonicalSurface canonical_surface(const ShapeSource& source, std::uint64_t seed, const SampleOptions& o, Random& rng) {
   GeneratedShape shape = source(seed);
   if (o.augment) augment_shape(shape.mesh, shape.skeleton, draw_augmentation(o, rng), seed);
   const CanonicalFrame frame = estimate_canonical_frame(shape.mesh);
@@ -28,22 +29,26 @@ CanonicalShape canonical_shape(const ShapeSource& source, std::uint64_t seed, co
   for (int c = 2; c >= 0; --c) axis[c] = rng.normal();  // z first: the order these draws have always had
   axis.normalize();
   const Mat3 jitter = Eigen::AngleAxisd(rng.uniform(0, o.frame_jitter_deg) * M_PI / 180, axis).toRotationMatrix();
-  Mesh canonical = to_canonical(shape.mesh, frame);
-  for (Vec3& v : canonical.vertices) v = jitter * v;
-  CanonicalShape c;
+  CanonicalSurface c;
+  c.mesh = to_canonical(shape.mesh, frame);
+  for (Vec3& v : c.mesh.vertices) v = jitter * v;
+  for (const Joint& j : shape.skeleton.joints) c.joints.push_back(jitter * frame.to_canonical(j.pos));
+  return c;
+}
+
+/// A surface's images at profile_size, with the image noise of augment, pooled to heatmap_size.
+ImageStack sample_profile(const Mesh& mesh, const SampleOptions& o, std::uint64_t seed, Random& rng) {
   ProfileOptions po;
   po.rows = po.cols = o.profile_size;
   po.variant = o.profile;
-  ImageStack profile = convert_to_profile(canonical, po);
+  ImageStack profile = convert_to_profile(mesh, po);
   if (o.augment && rng.uniform() < 0.3) {
     ProfileNoiseOptions n;
     n.gaussian = rng.uniform(0, 0.01);
     n.salt_pepper = rng.uniform(0, 0.01);
     add_profile_noise(profile, n, seed);
   }
-  c.profile = average_pool(profile, o.profile_size / o.heatmap_size);
-  for (const Joint& j : shape.skeleton.joints) c.joints.push_back(to_spherical(jitter * frame.to_canonical(j.pos)));
-  return c;
+  return average_pool(profile, o.profile_size / o.heatmap_size);
 }
 
 /// A joint moved by a small random offset (heatmap pixels), as a network would misplace it.
@@ -100,15 +105,16 @@ Module parse_module(const std::string& n) {
   if (n == "filter") return Module::filter;
   if (n == "mounter") return Module::mounter;
   if (n == "joints") return Module::joints;
-  throw InvalidArgument("unknown module '" + n + "' (expected locnet, eraser, filter, mounter or joints)");
+  if (n == "zoom") return Module::zoom;
+  throw InvalidArgument("unknown module '" + n + "' (expected locnet, eraser, filter, mounter, joints or zoom)");
 }
 const char* module_name(Module m) {
   return m == Module::locnet ? "locnet" : m == Module::eraser ? "eraser" : m == Module::filter ? "filter"
-         : m == Module::mounter ? "mounter" : "joints";
+         : m == Module::mounter ? "mounter" : m == Module::joints ? "joints" : "zoom";
 }
 
 int module_input_channels(Module m, const CategoryLayout& l) {
-  return m == Module::locnet || m == Module::joints ? 3 : m == Module::eraser ? 6 : m == Module::filter ? 9 : 3 * l.num_branches();
+  return m == Module::locnet || m == Module::joints || m == Module::zoom ? 3 : m == Module::eraser ? 6 : m == Module::filter ? 9 : 3 * l.num_branches();
 }
 HeatmapOptions sample_heatmaps(const SampleOptions& o) {
   HeatmapOptions h;
@@ -119,12 +125,13 @@ HeatmapOptions sample_heatmaps(const SampleOptions& o) {
 }
 
 int module_output_channels(Module m, const CategoryLayout& l) {
-  return m == Module::locnet ? 3 * l.num_branches() : m == Module::joints ? 3 * l.num_joints() : 3;
+  return m == Module::locnet ? 3 * l.num_branches() : m == Module::joints ? 3 * l.num_joints() : m == Module::zoom ? 6 : 3;
 }
 
 std::vector<std::string> module_output_names(Module m, const CategoryLayout& l) {
   if (m == Module::joints) return l.joint_names;
   if (m == Module::locnet) return l.branch_names();
+  if (m == Module::zoom) return {"joint", "child"};
   return {};
 }
 
@@ -161,16 +168,31 @@ NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLay
     return s;
   }
   SUPPLE_CHECK(source != nullptr, "make_net_sample: this module needs a shape source");
-  const CanonicalShape c = canonical_shape(*source, seed, o, rng);
-  const auto& J = c.joints;
+  const CanonicalSurface surface = canonical_surface(*source, seed, o, rng);
+  if (m == Module::zoom) {
+    const std::vector<ZoomGroup> groups = zoom_groups(layout.category);
+    SUPPLE_CHECK(!groups.empty(), std::string("make_net_sample: the ") + category_name(layout.category) + " layout has no zoom groups");
+    const ZoomGroup& g = groups[rng.index(groups.size())];
+    Vec3 centre = surface.joints[std::size_t(layout.joint(g.joint))];
+    for (int k = 0; k < 3; ++k) centre[k] += rng.normal() * o.zoom_jitter;
+    const ZoomView view = zoom_view(surface.mesh, centre, o.zoom_radius);
+    put(s.input, 0, sample_profile(view.mesh, o, seed, rng));
+    for (const std::string& name : {g.joint, g.child})
+      s.joints.push_back(to_spherical(view.to_view(surface.joints[std::size_t(layout.joint(name))])));
+    for (int k = 0; k < 2; ++k) put(s.target, 3 * k, joint_heatmap({s.joints[std::size_t(k)]}, maps));
+    return s;
+  }
+  const ImageStack profile = sample_profile(surface.mesh, o, seed, rng);
+  std::vector<Spherical> J;
+  for (const Vec3& p : surface.joints) J.push_back(to_spherical(p));
   if (m == Module::joints) {
-    put(s.input, 0, c.profile);
+    put(s.input, 0, profile);
     for (int j = 0; j < layout.num_joints(); ++j) put(s.target, 3 * j, joint_heatmap({J[j]}, maps));
     s.joints = J;
     return s;
   }
   if (m == Module::locnet) {
-    put(s.input, 0, c.profile);
+    put(s.input, 0, profile);
     s.target = branch_root_heatmaps(J, layout, maps);
     s.joint = J[layout.root];
     s.has_joint = true;
@@ -189,7 +211,7 @@ NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLay
     for (int q = k; q < jb; ++q) remaining.push_back(J[br.joints[q]]);
     put(s.input, 0, noisy_heatmap({prev}, o, rng));
     put(s.input, 3, noisy_heatmap(remaining, o, rng));
-    put(s.input, 6, c.profile);
+    put(s.input, 6, profile);
     if (k < jb) {
       put(s.target, 0, joint_heatmap({J[br.joints[k]]}, maps));
       s.joint = J[br.joints[k]];
@@ -202,7 +224,7 @@ NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLay
   std::vector<Spherical> mine = {J[layout.root]};
   for (int j : br.joints) mine.push_back(J[j]);
   ImageStack own = noisy_heatmap(mine, o, rng);
-  for (std::size_t p = 0; p < own.data.size(); ++p) own.data[p] += c.profile.data[p];
+  for (std::size_t p = 0; p < own.data.size(); ++p) own.data[p] += profile.data[p];
   put(s.input, 0, own);
   int slot = 1;
   for (int d = 0; d < layout.num_branches(); ++d) {

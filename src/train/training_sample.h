@@ -7,6 +7,9 @@
 //   mounter : H(root + branch b) + P_rsc (3) + the other branches' maps (3 (B - 1)) -> H(junction of b) (3)
 //   joints  : P_rsc (3) -> H(j) for every joint j of the layout, in layout order (3 J); the
 //             one-pass variant (paper's P_rsc-e2e, the preliminary version), no recurrence
+//   zoom    : P_rsc of a zoom view (3) -> H(joint) (3) + H(child) (3), in the view's frame: a
+//             closer look (profile/zoom_view.h) about one of the category's zoom groups' joints
+//             (category/category_layout.h), its centre off the joint by a random offset
 // Shapes come from the generator, lightly augmented, canonicalized under a random perturbation of
 // the canonical frame. Heatmap inputs of filter and mounter are perturbed (joints jittered,
 // amplitudes scaled) so the modules cope with predicted maps (teacher forcing). Inputs are at
@@ -25,7 +28,7 @@
 
 namespace supple {
 
-enum class Module { locnet, eraser, filter, mounter, joints };
+enum class Module { locnet, eraser, filter, mounter, joints, zoom };
 Module parse_module(const std::string& name);  ///< throws InvalidArgument naming the accepted values
 const char* module_name(Module m);
 
@@ -45,6 +48,11 @@ struct SampleOptions {
   /// minimum every draw is as it always was).
   double partial_scan_share = kMinPartialScanShare;
   ProfileVariant profile = ProfileVariant::standard;  ///< the input images' variant (ablations)
+  /// zoom: the view's radius (canonical units; profile_size and heatmap_size are then the
+  /// view's, ZoomOptions' 128 and 64 in training) and the standard deviation of its centre's
+  /// offset from the joint, per axis (canonical units), as an estimate misplaces it.
+  double zoom_radius = 0.25;
+  double zoom_jitter = 0.015;
 };
 
 /// One shape's surface augmentation (with options.augment): holes (15 %), normal offsets
@@ -72,7 +80,7 @@ struct NetSample {
   Spherical joint;
   bool has_joint = false;
   std::vector<int> branch_joint_counts;  ///< locnet: joints per branch (for peak-count checks)
-  std::vector<Spherical> joints;         ///< joints module: every joint, layout order
+  std::vector<Spherical> joints;         ///< joints module: every joint, layout order; zoom: joint and child, view frame
 };
 
 /// Sample `seed` for module m of a category. Deterministic by seed. The eraser ignores source.

@@ -13,9 +13,9 @@ source "$(dirname "$0")/check.sh"
 # (the networks alone name about half of them right, the skeleton's own up and forward
 # (skeleton/anatomical_sides.h) the rest: body 96.5 and quadruped 99.4 here; for the hand the
 # percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 20-25 %
-# above what the shipped models measured on these sets with the default extraction: body 1.92
-# (58000 steps, the chain fractions, offsets apart and leaf reach; 2.03 without them, 2.02 at
-# 52000, 1.97 at 41500), hand 2.90 (25 joints, 18000 steps, fingers kept apart in the view
+# above what the shipped models measured on these sets with the default extraction: body 1.83
+# (58000 steps and the zoom module's views of the wrists, 20000 steps; 1.92 without them; 2.03
+# without the chain fractions, offsets apart and leaf reach too, 2.02 at 52000, 1.97 at 41500), hand 2.90 (25 joints, 18000 steps, fingers kept apart in the view
 # combination; 2.96 without), quadruped 1.25 (38 joints, 18000 steps, the tail ends at their
 # cap's centre, the bone offsets, the ears' chain fractions and the ear tips' tip reach; 1.28
 # with the tail ends one leaf distance short and no tip reach, 1.29 without the chain fractions
@@ -40,7 +40,7 @@ while read -r category count bound sides; do
   [ "$sides" = - ] || check "$category sides named right >= $sides %" python3 -c \
     'import json,sys; s=json.loads(sys.argv[1]); sys.exit(not (s["sides_meshes"] == s["meshes"] and s["sides_mean"] >= float(sys.argv[2])))' "$summary" "$sides"
 done <<'EOF'
-body 16 2.3 85
+body 16 2.2 85
 hand 16 3.5 85
 quadruped 16 1.5 90
 EOF

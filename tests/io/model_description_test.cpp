@@ -13,7 +13,8 @@ TEST(ModelDescription, ReadsWhatTrainingWrites) {
   test::TempDir dir;
   const auto p = dir.write("joints.json", R"({"category":"body","module":"joints","step":2200,"in_channels":3,
       "out_channels":6,"widths":[16,24,32,48,64,96],"wall_seconds":4507.4,"sigma":2.0,
-      "init":"body/joints.safetensors","outputs":["pelvis","spine1"]})");
+      "init":"body/joints.safetensors","outputs":["pelvis","spine1"],"heatmap_size":64,"profile_size":128,
+      "zoom_radius":0.25})");
   const ModelDescription d = read_model_description(p);
   EXPECT_EQ(d.in_channels, 3);
   EXPECT_EQ(d.out_channels, 6);
@@ -25,6 +26,9 @@ TEST(ModelDescription, ReadsWhatTrainingWrites) {
   EXPECT_DOUBLE_EQ(d.wall_seconds, 4507.4);
   EXPECT_DOUBLE_EQ(d.sigma, 2.0);
   EXPECT_EQ(d.init, "body/joints.safetensors");
+  EXPECT_EQ(d.heatmap_size, 64);
+  EXPECT_EQ(d.profile_size, 128);
+  EXPECT_DOUBLE_EQ(d.zoom_radius, 0.25);
 }
 
 TEST(ModelDescription, DefaultsForOptionalFields) {
@@ -39,6 +43,9 @@ TEST(ModelDescription, DefaultsForOptionalFields) {
   EXPECT_EQ(d.wall_seconds, 0);
   EXPECT_EQ(d.sigma, 0);
   EXPECT_EQ(d.init, "");
+  EXPECT_EQ(d.heatmap_size, 0);
+  EXPECT_EQ(d.profile_size, 0);
+  EXPECT_EQ(d.zoom_radius, 0);
 }
 
 TEST(ModelDescription, BadRecordsNameTheFileAndTheField) {
@@ -64,6 +71,10 @@ TEST(ModelDescription, BadRecordsNameTheFileAndTheField) {
       {R"({"widths":[16,24,32,48,64,96],"wall_seconds":-1})", "\"wall_seconds\""},
       {R"({"widths":[16,24,32,48,64,96],"sigma":0})", "\"sigma\" must be a positive"},
       {R"({"widths":[16,24,32,48,64,96],"sigma":"2"})", "\"sigma\""},
+      {R"({"widths":[16,24,32,48,64,96],"zoom_radius":-0.25})", "\"zoom_radius\" must be a positive"},
+      {R"({"widths":[16,24,32,48,64,96],"heatmap_size":0})", "\"heatmap_size\""},
+      {R"({"widths":[16,24,32,48,64,96],"profile_size":100000})", "\"profile_size\""},
+      {R"({"widths":[16,24,32,48,64,96],"heatmap_size":64,"profile_size":100})", "a multiple of \"heatmap_size\""},
   };
   for (const auto& [text, why] : cases) {
     test::expect_input_error([&] { parse_model_description(text, "m.json"); }, "m.json", why);

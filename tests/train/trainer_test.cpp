@@ -10,6 +10,8 @@
 
 #include "core/errors.h"
 #include "io/weight_file.h"
+#include "nn/torch_networks.h"
+#include "profile/zoom_view.h"
 #include "train/training_sample.h"
 
 namespace supple {
@@ -76,6 +78,35 @@ TEST(TrainingSample, JointsTargetsHoldOneJointPerGroupInLayoutOrder) {
     const Vec3 p = to_cartesian(parse_joint(g).position), want = to_cartesian(s.joints[j]);
     EXPECT_LT((p - want).norm(), 1.0 / 128) << layout.joint_names[j];
   }
+}
+
+TEST(TrainingSample, ZoomTargetsHoldTheGroupsJointNearTheViewsCentreAndItsChild) {
+  const ShapeSource source(Category::body, kMakeHuman);
+  const CategoryLayout layout = category_layout(Category::body);
+  SampleOptions o;
+  o.profile_size = 128;
+  o.heatmap_size = 64;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const NetSample s = make_net_sample(Module::zoom, &source, layout, seed, o);
+    ASSERT_EQ(s.input.channels, 3);
+    ASSERT_EQ(s.input.rows, 64);
+    ASSERT_EQ(s.target.channels, 6);
+    ASSERT_EQ(s.joints.size(), 2u);
+    // the centre lies off the joint by a normal offset of zoom_jitter per axis: under 5 of them
+    EXPECT_LT(s.joints[0].rho * o.zoom_radius, 5 * std::sqrt(3.0) * o.zoom_jitter) << seed;
+    // a wrist's hand or an ankle's foot: a bone of 0.05 to 0.25 canonical units
+    const double bone = (to_cartesian(s.joints[1]) - to_cartesian(s.joints[0])).norm() * o.zoom_radius;
+    EXPECT_GT(bone, 0.05) << seed;
+    EXPECT_LT(bone, 0.25) << seed;
+    EXPECT_GT(*std::max_element(s.input.data.begin(), s.input.data.end()), 0.f) << seed;  // the view saw surface
+    for (int g = 0; g < 2; ++g) {
+      const Vec3 p = to_cartesian(parse_joint(group(s.target, g)).position), want = to_cartesian(s.joints[std::size_t(g)]);
+      EXPECT_LT((p - want).norm(), 1.0 / 64) << seed << " " << g;
+    }
+  }
+  EXPECT_EQ(make_net_sample(Module::zoom, &source, layout, 3, o).input.data,
+            make_net_sample(Module::zoom, &source, layout, 3, o).input.data);  // deterministic
+  EXPECT_THROW(make_net_sample(Module::zoom, &source, category_layout(Category::hand), 3, o), InvalidArgument);
 }
 
 // The ablation variants change one input channel each and nothing else of a sample.
@@ -192,6 +223,43 @@ TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   std::filesystem::remove_all(o.output);
   o.module = "dragonnet";
   EXPECT_THROW(train(o), InvalidArgument);
+}
+
+// A short zoom run lowers its loss and leaves a record the zoom network loads with its views.
+TEST(Trainer, ShortZoomRunLowersTheLossAndLoadsAsAZoomNetwork) {
+  if (!std::filesystem::exists(kMakeHuman / "base.obj")) GTEST_SKIP() << "MakeHuman data not present";
+  TrainOptions o;
+  o.category = Category::body;
+  o.module = "zoom";
+  o.steps = 40;
+  o.batch = 4;
+  o.learning_rate = 1e-3;
+  o.validation_shapes = 4;
+  o.validate_every = 40;
+  o.progress = false;
+  o.makehuman = kMakeHuman;
+  o.output = std::filesystem::temp_directory_path() / "supple_trainer_zoom_test";
+  std::filesystem::remove_all(o.output);
+  const TrainSummary s = train(o);
+  EXPECT_LT(s.last_loss, 0.7 * s.first_loss);
+  const ModelDescription d = read_model_description(o.output / "zoom.json");
+  EXPECT_EQ(d.out_channels, 6);
+  EXPECT_EQ(d.heatmap_size, ZoomOptions{}.heatmap_size);
+  EXPECT_EQ(d.profile_size, ZoomOptions{}.profile_size);
+  EXPECT_DOUBLE_EQ(d.zoom_radius, ZoomOptions{}.radius);
+  nn::TorchZoomNetwork net(o.output);
+  EXPECT_DOUBLE_EQ(net.view().radius, d.zoom_radius);
+  const std::vector<ImageStack> maps = net.maps({ImageStack(3, 64, 64), ImageStack(3, 64, 64)});
+  ASSERT_EQ(maps.size(), 2u);
+  EXPECT_EQ(maps[0].channels, 6);
+  EXPECT_EQ(maps[0].rows, 64);
+  // a record without the views' radius is refused by name
+  std::ofstream(o.output / "zoom.json") << R"({"module":"zoom","in_channels":3,"out_channels":6,"widths":[16,24,32,48,64,96]})";
+  EXPECT_THROW(nn::TorchZoomNetwork{o.output}, InputError);
+  o.category = Category::hand;
+  std::filesystem::remove_all(o.output);
+  EXPECT_THROW(train(o), InvalidArgument);
+  std::filesystem::remove_all(o.output);
 }
 
 // With a weight average the model file holds the average, the raw file the optimised weights,

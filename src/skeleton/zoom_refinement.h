@@ -1,0 +1,44 @@
+#pragma once
+// A second, closer look at a body's limb ends: each wrist and ankle of a skeleton, with its hand
+// or foot, placed again from the zoom network's maps of the surface within a small ball about
+// it (profile/zoom_view.h; the zoom module of train/training_sample.h). The whole shape's maps
+// place a wrist to about a quarter of a pixel, which is about its own radius far from the
+// centre; the view about it has four times the resolution there. Frame and units: canonical
+// (1 = the bounding radius).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/image_stack.h"
+#include "core/mesh.h"
+#include "core/skeleton.h"
+#include "profile/zoom_view.h"
+
+namespace supple {
+
+/// What the zoom network provides (nn/torch_networks.h, TorchZoomNetwork).
+struct ZoomModel {
+  ZoomOptions view;  ///< the views it was trained on
+  /// The views' images, each [3, view.heatmap_size, view.heatmap_size], to their maps, each
+  /// [6, same]: the group's joint (channels 0-2) and its child (3-5), in the view's frame.
+  std::function<std::vector<ImageStack>(const std::vector<ImageStack>& images)> maps;
+};
+
+struct ZoomRefineOptions {
+  /// Rounds of views, each centred on the places the last one gave.
+  int rounds = 1;
+  /// A joint the view would move further than this (canonical units) stays where it is.
+  double max_move = 0.05;
+  /// The joints it places (the others of a group are only looked about); views are made only for
+  /// groups with one of them.
+  std::vector<std::string> joints = {"left_wrist", "right_wrist", "left_hand", "right_hand"};
+};
+
+/// Each zoom group of the skeleton's category (category/category_layout.h, zoom_groups) whose
+/// joint and child it holds: a view of `canonical_mesh` about the joint, both placed by the
+/// model's maps (parse_joint). Nothing happens for other categories or an empty model. Returns
+/// how many joints moved.
+int refine_in_zoom_views(Skeleton& skeleton, const Mesh& canonical_mesh, const ZoomModel& model,
+                         const ZoomRefineOptions& options = {});
+
+}  // namespace supple
