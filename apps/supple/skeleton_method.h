@@ -127,7 +127,7 @@ inline Estimator load_estimator(const MethodArgs& a, const CategoryLayout& layou
     Estimator e{[net, layout, frame](const ImageStack& profile, const SurfaceWinding* shape, AssemblyTrace* trace) {
                   return skeleton_from_joint_maps(net->joint_maps(profile), layout, trace, {frame, shape});
                 },
-                net->profile_variant()};
+                net->profile_variant(), kViewBoneWeight, {}};
     if (a.zoom && !zoom_groups(layout.category).empty() && std::filesystem::exists(dir / "zoom.safetensors")) {
       auto zoom = std::make_shared<nn::TorchZoomNetwork>(dir);
       e.zoom = {zoom->view(), [zoom](const std::vector<ImageStack>& images) { return zoom->maps(images); }};
@@ -142,7 +142,7 @@ inline Estimator load_estimator(const MethodArgs& a, const CategoryLayout& layou
   return {[nets, layout, options](const ImageStack& profile, const SurfaceWinding*, AssemblyTrace* trace) {
             return assemble_skeleton(profile, layout, *nets, options, trace);
           },
-          nets->profile_variant(), 0.0};
+          nets->profile_variant(), 0.0, {}};
 }
 
 }  // namespace supple::cli
