@@ -164,6 +164,24 @@ TrainOptions tiny_eraser_run(const std::string& name) {
   return o;
 }
 
+/// 40 steps of batch 4 at 1e-3 on generated shapes, validated once at the end on 4 shapes, into
+/// a fresh temporary directory of that name.
+TrainOptions short_shape_run(Category category, const std::string& module, const std::string& name) {
+  TrainOptions o;
+  o.category = category;
+  o.module = module;
+  o.steps = 40;
+  o.batch = 4;
+  o.learning_rate = 1e-3;
+  o.validation_shapes = 4;
+  o.validate_every = 40;
+  o.progress = false;
+  o.makehuman = kMakeHuman;
+  o.output = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(o.output);
+  return o;
+}
+
 /// Sum of |a - b| over every value of two weight files' tensors (same layout).
 double summed_difference(const std::vector<NamedArray>& a, const std::vector<NamedArray>& b) {
   double diff = 0;
@@ -174,18 +192,8 @@ double summed_difference(const std::vector<NamedArray>& a, const std::vector<Nam
 
 TEST(Trainer, ShortRunLowersTheLossAndResumes) {
   if (!std::filesystem::exists(kMakeHuman / "base.obj")) GTEST_SKIP() << "MakeHuman data not present";
-  TrainOptions o;
-  o.category = Category::hand;
-  o.steps = 40;
-  o.batch = 4;
-  o.learning_rate = 1e-3;
-  o.validation_shapes = 4;
-  o.validate_every = 40;
+  TrainOptions o = short_shape_run(Category::hand, "locnet", "supple_trainer_test");
   o.checkpoint_every = 20;
-  o.progress = false;
-  o.makehuman = kMakeHuman;
-  o.output = std::filesystem::temp_directory_path() / "supple_trainer_test";
-  std::filesystem::remove_all(o.output);
   const TrainSummary s = train(o);
   EXPECT_EQ(s.steps, 40);
   EXPECT_LT(s.last_loss, 0.7 * s.first_loss);
@@ -228,18 +236,7 @@ TEST(Trainer, ShortRunLowersTheLossAndResumes) {
 // A short zoom run lowers its loss and leaves a record the zoom network loads with its views.
 TEST(Trainer, ShortZoomRunLowersTheLossAndLoadsAsAZoomNetwork) {
   if (!std::filesystem::exists(kMakeHuman / "base.obj")) GTEST_SKIP() << "MakeHuman data not present";
-  TrainOptions o;
-  o.category = Category::body;
-  o.module = "zoom";
-  o.steps = 40;
-  o.batch = 4;
-  o.learning_rate = 1e-3;
-  o.validation_shapes = 4;
-  o.validate_every = 40;
-  o.progress = false;
-  o.makehuman = kMakeHuman;
-  o.output = std::filesystem::temp_directory_path() / "supple_trainer_zoom_test";
-  std::filesystem::remove_all(o.output);
+  TrainOptions o = short_shape_run(Category::body, "zoom", "supple_trainer_zoom_test");
   const TrainSummary s = train(o);
   EXPECT_LT(s.last_loss, 0.7 * s.first_loss);
   const ModelDescription d = read_model_description(o.output / "zoom.json");
