@@ -15,7 +15,8 @@ namespace {
 /// trained on. `outputs`: the names of the maps the layout expects (one per 3 output channels),
 /// checked against the record's when it names them.
 Backbone load_module(const std::filesystem::path& dir, const std::string& name, int in, int out,
-                     ProfileVariant& profile, const std::vector<std::string>& outputs = {}) {
+                     ProfileVariant& profile, const std::vector<std::string>& outputs = {},
+                     ModelDescription* record = nullptr) {
   const auto weights = dir / (name + ".safetensors"), arch = dir / (name + ".json");
   if (!std::filesystem::exists(weights)) throw InputError(weights.string(), "model file not found (train it with `supple train`)");
   const ModelDescription d = read_model_description(arch);
@@ -38,6 +39,7 @@ Backbone load_module(const std::filesystem::path& dir, const std::string& name, 
   load_module_weights(*m, weights);
   m->eval();
   to_channels_last(*m);
+  if (record) *record = d;
   return m;
 }
 
@@ -164,9 +166,9 @@ struct TorchZoomNetwork::Impl : ModuleRunner {
 
 TorchZoomNetwork::TorchZoomNetwork(const std::filesystem::path& dir) : impl_(std::make_unique<Impl>()) {
   ProfileVariant profile = ProfileVariant::standard;
-  impl_->zoom = load_module(dir, "zoom", 3, 6, profile, {"joint", "child"});
+  ModelDescription d;
+  impl_->zoom = load_module(dir, "zoom", 3, 6, profile, {"joint", "child"}, &d);
   const auto arch = dir / "zoom.json";
-  const ModelDescription d = read_model_description(arch);
   if (profile != ProfileVariant::standard) throw InputError(arch.string(), "a zoom model must take the standard images");
   if (d.zoom_radius <= 0 || d.heatmap_size <= 0 || d.profile_size <= 0)
     throw InputError(arch.string(), "a zoom model's record must give \"zoom_radius\", \"heatmap_size\" and \"profile_size\"");

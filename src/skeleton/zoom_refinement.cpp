@@ -1,24 +1,13 @@
 #include "skeleton/zoom_refinement.h"
 
 #include <algorithm>
-#include <cstring>
 
 #include "category/category_layout.h"
 #include "heatmap/joint_heatmap.h"
 #include "profile/profile_grid.h"
+#include "skeleton/skeleton_assembly.h"
 
 namespace supple {
-
-namespace {
-
-/// Channels [3 g, 3 g + 3) of a stack.
-ImageStack channel_group(const ImageStack& maps, int g) {
-  ImageStack one(3, maps.rows, maps.cols);
-  std::memcpy(one.data.data(), maps.channel(3 * g), one.data.size() * sizeof(float));
-  return one;
-}
-
-}  // namespace
 
 int refine_in_zoom_views(Skeleton& skeleton, const Mesh& mesh, const ZoomModel& model, const ZoomRefineOptions& o) {
   const std::optional<Category> category = find_category(skeleton.category);
