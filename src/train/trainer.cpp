@@ -1,7 +1,5 @@
 #include "train/trainer.h"
 
-#include "profile/zoom_view.h"
-
 #include <torch/torch.h>
 
 #include <algorithm>

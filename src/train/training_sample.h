@@ -23,6 +23,7 @@
 #include "core/image_stack.h"
 #include "heatmap/joint_heatmap.h"
 #include "profile/spherical_profile.h"
+#include "profile/zoom_view.h"
 #include "synth/mesh_augment.h"
 #include "synth/shape_source.h"
 
@@ -51,7 +52,7 @@ struct SampleOptions {
   /// zoom: the view's radius (canonical units; profile_size and heatmap_size are then the
   /// view's, ZoomOptions' 128 and 64 in training) and the standard deviation of its centre's
   /// offset from the joint, per axis (canonical units), as an estimate misplaces it.
-  double zoom_radius = 0.25;
+  double zoom_radius = ZoomOptions{}.radius;
   double zoom_jitter = 0.015;
 };
 
