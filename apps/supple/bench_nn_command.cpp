@@ -1,7 +1,8 @@
 // supple bench nn: forward time of each module (random weights and inputs, same architecture as
 // the trained ones) at batch 1 and at batch B, and the estimated embed time of a whole skeleton
-// for each method (joints: one pass; branches: the recurrent assembly). For bodies also the zoom
-// module at its views' size (profile/zoom_view.h), batch B being the two views extract makes.
+// for each method (joints: one pass; branches: the recurrent assembly). For bodies and hands also
+// the zoom module at its views' size (profile/zoom_view.h), batch B being the views extract makes
+// (skeleton/zoom_refinement.h, zoom_looks: a body's 2, a hand's 9).
 #include <torch/torch.h>
 
 #include <chrono>
@@ -12,6 +13,7 @@
 #include "commands.h"
 #include "nn/backbone.h"
 #include "profile/zoom_view.h"
+#include "skeleton/zoom_refinement.h"
 
 namespace supple::cli {
 
@@ -65,7 +67,8 @@ void add_bench_nn_command(CLI::App& app) {
       std::cout << std::left << std::setw(11) << category_name(c) << "embed estimate: joints " << std::fixed
                 << std::setprecision(0) << t[4][0] << " ms; branches (T = " << T << ", B = " << B << ") batched " << batched
                 << " ms, one at a time " << single << " ms\n";
-      if (zoom_groups(c).empty()) continue;
+      const int views = int(zoom_looks(c, zoom_placed_joints(c)).size());
+      if (views == 0) continue;
       nn::BackboneOptions o;
       o.out_channels = 6;
       nn::Backbone zoom(o);
@@ -74,7 +77,7 @@ void add_bench_nn_command(CLI::App& app) {
       const int size = ZoomOptions{}.heatmap_size;
       std::cout << std::left << std::setw(11) << category_name(c) << std::setw(9) << ("zoom" + std::to_string(size)) << std::right
                 << std::fixed << std::setprecision(1) << std::setw(12) << forward_ms(zoom, 1, 3, 5, size) << std::setw(12)
-                << forward_ms(zoom, 2, 3, 3, size) << "\n";
+                << forward_ms(zoom, views, 3, 3, size) << "\n";
     }
   });
 }

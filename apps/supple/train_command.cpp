@@ -15,7 +15,7 @@ void add_train_command(CLI::App& app) {
   auto profile = std::make_shared<std::string>("standard");
   CLI::App* cmd = app.add_subcommand("train", "train a SUPPLE module on generated shapes (CPU, or CUDA when present)");
   cmd->add_option("--category", *category, "body | hand | quadruped")->required();
-  cmd->add_option("--module", o->module, "locnet | eraser | filter | mounter | joints | zoom (a body's wrists and ankles seen closer, profile/zoom_view.h)");
+  cmd->add_option("--module", o->module, "locnet | eraser | filter | mounter | joints | zoom (a body's limb ends or a hand's fingertips seen closer, profile/zoom_view.h)");
   cmd->add_option("--init", o->init, "start a fresh run from this model's matching parameters (e.g. a LocNet)");
   cmd->add_option("--steps", o->steps, "total optimisation steps")->check(CLI::PositiveNumber);
   cmd->add_option("--batch", o->batch, "batch size")->check(CLI::Range(1, 1024));

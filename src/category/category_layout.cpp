@@ -196,6 +196,12 @@ std::vector<int> parents_first(const std::vector<int>& parents) {
 std::vector<int> parents_first(const CategoryLayout& layout) { return parents_first(layout.parents); }
 
 std::vector<ZoomGroup> zoom_groups(Category c) {
+  if (c == Category::hand) {
+    std::vector<ZoomGroup> g = {{"thumb3", "thumb4"}};
+    for (const char* f : {"index", "middle", "ring", "pinky"})
+      for (int k : {3, 2}) g.push_back({f + std::to_string(k), f + std::to_string(k + 1)});
+    return g;
+  }
   if (c != Category::body) return {};
   return {{"left_wrist", "left_hand"}, {"right_wrist", "right_hand"}, {"left_ankle", "left_foot"}, {"right_ankle", "right_foot"}};
 }

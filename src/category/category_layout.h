@@ -65,11 +65,13 @@ std::vector<int> parents_first(const CategoryLayout& layout);
 std::vector<int> parents_first(const std::vector<int>& parents);
 
 /// A joint whose place a closer view of the surface about it refines (profile/zoom_view.h, the
-/// zoom module of train/training_sample.h), with the child that view also sees.
+/// zoom module of train/training_sample.h), with a second joint that view also sees (its
+/// "child": a neighbour along the limb, which may lie outside the view).
 struct ZoomGroup {
   std::string joint, child;
 };
-/// body: each wrist with its hand, each ankle with its foot; none for hands and quadrupeds.
+/// body: each wrist with its hand, each ankle with its foot; hand: each finger's last two joints
+/// but the tip (thumb3; index2 and index3 ...) with the next one; none for quadrupeds.
 std::vector<ZoomGroup> zoom_groups(Category category);
 
 /// The layout of a category (built once per call; cheap).

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "category/category_layout.h"
 #include "core/image_stack.h"
 #include "core/mesh.h"
 #include "core/skeleton.h"
@@ -35,10 +36,24 @@ struct ZoomRefineOptions {
   int rounds = 1;
   /// A joint the view would move further than this (canonical units) stays where it is.
   double max_move = 0.05;
-  /// The joints it places (the others of a group are only looked about); views are made only for
-  /// groups with one of them.
-  std::vector<std::string> joints = {"left_wrist", "right_wrist", "left_hand", "right_hand"};
+  /// The joints it places (empty: the category's, zoom_placed_joints), by the views of
+  /// zoom_looks.
+  std::vector<std::string> joints;
 };
+
+/// The joints extraction places from zoom views: body the wrists and hands; hand the last three
+/// joints of each finger (the thumb's last two).
+std::vector<std::string> zoom_placed_joints(Category category);
+
+/// A view extraction makes: a zoom group, and which of its two joints the view places.
+struct ZoomLook {
+  ZoomGroup group;
+  bool place_joint = false, place_child = false;
+};
+/// The views for a category's zoom groups when `joints` are placed: each joint by the view
+/// centred on it where the category has one, else by a view that sees it as the child; groups
+/// that would place nothing are left out.
+std::vector<ZoomLook> zoom_looks(Category category, const std::vector<std::string>& joints);
 
 /// Each zoom group of the skeleton's category (category/category_layout.h, zoom_groups) whose
 /// joint and child it holds: a view of `canonical_mesh` about the joint, both placed by the

@@ -267,7 +267,7 @@ TrainSummary train(const TrainOptions& o) {
   const CategoryLayout layout = category_layout(o.category);
   if (module == Module::zoom && zoom_groups(o.category).empty())
     throw InvalidArgument(std::string("train: the zoom module has no joints to look at closer for ") + category_name(o.category) +
-                          " (bodies only)");
+                          " (bodies and hands only)");
   const std::vector<int> mirror = mirror_groups(module, layout);
   // the eraser is universal: random points in the unit ball, no shapes
   std::unique_ptr<ShapeSource> source;

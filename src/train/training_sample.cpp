@@ -179,6 +179,7 @@ NetSample make_net_sample(Module m, const ShapeSource* source, const CategoryLay
     put(s.input, 0, sample_profile(view.mesh, o, seed, rng));
     for (const std::string& name : {g.joint, g.child})
       s.joints.push_back(to_spherical(view.to_view(surface.joints[std::size_t(layout.joint(name))])));
+    s.joints[1].rho = std::min(s.joints[1].rho, kZoomChildReach);
     for (int k = 0; k < 2; ++k) put(s.target, 3 * k, joint_heatmap({s.joints[std::size_t(k)]}, maps));
     return s;
   }

@@ -9,7 +9,8 @@
 //             one-pass variant (paper's P_rsc-e2e, the preliminary version), no recurrence
 //   zoom    : P_rsc of a zoom view (3) -> H(joint) (3) + H(child) (3), in the view's frame: a
 //             closer look (profile/zoom_view.h) about one of the category's zoom groups' joints
-//             (category/category_layout.h), its centre off the joint by a random offset
+//             (category/category_layout.h), its centre off the joint by a random offset; a
+//             child outside the view is drawn at kZoomChildReach in its direction
 // Shapes come from the generator, lightly augmented, canonicalized under a random perturbation of
 // the canonical frame. Heatmap inputs of filter and mounter are perturbed (joints jittered,
 // amplitudes scaled) so the modules cope with predicted maps (teacher forcing). Inputs are at
@@ -30,6 +31,11 @@
 namespace supple {
 
 enum class Module { locnet, eraser, filter, mounter, joints, zoom };
+
+/// The zoom module's child target lies at most this far from the view's centre (view units, 1 =
+/// the view's radius): an elbow's wrist is often beyond the view, and its maps then point to it
+/// from within the images.
+constexpr double kZoomChildReach = 0.97;
 Module parse_module(const std::string& name);  ///< throws InvalidArgument naming the accepted values
 const char* module_name(Module m);
 

@@ -1,5 +1,8 @@
 #include "category/category_layout.h"
 
+#include <algorithm>
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
@@ -124,6 +127,29 @@ TEST(CategoryLayout, ParentsFirstOfAForestSkipsJointsWithoutARoot) {
   // 6 hangs from 1, 2 from 6; 4's parent is out of range; 5 and 7 form a cycle
   EXPECT_EQ(parents_first(parents), (std::vector<int>{0, 1, 3, 6, 2}));
   EXPECT_EQ(parents_first(std::vector<int>{1, -1, -1, 2}), (std::vector<int>{1, 2, 0, 3}));
+}
+
+// Every zoom group is a bone of its layout, the child the joint's child, each group once; a
+// hand's groups reach every fingertip; quadrupeds have none.
+TEST(CategoryLayout, ZoomGroupsAreBonesOfTheLayout) {
+  for (Category c : {Category::body, Category::hand}) {
+    const CategoryLayout l = category_layout(c);
+    const std::vector<ZoomGroup> groups = zoom_groups(c);
+    ASSERT_FALSE(groups.empty());
+    std::set<std::pair<std::string, std::string>> seen;
+    for (const ZoomGroup& g : groups) {
+      const int j = l.joint(g.joint), k = l.joint(g.child);
+      ASSERT_GE(j, 0) << g.joint;
+      ASSERT_GE(k, 0) << g.child;
+      EXPECT_EQ(l.parents[std::size_t(k)], j) << g.joint << " " << g.child;
+      EXPECT_TRUE(seen.insert({g.joint, g.child}).second) << g.joint;
+    }
+  }
+  for (const char* tip : {"thumb4", "index4", "middle4", "ring4", "pinky4"}) {
+    const std::vector<ZoomGroup> g = zoom_groups(Category::hand);
+    EXPECT_EQ(std::count_if(g.begin(), g.end(), [&](const ZoomGroup& z) { return z.child == tip; }), 1) << tip;
+  }
+  EXPECT_TRUE(zoom_groups(Category::quadruped).empty());
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "skeleton/zoom_refinement.h"
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "geometry/primitive_shapes.h"
@@ -59,7 +61,25 @@ TEST(ZoomRefinement, TheJointAndItsChildGoWhereTheViewsMapsPutThem) {
   // to the maps' parse: a small part of a pixel in the view
   EXPECT_LT((s.joints[1].pos - (Vec3(0.5, 0, 0) + r * f.joint)).norm(), 0.05 * r);
   EXPECT_LT((s.joints[2].pos - (Vec3(0.5, 0, 0) + r * f.child)).norm(), 0.05 * r);
-  EXPECT_EQ(s.joints[0].pos, Vec3(0.3, 0, 0));  // the elbow is no group's
+  EXPECT_EQ(s.joints[0].pos, Vec3(0.3, 0, 0));  // the elbow is not among the joints placed
+}
+
+TEST(ZoomRefinement, AJointIsPlacedByTheViewCentredOnItNotOneThatSeesItAsAChild) {
+  Skeleton s;  // a hand's index finger end: index2 -> index3 -> index4 (the tip)
+  s.category = "hand";
+  s.joints.push_back({"index2", -1, Vec3(0.3, 0, 0), true, 1});
+  s.joints.push_back({"index3", 0, Vec3(0.5, 0, 0), true, 1});
+  s.joints.push_back({"index4", 1, Vec3(0.6, 0, 0), true, 1});
+  FixedModel f{Vec3(0.1, 0.05, 0), Vec3(0.4, 0, 0)};
+  ZoomRefineOptions o;
+  o.joints = {"index2", "index3"};
+  EXPECT_EQ(refine_in_zoom_views(s, kSurface, f.model(), o), 2);
+  EXPECT_EQ(f.views, 2);  // about index2 and about index3
+  const double r = ZoomOptions{}.radius;
+  EXPECT_LT((s.joints[0].pos - (Vec3(0.3, 0, 0) + r * f.joint)).norm(), 0.05 * r);
+  // index3 from its own view, not as the index2 view's child (0.3 + 0.4 r)
+  EXPECT_LT((s.joints[1].pos - (Vec3(0.5, 0, 0) + r * f.joint)).norm(), 0.05 * r);
+  EXPECT_EQ(s.joints[2].pos, Vec3(0.6, 0, 0));  // the tip is not listed
 }
 
 TEST(ZoomRefinement, EachRoundCentresItsViewOnTheLastOnesPlace) {
@@ -100,10 +120,36 @@ TEST(ZoomRefinement, OnlyTheJointsItPlacesMove) {
   EXPECT_EQ(f.calls, 1);
 }
 
+// The views each category's default placing makes: a body's two wrist views place the wrist
+// and its hand; a hand's nine place their centre joint, and only the views about the third
+// joints place the tip (the third joint of a finger is placed by its own view, not as the second
+// joint's child).
+TEST(ZoomRefinement, TheDefaultViewsPlaceEachJointOnce) {
+  const std::vector<ZoomLook> body = zoom_looks(Category::body, zoom_placed_joints(Category::body));
+  ASSERT_EQ(body.size(), 2u);
+  for (const ZoomLook& z : body) {
+    EXPECT_NE(z.group.joint.find("wrist"), std::string::npos);
+    EXPECT_TRUE(z.place_joint && z.place_child);
+  }
+  const std::vector<std::string> placed = zoom_placed_joints(Category::hand);
+  const std::vector<ZoomLook> hand = zoom_looks(Category::hand, placed);
+  ASSERT_EQ(hand.size(), 9u);
+  std::map<std::string, int> times;
+  for (const ZoomLook& z : hand) {
+    EXPECT_TRUE(z.place_joint) << z.group.joint;
+    if (z.place_joint) ++times[z.group.joint];
+    if (z.place_child) ++times[z.group.child];
+    EXPECT_EQ(z.place_child, z.group.child.back() == '4') << z.group.joint;
+  }
+  for (const std::string& j : placed) EXPECT_EQ(times[j], 1) << j;
+  EXPECT_TRUE(zoom_looks(Category::body, {"left_elbow"}).empty());  // no view is centred on it, none sees it
+  EXPECT_TRUE(zoom_looks(Category::quadruped, {"head"}).empty());
+}
+
 TEST(ZoomRefinement, OtherCategoriesAndAnEmptyModelAreLeftAlone) {
   FixedModel f{Vec3(0.1, 0, 0), Vec3(0.3, 0, 0)};
-  Skeleton hand = arm("hand"), none = arm("");
-  EXPECT_EQ(refine_in_zoom_views(hand, kSurface, f.model()), 0);
+  Skeleton animal = arm("quadruped"), none = arm("");
+  EXPECT_EQ(refine_in_zoom_views(animal, kSurface, f.model()), 0);
   EXPECT_EQ(refine_in_zoom_views(none, kSurface, f.model()), 0);
   EXPECT_EQ(f.calls, 0);
   Skeleton body = arm();

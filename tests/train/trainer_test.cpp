@@ -86,7 +86,7 @@ TEST(TrainingSample, ZoomTargetsHoldTheGroupsJointNearTheViewsCentreAndItsChild)
   SampleOptions o;
   o.profile_size = 128;
   o.heatmap_size = 64;
-  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     const NetSample s = make_net_sample(Module::zoom, &source, layout, seed, o);
     ASSERT_EQ(s.input.channels, 3);
     ASSERT_EQ(s.input.rows, 64);
@@ -94,10 +94,11 @@ TEST(TrainingSample, ZoomTargetsHoldTheGroupsJointNearTheViewsCentreAndItsChild)
     ASSERT_EQ(s.joints.size(), 2u);
     // the centre lies off the joint by a normal offset of zoom_jitter per axis: under 5 of them
     EXPECT_LT(s.joints[0].rho * o.zoom_radius, 5 * std::sqrt(3.0) * o.zoom_jitter) << seed;
-    // a wrist's hand or an ankle's foot: a bone of 0.05 to 0.25 canonical units
+    // a wrist's hand, an ankle's foot, an elbow's wrist or a foot's ankle: a bone of over 0.05
+    // canonical units, drawn within kZoomChildReach of the centre
     const double bone = (to_cartesian(s.joints[1]) - to_cartesian(s.joints[0])).norm() * o.zoom_radius;
     EXPECT_GT(bone, 0.05) << seed;
-    EXPECT_LT(bone, 0.25) << seed;
+    EXPECT_LE(s.joints[1].rho, kZoomChildReach) << seed;
     EXPECT_GT(*std::max_element(s.input.data.begin(), s.input.data.end()), 0.f) << seed;  // the view saw surface
     for (int g = 0; g < 2; ++g) {
       const Vec3 p = to_cartesian(parse_joint(group(s.target, g)).position), want = to_cartesian(s.joints[std::size_t(g)]);
@@ -106,7 +107,7 @@ TEST(TrainingSample, ZoomTargetsHoldTheGroupsJointNearTheViewsCentreAndItsChild)
   }
   EXPECT_EQ(make_net_sample(Module::zoom, &source, layout, 3, o).input.data,
             make_net_sample(Module::zoom, &source, layout, 3, o).input.data);  // deterministic
-  EXPECT_THROW(make_net_sample(Module::zoom, &source, category_layout(Category::hand), 3, o), InvalidArgument);
+  EXPECT_THROW(make_net_sample(Module::zoom, &source, category_layout(Category::quadruped), 3, o), InvalidArgument);
 }
 
 // The ablation variants change one input channel each and nothing else of a sample.
