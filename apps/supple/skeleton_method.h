@@ -33,7 +33,7 @@ struct MethodArgs {
   bool chain_fractions = true;  ///< joints toward their labels' place between their neighbours (ExtractOptions::chain_fractions)
   bool leaf_reach = true;  ///< a body's feet and hands where their labels lie in their bones' reach (ExtractOptions::leaf_reach)
   bool tip_reach = true;  ///< an animal's ear tips toward the ear's tip on the surface (ExtractOptions::tip_reach)
-  bool zoom = true;  ///< a body's wrists and hands again from closer views, with the model's zoom module (ExtractOptions::zoom)
+  bool zoom = true;  ///< a body's wrists and hands (a hand's last finger joints) again from closer views, with the model's zoom module (ExtractOptions::zoom)
 };
 
 inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
@@ -70,7 +70,7 @@ inline void add_method_options(CLI::App* cmd, MethodArgs& a) {
   cmd->add_flag("--tip-reach,!--no-tip-reach", a.tip_reach,
                 "quadrupeds: place the ear tips on the ray from the ear's base to its tip on the surface, at the measured fraction of the way (default on)");
   cmd->add_flag("--zoom,!--no-zoom", a.zoom,
-                "meshes of bodies: place the wrists and hands again from closer views of the surface about the wrists, where the model directory has a zoom module (default on)");
+                "meshes: place a body's wrists and hands (a hand's last finger joints) again from closer views of the surface about them, where the model directory has a zoom module (default on)");
 }
 
 /// A mesh, or a point cloud when the file is one (io/point_cloud_reader.h).

@@ -13,8 +13,9 @@
 // back, along their bones or apart (skeleton/bone_offsets.h), move the joints the labels fix
 // between their neighbours toward their place there (skeleton/chain_fractions.h), place a body's
 // feet and hands by how far the surface reaches beyond them and an animal's ear tips on the ray
-// to the ear's tip (skeleton/collapsed_tips.h), place a body's wrists and hands again from
-// closer views about the wrists (skeleton/zoom_refinement.h; meshes only), name left and right
+// to the ear's tip (skeleton/collapsed_tips.h), place a body's wrists and hands (a hand's last
+// finger joints) again from closer views about them (skeleton/zoom_refinement.h; meshes only, with
+// a zoom model), name left and right
 // by the character's own sides (skeleton/anatomical_sides.h), map back. Times each stage.
 #include <functional>
 #include <string>
@@ -132,9 +133,9 @@ struct ExtractOptions {
   /// place_at_tip_reach): an animal's ear tips, with the ears' middle joints kept at their place
   /// between.
   bool tip_reach = true;
-  /// Then place a body's wrists and hands again from closer views of the surface about the
-  /// wrists (skeleton/zoom_refinement.h; zoom_refine.joints); meshes only, and only with a model
-  /// (an empty `zoom.maps`: none).
+  /// Then place a body's wrists and hands (a hand's last finger joints) again from closer views
+  /// of the surface about them (skeleton/zoom_refinement.h; zoom_refine.joints); meshes only,
+  /// and only with a model (an empty `zoom.maps`: none).
   ZoomModel zoom;
   ZoomRefineOptions zoom_refine;
   /// How the mesh is converted: the variant the networks were trained on (point clouds are

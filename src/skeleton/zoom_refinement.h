@@ -1,9 +1,10 @@
 #pragma once
-// A second, closer look at a body's limb ends: each wrist of a skeleton, with its hand, placed
-// again from the zoom network's maps of the surface within a small ball about it
-// (profile/zoom_view.h; the zoom module of train/training_sample.h). The whole shape's maps
-// place a wrist to about a quarter of a pixel, which is about its own radius far from the
-// centre; the view about it is twice as fine in rho and, near its centre, far finer across.
+// A second, closer look at a skeleton's limb ends: a body's wrists with their hands, a hand's
+// last finger joints, placed again from the zoom network's maps of the surface within a small
+// ball about them (profile/zoom_view.h; the zoom module of train/training_sample.h). The whole
+// shape's maps place a wrist to about a quarter of a pixel, which is about its own radius far
+// from the centre; the view about it is twice as fine in rho and, near its centre, far finer
+// across.
 // Frame and units: canonical (1 = the bounding radius).
 #include <functional>
 #include <string>
@@ -29,8 +30,12 @@ struct ZoomModel {
 /// IoU %; 1.96 / 65.97 without views), with the zoom model of step 12000: the wrists and hands
 /// placed, last 1.905 / 69.62; the ankles and feet too 1.899 / 69.49 (the feet within their
 /// bounds 147 -> 140 of 240); the wrists alone 1.929 / 67.47; before the label priors (chain
-/// fractions, leaf reach) 1.920 / 69.25; two rounds 1.908 / 69.29. The shipped model (step
-/// 20000): 1.886 / 70.87, the wrists within their bounds 80 -> 150 of 240, the hands 150 -> 174.
+/// fractions, leaf reach) 1.920 / 69.25; two rounds 1.908 / 69.29. Step 20000: 1.886 / 70.87,
+/// the wrists within their bounds 80 -> 150 of 240, the hands 150 -> 174; the shipped step 30000:
+/// 1.878 / 71.81. Views centred on the elbows or feet placed them worse than the whole maps
+/// (README "Method", zoom views). Hands (an unshipped 10000-step model, 120 validation hands,
+/// 2.385 / 79.43 without views): the tips 2.369 / 79.52, and the third joints 2.346 / 80.20, and
+/// the second 2.317 / 81.07 (zoom_placed_joints).
 struct ZoomRefineOptions {
   /// Rounds of views, each centred on the places the last one gave.
   int rounds = 1;
