@@ -13,8 +13,9 @@ source "$(dirname "$0")/check.sh"
 # (the networks alone name about half of them right, the skeleton's own up and forward
 # (skeleton/anatomical_sides.h) the rest: body 96.5 and quadruped 99.4 here; for the hand the
 # percent of hands told the hand they are, from the palm: 100 here). The CDJ bounds sit 20-25 %
-# above what the shipped models measured on these sets with the default extraction: body 1.83
-# (58000 steps and the zoom module's views of the wrists, 20000 steps; 1.92 without them; 2.03
+# above what the shipped models measured on these sets with the default extraction: body 1.84
+# (58000 steps and the zoom module's views of the wrists, 30000 steps; 1.83 with its step 20000,
+# 1.92 without them; 2.03
 # without the chain fractions, offsets apart and leaf reach too, 2.02 at 52000, 1.97 at 41500), hand 2.90 (25 joints, 18000 steps, fingers kept apart in the view
 # combination; 2.96 without), quadruped 1.25 (38 joints, 18000 steps, the tail ends at their
 # cap's centre, the bone offsets, the ears' chain fractions and the ear tips' tip reach; 1.28
