@@ -110,6 +110,26 @@ TEST(TrainingSample, ZoomTargetsHoldTheGroupsJointNearTheViewsCentreAndItsChild)
   EXPECT_THROW(make_net_sample(Module::zoom, &source, category_layout(Category::quadruped), 3, o), InvalidArgument);
 }
 
+// A hand's views: about one of a finger's last joints, its next joint (the tip or the third)
+// a finger bone away.
+TEST(TrainingSample, AHandsZoomViewsHoldAFingerJointAndTheNextOne) {
+  const ShapeSource source(Category::hand, kMakeHuman);
+  const CategoryLayout layout = category_layout(Category::hand);
+  SampleOptions o;
+  o.profile_size = 128;
+  o.heatmap_size = 64;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const NetSample s = make_net_sample(Module::zoom, &source, layout, seed, o);
+    ASSERT_EQ(s.target.channels, 6);
+    ASSERT_EQ(s.joints.size(), 2u);
+    EXPECT_LT(s.joints[0].rho * o.zoom_radius, 5 * std::sqrt(3.0) * o.zoom_jitter) << seed;
+    const double bone = (to_cartesian(s.joints[1]) - to_cartesian(s.joints[0])).norm() * o.zoom_radius;
+    EXPECT_GT(bone, 0.02) << seed;
+    EXPECT_LE(s.joints[1].rho, kZoomChildReach) << seed;
+    EXPECT_GT(*std::max_element(s.input.data.begin(), s.input.data.end()), 0.f) << seed;
+  }
+}
+
 // The ablation variants change one input channel each and nothing else of a sample.
 TEST(TrainingSample, ProfileVariantsChangeTheirOwnChannelOnly) {
   const ShapeSource source(Category::body, kMakeHuman);
