@@ -274,9 +274,10 @@ TEST(Trainer, ShortZoomRunLowersTheLossAndLoadsAsAZoomNetwork) {
   // a record without the views' radius is refused by name
   std::ofstream(o.output / "zoom.json") << R"({"module":"zoom","in_channels":3,"out_channels":6,"widths":[16,24,32,48,64,96]})";
   EXPECT_THROW(nn::TorchZoomNetwork{o.output}, InputError);
-  o.category = Category::hand;
+  o.category = Category::quadruped;  // no zoom groups: refused before anything is written
   std::filesystem::remove_all(o.output);
   EXPECT_THROW(train(o), InvalidArgument);
+  EXPECT_FALSE(std::filesystem::exists(o.output / "zoom.safetensors"));
   std::filesystem::remove_all(o.output);
 }
 
