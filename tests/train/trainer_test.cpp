@@ -80,6 +80,21 @@ TEST(TrainingSample, JointsTargetsHoldOneJointPerGroupInLayoutOrder) {
   }
 }
 
+/// What every zoom sample holds: a 64 x 64 view that saw surface, the maps of two joints, the
+/// group's joint within 5 normal offsets (zoom_jitter per axis) of the view's centre, its child
+/// over `min_bone` canonical units away and drawn within kZoomChildReach of the centre.
+void expect_zoom_sample(const NetSample& s, const SampleOptions& o, double min_bone, std::uint64_t seed) {
+  ASSERT_EQ(s.input.channels, 3) << seed;
+  ASSERT_EQ(s.input.rows, 64) << seed;
+  ASSERT_EQ(s.target.channels, 6) << seed;
+  ASSERT_EQ(s.joints.size(), 2u) << seed;
+  EXPECT_LT(s.joints[0].rho * o.zoom_radius, 5 * std::sqrt(3.0) * o.zoom_jitter) << seed;
+  const double bone = (to_cartesian(s.joints[1]) - to_cartesian(s.joints[0])).norm() * o.zoom_radius;
+  EXPECT_GT(bone, min_bone) << seed;
+  EXPECT_LE(s.joints[1].rho, kZoomChildReach) << seed;
+  EXPECT_GT(*std::max_element(s.input.data.begin(), s.input.data.end()), 0.f) << seed;  // the view saw surface
+}
+
 TEST(TrainingSample, ZoomTargetsHoldTheGroupsJointNearTheViewsCentreAndItsChild) {
   const ShapeSource source(Category::body, kMakeHuman);
   const CategoryLayout layout = category_layout(Category::body);
@@ -88,18 +103,8 @@ TEST(TrainingSample, ZoomTargetsHoldTheGroupsJointNearTheViewsCentreAndItsChild)
   o.heatmap_size = 64;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     const NetSample s = make_net_sample(Module::zoom, &source, layout, seed, o);
-    ASSERT_EQ(s.input.channels, 3);
-    ASSERT_EQ(s.input.rows, 64);
-    ASSERT_EQ(s.target.channels, 6);
-    ASSERT_EQ(s.joints.size(), 2u);
-    // the centre lies off the joint by a normal offset of zoom_jitter per axis: under 5 of them
-    EXPECT_LT(s.joints[0].rho * o.zoom_radius, 5 * std::sqrt(3.0) * o.zoom_jitter) << seed;
-    // a wrist's hand, an ankle's foot, an elbow's wrist or a foot's ankle: a bone of over 0.05
-    // canonical units, drawn within kZoomChildReach of the centre
-    const double bone = (to_cartesian(s.joints[1]) - to_cartesian(s.joints[0])).norm() * o.zoom_radius;
-    EXPECT_GT(bone, 0.05) << seed;
-    EXPECT_LE(s.joints[1].rho, kZoomChildReach) << seed;
-    EXPECT_GT(*std::max_element(s.input.data.begin(), s.input.data.end()), 0.f) << seed;  // the view saw surface
+    expect_zoom_sample(s, o, 0.05, seed);  // a wrist's hand or an ankle's foot
+    if (s.joints.size() != 2u) continue;
     for (int g = 0; g < 2; ++g) {
       const Vec3 p = to_cartesian(parse_joint(group(s.target, g)).position), want = to_cartesian(s.joints[std::size_t(g)]);
       EXPECT_LT((p - want).norm(), 1.0 / 64) << seed << " " << g;
@@ -119,14 +124,7 @@ TEST(TrainingSample, AHandsZoomViewsHoldAFingerJointAndTheNextOne) {
   o.profile_size = 128;
   o.heatmap_size = 64;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    const NetSample s = make_net_sample(Module::zoom, &source, layout, seed, o);
-    ASSERT_EQ(s.target.channels, 6);
-    ASSERT_EQ(s.joints.size(), 2u);
-    EXPECT_LT(s.joints[0].rho * o.zoom_radius, 5 * std::sqrt(3.0) * o.zoom_jitter) << seed;
-    const double bone = (to_cartesian(s.joints[1]) - to_cartesian(s.joints[0])).norm() * o.zoom_radius;
-    EXPECT_GT(bone, 0.02) << seed;
-    EXPECT_LE(s.joints[1].rho, kZoomChildReach) << seed;
-    EXPECT_GT(*std::max_element(s.input.data.begin(), s.input.data.end()), 0.f) << seed;
+    expect_zoom_sample(make_net_sample(Module::zoom, &source, layout, seed, o), o, 0.02, seed);
   }
 }
 
